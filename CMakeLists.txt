@@ -1,0 +1,54 @@
+# MAGI-SPH: builds magiplugin.so, a LAMMPS plugin, against a LAMMPS source
+# tree (the headers must match the LAMMPS library the plugin is loaded into).
+#   cmake -S . -B build -D LAMMPS_SOURCE_DIR=/path/to/lammps
+cmake_minimum_required(VERSION 3.16)
+project(magisph VERSION 0.1 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL CMAKE_BINARY_DIR)
+  message(FATAL_ERROR "In-source builds are not allowed; use a build directory")
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(LAMMPS_SOURCE_DIR "" CACHE PATH "LAMMPS source tree (the folder holding src/ and cmake/)")
+if(NOT EXISTS "${LAMMPS_SOURCE_DIR}/src/lammps.h")
+  message(FATAL_ERROR "Set LAMMPS_SOURCE_DIR to a LAMMPS source tree (no src/lammps.h in '${LAMMPS_SOURCE_DIR}')")
+endif()
+# LAMMPS's own plugin interface: header path, MPI, integer sizes, OpenMP.
+set(LAMMPS_HEADER_DIR "${LAMMPS_SOURCE_DIR}/src")
+list(APPEND CMAKE_MODULE_PATH "${LAMMPS_SOURCE_DIR}/examples/plugins")
+include(CheckIncludeFileCXX)
+include(LAMMPSInterfaceCXX)
+
+# The plain physics units: no LAMMPS headers, unit-tested alone.
+file(GLOB MAGI_PHYSICS_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/physics/*.cpp)
+if(MAGI_PHYSICS_SOURCES)
+  add_library(magiphysics STATIC ${MAGI_PHYSICS_SOURCES})
+else()
+  add_library(magiphysics INTERFACE)
+endif()
+target_include_directories(magiphysics INTERFACE ${PROJECT_SOURCE_DIR}/src)
+set_target_properties(magiphysics PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB MAGI_STYLE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(magiplugin MODULE ${MAGI_STYLE_SOURCES})
+target_link_libraries(magiplugin PRIVATE lammps magiphysics)
+target_compile_options(magiplugin PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# nodelete: LAMMPS unloads plugins on 'clear' before it deletes the atom style
+# object, whose code lives here; the library must stay mapped.
+set_target_properties(magiplugin PROPERTIES PREFIX "" SUFFIX ".so"
+  LINK_FLAGS "-rdynamic -Wl,-z,nodelete")
+
+include(GNUInstallDirs)
+install(TARGETS magiplugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/magisph)
+
+option(MAGI_BUILD_TESTS "Build the GoogleTest unit tests of src/physics" ON)
+if(MAGI_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/cpp/CMakeLists.txt)
+  enable_testing()
+  add_subdirectory(tests/cpp)
+endif()

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The test suite: C++ unit tests of src/physics (ctest) and pytest.
+source "$(dirname "$0")/common.sh"
+
+export LAMMPS_PLUGIN_PATH="$PLUGIN_BUILD_DIR"
+status=0
+if [[ -f $PLUGIN_BUILD_DIR/CTestTestfile.cmake ]] && grep -q add_test -r "$PLUGIN_BUILD_DIR" --include=CTestTestfile.cmake; then
+  log "C++ unit tests"
+  ctest --test-dir "$PLUGIN_BUILD_DIR" --output-on-failure || status=1
+fi
+log "pytest"
+"$VENV_DIR/bin/python" -m pytest "$MAGI_ROOT/tests" "$@" || status=1
+exit $status

@@ -1,0 +1,282 @@
+/* ----------------------------------------------------------------------
+   MAGI-SPH: a LAMMPS plugin for SPH of elastic-plastic solids and gases.
+   atom_style magi: the per-particle state of the MAGI solver.
+------------------------------------------------------------------------- */
+
+#include "atom_vec_magi.h"
+
+#include "atom.h"
+#include "error.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
+{
+  molecular = Atom::ATOMIC;
+  mass_type = PER_ATOM;
+  forceclearflag = 1;
+
+  atom->rmass_flag = 1;
+
+  // The arrays are ours, not Atom's, so they are registered with Atom's
+  // per-atom table; AtomVec's generic grow/copy/comm/restart/data machinery
+  // then handles them like built-in fields.
+  register_field("rho", &rho, Atom::DOUBLE, 0);
+  register_field("drho", &drho, Atom::DOUBLE, 0);
+  register_field("e", &e, Atom::DOUBLE, 0);
+  register_field("de", &de, Atom::DOUBLE, 0);
+  register_field("h", &h, Atom::DOUBLE, 0);
+  register_field("s", &s, Atom::DOUBLE, 6, {"sxx", "syy", "szz", "sxy", "sxz", "syz"});
+  register_field("vhalf", &vhalf, Atom::DOUBLE, 3, {"vhx", "vhy", "vhz"});
+  register_field("vgrad", &vgrad, Atom::DOUBLE, 9,
+                 {"lxx", "lxy", "lxz", "lyx", "lyy", "lyz", "lzx", "lzy", "lzz"});
+  register_field("p", &p, Atom::DOUBLE, 0);
+  register_field("cs", &cs, Atom::DOUBLE, 0);
+  register_field("epsp", &epsp, Atom::DOUBLE, 0);
+  register_field("active", &active, Atom::INT, 0);
+
+  // What travels where. Ghosts get, at borders, everything the pair sums
+  // read; per-step forward communication of the fields that change is left
+  // to the pair style, which knows which physics is on. Rates are summed
+  // over pairs, so ghost contributions come back by reverse communication.
+  fields_grow = {"rmass", "magi_rho", "magi_drho", "magi_e", "magi_de", "magi_h", "magi_s",
+                 "magi_vhalf", "magi_vgrad", "magi_p", "magi_cs", "magi_epsp", "magi_active"};
+  fields_copy = fields_grow;
+  fields_comm = {};
+  fields_comm_vel = {};
+  fields_reverse = {"magi_drho", "magi_de"};
+  fields_border = {"rmass",  "magi_rho", "magi_e",  "magi_h",
+                   "magi_s", "magi_p",   "magi_cs", "magi_active"};
+  fields_border_vel = fields_border;
+  fields_exchange = {"rmass",      "magi_rho", "magi_e",  "magi_h",    "magi_s",
+                     "magi_vhalf", "magi_p",   "magi_cs", "magi_epsp", "magi_active"};
+  fields_restart = fields_exchange;
+  fields_create = fields_grow;
+  // Data files hold the physical state; the integrator's half-step velocity,
+  // the EOS outputs and the rates are derived when a run starts.
+  fields_data_atom = {"id", "type", "rmass", "magi_rho", "magi_e", "magi_h", "magi_s",
+                      "magi_epsp", "x"};
+  fields_data_vel = {"id", "v"};
+
+  setup_fields();
+}
+
+/* ---------------------------------------------------------------------- */
+
+AtomVecMagi::~AtomVecMagi()
+{
+  // Atom::peratom outlives this style (e.g. after a new atom_style command):
+  // leave no entry pointing at storage that is about to go away.
+  for (auto &item : atom->peratom)
+    for (const auto &f : fields)
+      if (item.address == f.address) item.address = nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecMagi::register_field(const std::string &name, void *address, int datatype, int cols,
+                                 std::vector<std::string> comps)
+{
+  const std::string pname = "magi_" + name;
+  fields.push_back({name, pname, address, datatype, cols, std::move(comps)});
+
+  // A second instance (replicate, hybrid, or a new atom_style after clear of
+  // the style) re-points the existing entry instead of adding a duplicate,
+  // which AtomVec::process_fields() would never see.
+  bool found = false;
+  for (auto &item : atom->peratom)
+    if (item.name == pname) {
+      item.address = address;
+      item.datatype = datatype;
+      item.cols = cols;
+      found = true;
+    }
+  if (!found) atom->add_peratom(pname, address, datatype, cols);
+}
+
+/* ---------------------------------------------------------------------- */
+
+const AtomVecMagi::Field *AtomVecMagi::find_field(const std::string &name) const
+{
+  for (const auto &f : fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+/* ---------------------------------------------------------------------- */
+
+bool AtomVecMagi::find_component(const std::string &name, const Field *&field, int &col) const
+{
+  for (const auto &f : fields) {
+    if (f.cols == 0 && f.name == name) {
+      field = &f;
+      col = -1;
+      return true;
+    }
+    for (int k = 0; k < (int) f.components.size(); ++k)
+      if (f.components[k] == name) {
+        field = &f;
+        col = k;
+        return true;
+      }
+  }
+  return false;
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string AtomVecMagi::component_names() const
+{
+  std::string out;
+  for (const auto &f : fields) {
+    if (f.cols == 0)
+      out += (out.empty() ? "" : ", ") + f.name;
+    else
+      for (const auto &c : f.components) out += ", " + c;
+  }
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string AtomVecMagi::check_value(const std::string &component, double value)
+{
+  if (!std::isfinite(value)) return "must be finite";
+  if ((component == "rho" || component == "h" || component == "mass") && value <= 0.0)
+    return "must be > 0";
+  if (component == "epsp" && value < 0.0) return "must be >= 0";
+  if (component == "active" && value != 0.0 && value != 1.0) return "must be 0 or 1";
+  return {};
+}
+
+/* ----------------------------------------------------------------------
+   clear the pair-summed rates of atoms N and beyond (locals and ghosts)
+------------------------------------------------------------------------- */
+
+void AtomVecMagi::force_clear(int n, size_t nbytes)
+{
+  memset(&drho[n], 0, nbytes);
+  memset(&de[n], 0, nbytes);
+  memset(&vgrad[n][0], 0, 9 * nbytes);
+}
+
+/* ----------------------------------------------------------------------
+   create_atoms leaves mass, density and smoothing length at zero on
+   purpose: the solver refuses to run until they are set (magi/set or set
+   mass), instead of silently using a made-up material.
+------------------------------------------------------------------------- */
+
+void AtomVecMagi::create_atom_post(int ilocal)
+{
+  active[ilocal] = 1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecMagi::data_atom_post(int ilocal)
+{
+  check_atom(ilocal, "Atoms section of data file");
+  drho[ilocal] = de[ilocal] = 0.0;
+  for (int k = 0; k < 9; ++k) vgrad[ilocal][k] = 0.0;
+  vhalf[ilocal][0] = vhalf[ilocal][1] = vhalf[ilocal][2] = 0.0;
+  p[ilocal] = cs[ilocal] = 0.0;
+  active[ilocal] = 1;
+}
+
+/* ----------------------------------------------------------------------
+   Atoms section of write_data. The stock writer prints scalar doubles with
+   16 significant digits, which does not round-trip every double; this one
+   prints the shortest exact representation of every value, so read_data
+   restores the state bit for bit. Columns follow fields_data_atom.
+   Type labels (write_data ... types labels) are private to the stock
+   writer, which is then used as it is.
+------------------------------------------------------------------------- */
+
+void AtomVecMagi::write_data(FILE *fp, int n, double **buf)
+{
+  if (atom->types_style == Atom::LABELS) {
+    AtomVec::write_data(fp, n, buf);
+    return;
+  }
+  for (int i = 0; i < n; i++) {
+    utils::print(fp, "{}", ubuf(buf[i][0]).i);
+    int j = 1;
+    for (int nn = 1; nn < ndata_atom; nn++) {
+      const int ncols = mdata_atom.cols[nn] ? mdata_atom.cols[nn] : 1;
+      for (int m = 0; m < ncols; m++, j++) {
+        if (mdata_atom.datatype[nn] == Atom::DOUBLE)
+          utils::print(fp, " {}", buf[i][j]);
+        else
+          utils::print(fp, " {}", ubuf(buf[i][j]).i);
+      }
+    }
+    utils::print(fp, " {} {} {}\n", ubuf(buf[i][j]).i, ubuf(buf[i][j + 1]).i,
+                 ubuf(buf[i][j + 2]).i);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecMagi::check_atom(int i, const char *where)
+{
+  const std::pair<const char *, double> checks[] = {
+      {"mass", atom->rmass[i]}, {"rho", rho[i]}, {"h", h[i]}, {"e", e[i]}, {"epsp", epsp[i]}};
+  for (const auto &c : checks) {
+    const std::string why = check_value(c.first, c.second);
+    if (!why.empty())
+      error->one(FLERR, "atom_style magi: atom {} in {} has {} = {}: {}", atom->tag[i], where,
+                 c.first, c.second, why);
+  }
+  for (int k = 0; k < 6; ++k)
+    if (!std::isfinite(s[i][k]))
+      error->one(FLERR, "atom_style magi: atom {} in {} has non-finite stress component {}",
+                 atom->tag[i], where, find_field("s")->components[k]);
+}
+
+/* ----------------------------------------------------------------------
+   compute property/atom: index = position in the flat component list
+------------------------------------------------------------------------- */
+
+int AtomVecMagi::property_atom(const std::string &name)
+{
+  if (components.empty())
+    for (const auto &f : fields) {
+      if (f.cols == 0)
+        components.emplace_back(&f, -1);
+      else
+        for (int k = 0; k < f.cols; ++k) components.emplace_back(&f, k);
+    }
+  const Field *f;
+  int col;
+  if (!find_component(name, f, col)) return -1;
+  for (int i = 0; i < (int) components.size(); ++i)
+    if (components[i].first == f && components[i].second == col) return i;
+  return -1;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecMagi::pack_property_atom(int index, double *buf, int nvalues, int groupbit)
+{
+  const Field *f = components[index].first;
+  const int col = components[index].second;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+
+  for (int i = 0, n = 0; i < nlocal; i++, n += nvalues) {
+    if (!(mask[i] & groupbit)) {
+      buf[n] = 0.0;
+    } else if (f->datatype == Atom::INT) {
+      buf[n] = (*static_cast<int **>(f->address))[i];
+    } else if (col < 0) {
+      buf[n] = (*static_cast<double **>(f->address))[i];
+    } else {
+      buf[n] = (*static_cast<double ***>(f->address))[i][col];
+    }
+  }
+}

@@ -1,0 +1,83 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MAGI-SPH: a LAMMPS plugin for SPH of elastic-plastic solids and gases.
+   atom_style magi: the per-particle state of the MAGI solver.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_ATOM_VEC_MAGI_H
+#define LMP_ATOM_VEC_MAGI_H
+
+#include "atom_vec.h"
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+// The per-atom arrays live in a base that is constructed before and destroyed
+// after AtomVec, because AtomVec's destructor frees every grown array through
+// the addresses registered in Atom::peratom, which point into this struct.
+struct AtomVecMagiStorage {
+  double *rho = nullptr;      // mass density
+  double *drho = nullptr;     // d rho / dt (accumulated over pairs)
+  double *e = nullptr;        // specific internal energy
+  double *de = nullptr;       // d e / dt (accumulated over pairs)
+  double *h = nullptr;        // smoothing length
+  double **s = nullptr;       // deviatoric stress: xx yy zz xy xz yz
+  double **vhalf = nullptr;   // leap-frog half-step velocity v^{n-1/2}
+  double **vgrad = nullptr;   // velocity gradient L^ab = dv^a/dx^b, row major
+  double *p = nullptr;        // pressure from the equation of state
+  double *cs = nullptr;       // sound speed (bulk, plus elastic for solids)
+  double *epsp = nullptr;     // equivalent plastic strain
+  int *active = nullptr;      // activity flag (1 = integrated)
+};
+
+class AtomVecMagi : private AtomVecMagiStorage, public AtomVec {
+ public:
+  // One per-atom quantity as users name it: in compute property/atom,
+  // magi/set and the Python accessor. A multi-column field has one
+  // component name per column.
+  struct Field {
+    std::string name;                     // whole field (Python accessor)
+    std::string peratom;                  // name in Atom::peratom
+    void *address;                        // address of the array pointer
+    int datatype;                         // Atom::DOUBLE or Atom::INT
+    int cols;                             // 0 = vector, N = N columns
+    std::vector<std::string> components;  // per-column names if cols > 0
+  };
+
+  AtomVecMagi(class LAMMPS *);
+  ~AtomVecMagi() override;
+
+  void force_clear(int, size_t) override;
+  void create_atom_post(int) override;
+  void data_atom_post(int) override;
+  void write_data(FILE *, int, double **) override;
+  int property_atom(const std::string &) override;
+  void pack_property_atom(int, double *, int, int) override;
+
+  // Field lookup shared by property_atom, magi/set and the Python accessor.
+  const std::vector<Field> &field_table() const { return fields; }
+  const Field *find_field(const std::string &name) const;
+  // Resolve a component name ("sxx", "rho") to its field and column
+  // (-1 for a vector field). Returns false if the name is unknown.
+  bool find_component(const std::string &name, const Field *&field, int &col) const;
+  // Comma-separated list of all settable names, for error messages.
+  std::string component_names() const;
+
+  // Check a value for a named component; returns an empty string when valid,
+  // else the reason. Used by read_data checks and magi/set.
+  static std::string check_value(const std::string &component, double value);
+
+ private:
+  std::vector<Field> fields;
+  // flat (field, column) list in property_atom index order
+  std::vector<std::pair<const Field *, int>> components;
+
+  void register_field(const std::string &name, void *address, int datatype, int cols,
+                      std::vector<std::string> comps = {});
+  void check_atom(int ilocal, const char *where);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

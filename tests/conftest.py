@@ -1,0 +1,65 @@
+"""Shared fixtures: LAMMPS instances with the plugin, and running lmp/mpirun."""
+
+from __future__ import annotations
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from magisph import env
+
+TESTS = Path(__file__).resolve().parent
+env.ensure_plugin_path()
+
+
+def mpirun_cmd(np_: int) -> list[str]:
+    """mpirun prefix for np_ ranks; oversubscription allowed (2-core machines)."""
+    exe = shutil.which("mpirun")
+    if exe is None:
+        pytest.skip("mpirun not found")
+    return [exe, "-np", str(np_), "--oversubscribe", "--bind-to", "none"]
+
+
+def run_lmp(script: str, cwd: Path, np_: int = 1, extra_env=None, check=True,
+            timeout=300) -> subprocess.CompletedProcess:
+    """Run an input script text with the venv's lmp (plugin auto-loaded)."""
+    path = Path(cwd) / "in.test"
+    path.write_text(script)
+    cmd = [str(env.lmp_executable()), "-in", path.name, "-log", "log.lammps", "-nocite"]
+    if np_ > 1:
+        cmd = mpirun_cmd(np_) + cmd
+    e = dict(os.environ)
+    e.update(extra_env or {})
+    proc = subprocess.run(cmd, cwd=cwd, env=e, capture_output=True, text=True, timeout=timeout)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"lmp failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+def run_python_mpi(script: Path, np_: int, args=(), cwd=None, timeout=300):
+    """Run a Python script under mpirun with the venv's interpreter."""
+    cmd = mpirun_cmd(np_) + [sys.executable, str(script), *map(str, args)]
+    proc = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=timeout,
+                          env=dict(os.environ))
+    if proc.returncode != 0:
+        raise AssertionError(f"mpirun failed ({proc.returncode}):\n{proc.stdout[-3000:]}\n{proc.stderr[-3000:]}")
+    return proc
+
+
+@pytest.fixture
+def lmp():
+    """A fresh quiet LAMMPS instance with the plugin; closed afterwards."""
+    inst = env.lammps_instance()
+    yield inst
+    inst.close()
+
+
+def bits(a) -> np.ndarray:
+    """Bit patterns of a float array, for bit-for-bit comparisons."""
+    a = np.ascontiguousarray(a, dtype=np.float64)
+    return a.view(np.uint64)
