@@ -1,0 +1,78 @@
+/* MAGI-SPH physics unit (no LAMMPS dependency): equations of state. */
+#include "eos.h"
+
+#include <cmath>
+#include <sstream>
+
+using namespace magi;
+
+static std::string fmt_params(const char *name, std::initializer_list<std::pair<const char *, double>> kv)
+{
+  std::ostringstream out;
+  out << name;
+  for (const auto &p : kv) out << ' ' << p.first << ' ' << p.second;
+  return out.str();
+}
+
+IdealGasEos::IdealGasEos(double g) : gamma(g) {}
+
+void IdealGasEos::evaluate(double rho, double e, double &p, double &c) const
+{
+  p = (gamma - 1.0) * rho * e;
+  // e < 0 has no meaning for a gas; c = 0 there rather than NaN, and the
+  // integrator's state checks report the particle.
+  c = p > 0.0 ? std::sqrt(gamma * p / rho) : 0.0;
+}
+
+std::string IdealGasEos::describe() const
+{
+  return fmt_params("ideal-gas", {{"gamma", gamma}});
+}
+
+MieGruneisenEos::MieGruneisenEos(double r0, double c, double sl, double g0) :
+    rho0(r0), c0(c), s(sl), gamma0(g0)
+{
+  a0 = rho0 * c0 * c0;
+  b0 = a0 * (1.0 + 2.0 * (s - 1.0));
+  cc0 = a0 * (2.0 * (s - 1.0) + 3.0 * (s - 1.0) * (s - 1.0));
+}
+
+double MieGruneisenEos::hugoniot(double eta, double *slope) const
+{
+  if (eta > 0.0) {
+    if (slope) *slope = a0 + eta * (2.0 * b0 + 3.0 * cc0 * eta);
+    return eta * (a0 + eta * (b0 + cc0 * eta));
+  }
+  if (slope) *slope = a0;
+  return a0 * eta;
+}
+
+void MieGruneisenEos::evaluate(double rho, double e, double &p, double &c) const
+{
+  const double eta = rho / rho0 - 1.0;
+  double dph;
+  const double ph = hugoniot(eta, &dph);
+  p = ph * (1.0 - 0.5 * gamma0 * eta) + gamma0 * rho0 * e;
+  // dP/drho at fixed e, and dP/de at fixed rho = Gamma0 rho0
+  const double dpdrho = (dph * (1.0 - 0.5 * gamma0 * eta) - 0.5 * gamma0 * ph) / rho0;
+  const double c2 = dpdrho + p / (rho * rho) * gamma0 * rho0;
+  c = c2 > 0.0 ? std::sqrt(c2) : 0.0;
+}
+
+std::string MieGruneisenEos::describe() const
+{
+  return fmt_params("mie-gruneisen", {{"rho0", rho0}, {"c0", c0}, {"s", s}, {"gamma", gamma0}});
+}
+
+LinearEos::LinearEos(double r0, double c) : rho0(r0), c0(c) {}
+
+void LinearEos::evaluate(double rho, double, double &p, double &c) const
+{
+  p = c0 * c0 * (rho - rho0);
+  c = c0;
+}
+
+std::string LinearEos::describe() const
+{
+  return fmt_params("linear", {{"rho0", rho0}, {"c0", c0}});
+}

@@ -1,0 +1,61 @@
+/* MAGI-SPH physics unit (no LAMMPS dependency): equations of state. */
+#ifndef MAGI_PHYSICS_EOS_H
+#define MAGI_PHYSICS_EOS_H
+
+#include <string>
+
+namespace magi {
+
+// P(rho, e) and the adiabatic sound speed c^2 = dP/drho|_e + (P/rho^2) dP/de|_rho.
+class Eos {
+ public:
+  virtual ~Eos() = default;
+  virtual void evaluate(double rho, double e, double &p, double &c) const = 0;
+  // Reference density (where a solid is unstressed); 0 if the EOS has none.
+  virtual double reference_density() const { return 0.0; }
+  virtual std::string describe() const = 0;
+};
+
+// Ideal gas, report eq. (33): P = (gamma - 1) rho e, c = sqrt(gamma P / rho).
+class IdealGasEos : public Eos {
+ public:
+  explicit IdealGasEos(double gamma);
+  void evaluate(double rho, double e, double &p, double &c) const override;
+  std::string describe() const override;
+  double gamma;
+};
+
+// Mie-Gruneisen from a linear Hugoniot Us = C0 + S up, report eq. (32) in
+// the standard form of the physics notes (the OCR'd report drops the 1/2):
+//   P = P_H(eta) (1 - Gamma0 eta / 2) + Gamma0 rho0 e,   eta = rho/rho0 - 1,
+//   P_H = a0 eta + b0 eta^2 + c0 eta^3 (eta > 0), a0 eta (eta <= 0),
+//   a0 = rho0 C0^2, b0 = a0 (1 + 2(S - 1)), c0 = a0 (2(S - 1) + 3(S - 1)^2).
+// P_H is the Hugoniot P = rho0 C0^2 eta (1 + eta)/(1 - (S - 1) eta)^2 to
+// third order in eta.
+class MieGruneisenEos : public Eos {
+ public:
+  MieGruneisenEos(double rho0, double c0, double s, double gamma0);
+  void evaluate(double rho, double e, double &p, double &c) const override;
+  double reference_density() const override { return rho0; }
+  std::string describe() const override;
+  // Hugoniot reference curve P_H(eta) and dP_H/deta
+  double hugoniot(double eta, double *slope = nullptr) const;
+  double rho0, c0, s, gamma0;
+
+ private:
+  double a0, b0, cc0;
+};
+
+// Linear (Tait-free) EOS, as pair smd/ulsph's linear EOS: P = c0^2 (rho - rho0).
+class LinearEos : public Eos {
+ public:
+  LinearEos(double rho0, double c0);
+  void evaluate(double rho, double e, double &p, double &c) const override;
+  double reference_density() const override { return rho0; }
+  std::string describe() const override;
+  double rho0, c0;
+};
+
+}    // namespace magi
+
+#endif

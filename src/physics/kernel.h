@@ -1,0 +1,66 @@
+/* MAGI-SPH physics unit (no LAMMPS dependency): SPH smoothing kernels. */
+#ifndef MAGI_PHYSICS_KERNEL_H
+#define MAGI_PHYSICS_KERNEL_H
+
+#include <cmath>
+
+namespace magi {
+
+// Cubic B-spline W4 (report eq. 40), compact support 2h:
+//   W(r, h) = sigma_d / h^d * f(q), q = r/h,
+//   f = 2/3 - q^2 + q^3/2 (q < 1), (2 - q)^3/6 (1 <= q < 2), 0 beyond.
+// Erratum (physics notes): the report prints 15/(7 pi h^3), the 2-D constant
+// with the 3-D power of h; here sigma_d belongs to the run's dimension.
+class CubicSpline {
+ public:
+  static constexpr double support = 2.0;    // in units of h
+
+  explicit CubicSpline(int dimension) : dim(dimension), sigma(normalisation(dimension)) {}
+
+  static double normalisation(int d)
+  {
+    constexpr double pi = 3.14159265358979323846;
+    return d == 1 ? 1.0 : d == 2 ? 15.0 / (7.0 * pi) : 1.5 / pi;
+  }
+
+  int dimension() const { return dim; }
+
+  double w(double r, double h) const
+  {
+    const double q = r / h;
+    double f;
+    if (q < 1.0)
+      f = 2.0 / 3.0 - q * q + 0.5 * q * q * q;
+    else if (q < 2.0) {
+      const double t = 2.0 - q;
+      f = t * t * t / 6.0;
+    } else
+      return 0.0;
+    return sigma * f / hpow(h);
+  }
+
+  // (dW/dr)/r, so that grad_i W_ij = (x_i - x_j) * grad_over_r(r_ij, h).
+  // Finite at r = 0 (-2 sigma/h^(d+2)); negative inside the support.
+  double grad_over_r(double r, double h) const
+  {
+    const double q = r / h;
+    double g;    // f'(q)/q
+    if (q < 1.0)
+      g = -2.0 + 1.5 * q;
+    else if (q < 2.0) {
+      const double t = 2.0 - q;
+      g = -0.5 * t * t / q;
+    } else
+      return 0.0;
+    return sigma * g / (hpow(h) * h * h);
+  }
+
+ private:
+  int dim;
+  double sigma;
+  double hpow(double h) const { return dim == 1 ? h : dim == 2 ? h * h : h * h * h; }
+};
+
+}    // namespace magi
+
+#endif

@@ -1,0 +1,60 @@
+/* MAGI-SPH physics unit (no LAMMPS dependency): deviatoric stress models. */
+#ifndef MAGI_PHYSICS_STRENGTH_H
+#define MAGI_PHYSICS_STRENGTH_H
+
+#include <string>
+
+namespace magi {
+
+// Symmetric tensors are stored as 6 values: xx yy zz xy xz yz.
+// Velocity gradients as 9 values, row major: L[3a+b] = dv^a/dx^b.
+
+// S : S for a symmetric deviator in 6-component storage.
+inline double double_dot(const double *s)
+{
+  return s[0] * s[0] + s[1] * s[1] + s[2] * s[2] + 2.0 * (s[3] * s[3] + s[4] * s[4] + s[5] * s[5]);
+}
+
+// Von Mises equivalent stress sqrt(3/2 S:S) (report eq. 39 as corrected in
+// the physics notes: J2 = S:S/2, so sigma_eq = sqrt(3 J2)).
+double von_mises(const double *s);
+
+// Jaumann rate of the deviatoric stress (report eqs. 35-38, corrected):
+//   dS/dt = 2 G (D - tr(D)/3 I) + W S - S W,
+//   D = (L + L^T)/2, W = (L - L^T)/2.
+void jaumann_rate(const double *L, const double *s, double shear, double *ds);
+
+class Strength {
+ public:
+  virtual ~Strength() = default;
+  virtual double shear_modulus() const = 0;
+  // Bring S back to the yield surface if needed, accumulating the equivalent
+  // plastic strain; returns true if the step was plastic.
+  virtual bool plastic_return(double *s, double &epsp) const = 0;
+  virtual std::string describe() const = 0;
+};
+
+// Hooke's law with the Jaumann rate, no yield.
+class ElasticStrength : public Strength {
+ public:
+  explicit ElasticStrength(double shear) : g(shear) {}
+  double shear_modulus() const override { return g; }
+  bool plastic_return(double *, double &) const override { return false; }
+  std::string describe() const override;
+  double g;
+};
+
+// Elastic-perfectly plastic, von Mises radial return (eq. 39): if
+// sigma_eq > Y0, S is scaled by Y0/sigma_eq and the equivalent plastic strain
+// grows by (sigma_eq - Y0)/(3 G).
+class ElasticPlasticStrength : public ElasticStrength {
+ public:
+  ElasticPlasticStrength(double shear, double yield) : ElasticStrength(shear), y0(yield) {}
+  bool plastic_return(double *s, double &epsp) const override;
+  std::string describe() const override;
+  double y0;
+};
+
+}    // namespace magi
+
+#endif

@@ -1,0 +1,7 @@
+# GoogleTest unit tests of the plain physics units in src/physics.
+find_package(GTest REQUIRED)
+file(GLOB MAGI_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+add_executable(magi_physics_tests ${MAGI_UNIT_TESTS})
+target_link_libraries(magi_physics_tests PRIVATE magiphysics GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(magi_physics_tests)

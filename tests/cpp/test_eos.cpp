@@ -1,0 +1,116 @@
+// Equations of state: analytic values, thermodynamic sound speed, Hugoniot.
+#include "physics/eos.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace magi;
+
+namespace {
+// c^2 = dP/drho|_e + P/rho^2 dP/de|_rho by central differences
+double c2_numeric(const Eos &eos, double rho, double e)
+{
+  double p, c, pa, pb;
+  eos.evaluate(rho, e, p, c);
+  const double dr = 1e-6 * rho, de = 1e-6 * (std::fabs(e) + 1.0);
+  eos.evaluate(rho + dr, e, pa, c);
+  eos.evaluate(rho - dr, e, pb, c);
+  const double dpdrho = (pa - pb) / (2 * dr);
+  eos.evaluate(rho, e + de, pa, c);
+  eos.evaluate(rho, e - de, pb, c);
+  const double dpde = (pa - pb) / (2 * de);
+  return dpdrho + p / (rho * rho) * dpde;
+}
+}    // namespace
+
+TEST(IdealGas, PressureAndSoundSpeed)
+{
+  const IdealGasEos eos(5.0 / 3.0);
+  double p, c;
+  eos.evaluate(4.0, 0.5, p, c);
+  EXPECT_DOUBLE_EQ(p, (2.0 / 3.0) * 4.0 * 0.5);
+  EXPECT_NEAR(c, std::sqrt(5.0 / 3.0 * p / 4.0), 1e-15);
+  EXPECT_NEAR(c * c, c2_numeric(eos, 4.0, 0.5), 1e-8);
+  eos.evaluate(1.0, 0.0, p, c);
+  EXPECT_EQ(p, 0.0);
+  EXPECT_EQ(c, 0.0);
+}
+
+// ARMCO-iron-like numbers in cgs-microsecond style units (g/cc, cm/us)
+const MieGruneisenEos iron(7.89, 0.458, 1.49, 1.69);
+
+TEST(MieGruneisen, ReferenceState)
+{
+  double p, c;
+  iron.evaluate(iron.rho0, 0.0, p, c);
+  EXPECT_EQ(p, 0.0);
+  EXPECT_NEAR(c, iron.c0, 1e-14);
+}
+
+TEST(MieGruneisen, SoundSpeedIsThermodynamic)
+{
+  for (double eta : {-0.05, -0.01, 0.02, 0.1, 0.3})
+    for (double e : {0.0, 0.01, 0.05}) {
+      double p, c;
+      const double rho = iron.rho0 * (1.0 + eta);
+      iron.evaluate(rho, e, p, c);
+      EXPECT_NEAR(c * c, c2_numeric(iron, rho, e), 1e-6 * c * c) << eta << " " << e;
+    }
+}
+
+TEST(MieGruneisen, PolynomialMatchesHugoniotToThirdOrder)
+{
+  // P_H(exact) = rho0 C0^2 eta (1 + eta)/(1 - (S - 1) eta)^2; the cubic
+  // polynomial agrees to O(eta^4): the error ratio at eta and eta/2 is ~16.
+  auto exact = [](double eta) {
+    const double a0 = iron.rho0 * iron.c0 * iron.c0;
+    const double d = 1.0 - (iron.s - 1.0) * eta;
+    return a0 * eta * (1.0 + eta) / (d * d);
+  };
+  double prev = 0.0;
+  for (double eta : {0.08, 0.04, 0.02, 0.01}) {
+    const double err = std::fabs(iron.hugoniot(eta) - exact(eta));
+    if (prev > 0.0) EXPECT_NEAR(prev / err, 16.0, 1.5) << eta;
+    prev = err;
+    EXPECT_LT(err / exact(eta), 0.1 * eta * eta);
+  }
+}
+
+TEST(MieGruneisen, OnTheHugoniot)
+{
+  // A state on the Hugoniot (Rankine-Hugoniot energy e_H = P_H (1/rho0 -
+  // 1/rho)/2) must give back the Hugoniot pressure. The standard form's
+  // thermal term uses eta where the exact one has 1 - rho0/rho, so the
+  // relative difference is Gamma0 eta^2 / (2 (1 + eta)) at leading order.
+  for (double eta : {0.005, 0.02, 0.05, 0.1}) {
+    const double rho = iron.rho0 * (1.0 + eta);
+    const double a0 = iron.rho0 * iron.c0 * iron.c0;
+    const double d = 1.0 - (iron.s - 1.0) * eta;
+    const double ph = a0 * eta * (1.0 + eta) / (d * d);
+    const double eh = 0.5 * ph * (1.0 / iron.rho0 - 1.0 / rho);
+    double p, c;
+    iron.evaluate(rho, eh, p, c);
+    const double rel = (p - ph) / ph;
+    const double lead = -iron.gamma0 * eta * eta / (2.0 * (1.0 + eta));
+    EXPECT_NEAR(rel, lead, 0.5 * std::fabs(lead) + 1e-12) << eta;
+    EXPECT_LT(std::fabs(rel), iron.gamma0 * eta * eta);
+  }
+}
+
+TEST(MieGruneisen, TensionIsLinear)
+{
+  double p, c;
+  const double eta = -0.02;
+  iron.evaluate(iron.rho0 * (1.0 + eta), 0.0, p, c);
+  EXPECT_NEAR(p, iron.rho0 * iron.c0 * iron.c0 * eta * (1.0 - 0.5 * iron.gamma0 * eta), 1e-15);
+}
+
+TEST(LinearEos, Values)
+{
+  const LinearEos eos(1.0, 10.0);
+  double p, c;
+  eos.evaluate(1.01, 123.0, p, c);
+  EXPECT_NEAR(p, 100.0 * 0.01, 1e-12);
+  EXPECT_EQ(c, 10.0);
+}
