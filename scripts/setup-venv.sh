@@ -7,7 +7,7 @@ source "$(dirname "$0")/common.sh"
 
 PY="${MAGISPH_PYTHON:-python3}"
 requirements="$MAGI_ROOT/scripts/requirements.txt"
-want="$(cat "$requirements" "$MAGI_ROOT/python/pyproject.toml" | sha256sum | cut -c1-12)-$LAMMPS_CONFIG_KEY-$LAMMPS_PREFIX"
+want="$(cat "$requirements" "$MAGI_ROOT/python/pyproject.toml" "$0" | sha256sum | cut -c1-12)-$LAMMPS_CONFIG_KEY-$LAMMPS_PREFIX"
 stamp="$VENV_DIR/.magisph-stamp"
 if [[ -f $stamp && "$(cat "$stamp")" == "$want" && -x $VENV_DIR/bin/python ]]; then
   log "Python environment up to date: $VENV_DIR"
@@ -37,7 +37,8 @@ ln -sf "$LAMMPS_PREFIX/lib/liblammps.so" "$pkgdir/liblammps.so"
 # LAMMPS_PLUGIN_PATH, so 'lmp -in file' auto-loads magiplugin.so.
 cat >"$VENV_DIR/bin/lmp" <<LMP
 #!/usr/bin/env bash
-export LAMMPS_PLUGIN_PATH="$PLUGIN_BUILD_DIR\${LAMMPS_PLUGIN_PATH:+:\$LAMMPS_PLUGIN_PATH}"
+# an unset LAMMPS_PLUGIN_PATH means the repo build; set it empty to load nothing
+export LAMMPS_PLUGIN_PATH="\${LAMMPS_PLUGIN_PATH-$PLUGIN_BUILD_DIR}"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 exec "$LAMMPS_PREFIX/bin/lmp" "\$@"
 LMP

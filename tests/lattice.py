@@ -15,13 +15,24 @@ boundary p p p
 processors * 1 1
 atom_style magi
 atom_modify map array
-lattice sc 1.0
-region box block 0 {n} 0 {n} 0 {n}
-create_box 2 box
-create_atoms 1 box
-region half block 0 {n} 0 {n} 0 {m}
-set region half type 2
 """
+
+
+def data_file(n: int) -> str:
+    """A simple cubic lattice of n^3 atoms, spacing 1, in an n^3 periodic box;
+    IDs in x-fastest order and type 2 in the lower half (z < n/2), so that the
+    set does not depend on how many ranks create it."""
+    lines = ["magi lattice", "", f"{n ** 3} atoms", "2 atom types", "",
+             f"0 {n} xlo xhi", f"0 {n} ylo yhi", f"0 {n} zlo zhi", "", "Atoms # magi", ""]
+    tag = 0
+    for k in range(n):
+        for j in range(n):
+            for i in range(n):
+                tag += 1
+                typ = 2 if k < n / 2 else 1
+                lines.append(f"{tag} {typ} 1 1 0 1 0 0 0 0 0 0 0 {i} {j} {k}")
+    return "\n".join(lines) + "\n"
+
 
 SCALARS = ("rho", "e", "h", "p", "cs", "epsp")
 ARRAYS = {"s": 6, "vhalf": 3}
@@ -46,9 +57,27 @@ def expected(tags: np.ndarray) -> dict[str, np.ndarray]:
     return out
 
 
+def data_path(n: int) -> str:
+    """The lattice data file, written atomically under a name that every MPI
+    rank computes alike (read_data reads it on rank 0)."""
+    import os
+    import tempfile
+
+    path = os.path.join(tempfile.gettempdir(), f"magi-lattice-{n}.data")
+    text = data_file(n)
+    if not os.path.exists(path) or open(path).read() != text:
+        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), suffix=".part")
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    return path
+
+
 def build(lmp, n: int = 6) -> None:
     """Create the lattice and fill every field from expected()."""
-    lmp.commands_string(SETUP.format(n=n, m=n // 2))
+    lmp.commands_string(SETUP)
+    lmp.command(f"read_data {data_path(n)}")
+    lmp.command(f"region half block 0 {n} 0 {n} 0 {n / 2 - 0.5}")  # = type 2
     fill(lmp)
 
 

@@ -178,9 +178,13 @@ def test_data_round_trip_bit_for_bit(lmp, tmp_path):
 
 # ---------------------------------------------------------------- errors
 
-def lammps_error(commands: list[str]) -> str:
+def lammps_error(commands: list[str], lattice_n: int = 0) -> str:
+    """The message of the LAMMPS error that commands raise (after building the
+    test lattice of lattice_n^3 atoms if lattice_n > 0)."""
     inst = env.lammps_instance()
     try:
+        if lattice_n:
+            lattice.build(inst, n=lattice_n)
         for c in commands:
             inst.command(c)
     except Exception as exc:  # LAMMPS raises a plain Exception with its message
@@ -189,8 +193,6 @@ def lammps_error(commands: list[str]) -> str:
         inst.close()
     raise AssertionError(f"no error from {commands}")
 
-
-BASE = lattice.SETUP.format(n=2, m=1).strip().splitlines()
 
 BAD_INPUT = [
     (["magi/set group all bogus 1.0"], r"unknown keyword bogus; valid keywords are mass, rho"),
@@ -214,7 +216,7 @@ BAD_INPUT = [
 
 @pytest.mark.parametrize("commands,message", BAD_INPUT, ids=[c[-1] for c, _ in BAD_INPUT])
 def test_bad_input_gives_clear_error(commands, message):
-    err = lammps_error(BASE + commands)
+    err = lammps_error(commands, lattice_n=2)
     assert re.search(message, err), err
 
 
