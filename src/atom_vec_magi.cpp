@@ -38,6 +38,7 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   register_field("p", &p, Atom::DOUBLE, 0);
   register_field("cs", &cs, Atom::DOUBLE, 0);
   register_field("epsp", &epsp, Atom::DOUBLE, 0);
+  register_field("divv", &divv, Atom::DOUBLE, 0);
   register_field("active", &active, Atom::INT, 0);
 
   // What travels where. Ghosts get, at borders, everything the pair sums
@@ -45,16 +46,16 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   // to the pair style, which knows which physics is on. Rates are summed
   // over pairs, so ghost contributions come back by reverse communication.
   fields_grow = {"rmass", "magi_rho", "magi_drho", "magi_e", "magi_de", "magi_h", "magi_s",
-                 "magi_vhalf", "magi_vgrad", "magi_p", "magi_cs", "magi_epsp", "magi_active"};
+                 "magi_vhalf", "magi_vgrad", "magi_p", "magi_cs", "magi_epsp", "magi_divv", "magi_active"};
   fields_copy = fields_grow;
   fields_comm = {};
   fields_comm_vel = {};
   fields_reverse = {"magi_drho", "magi_de"};
-  fields_border = {"rmass",  "magi_rho", "magi_e",  "magi_h",
-                   "magi_s", "magi_p",   "magi_cs", "magi_active"};
+  fields_border = {"rmass", "magi_rho", "magi_e",  "magi_h",    "magi_s",
+                   "magi_p", "magi_cs",  "magi_divv", "magi_active"};
   fields_border_vel = fields_border;
-  fields_exchange = {"rmass",      "magi_rho", "magi_e",  "magi_h",    "magi_s",
-                     "magi_vhalf", "magi_p",   "magi_cs", "magi_epsp", "magi_active"};
+  fields_exchange = {"rmass",  "magi_rho", "magi_e",    "magi_h",    "magi_s",   "magi_vhalf",
+                     "magi_p", "magi_cs",  "magi_epsp", "magi_divv", "magi_active"};
   fields_restart = fields_exchange;
   fields_create = fields_grow;
   // Data files hold the physical state; the integrator's half-step velocity,
@@ -184,7 +185,7 @@ void AtomVecMagi::data_atom_post(int ilocal)
   drho[ilocal] = de[ilocal] = 0.0;
   for (int k = 0; k < 9; ++k) vgrad[ilocal][k] = 0.0;
   vhalf[ilocal][0] = vhalf[ilocal][1] = vhalf[ilocal][2] = 0.0;
-  p[ilocal] = cs[ilocal] = 0.0;
+  p[ilocal] = cs[ilocal] = divv[ilocal] = 0.0;
   active[ilocal] = 1;
 }
 

@@ -28,10 +28,13 @@ struct AtomVecMagiStorage {
   double *p = nullptr;        // pressure from the equation of state
   double *cs = nullptr;       // sound speed (bulk, plus elastic for solids)
   double *epsp = nullptr;     // equivalent plastic strain
+  double *divv = nullptr;     // velocity divergence of the last force evaluation
   int *active = nullptr;      // activity flag (1 = integrated)
 };
 
-class AtomVecMagi : private AtomVecMagiStorage, public AtomVec {
+// The styles of the plugin read and write the arrays directly (re-reading
+// the pointers after every grow), hence the public storage base.
+class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
  public:
   // One per-atom quantity as users name it: in compute property/atom,
   // magi/set and the Python accessor. A multi-column field has one

@@ -7,44 +7,86 @@
 
 #include "atom.h"
 #include "atom_vec_magi.h"
+#include "compute_magi_atom.h"
+#include "compute_magi_global.h"
+#include "fix_magi_leapfrog.h"
+#include "fix_magi_mirror.h"
+#include "force.h"
 #include "input.h"
 #include "lammps.h"
 #include "magi_set.h"
+#include "modify.h"
+#include "pair_magi.h"
 #include "version.h"
 
 using namespace LAMMPS_NS;
 
-static AtomVec *atom_vec_magi_creator(LAMMPS *lmp)
+namespace {
+
+template <class T> AtomVec *atom_creator(LAMMPS *lmp)
 {
-  return new AtomVecMagi(lmp);
+  return new T(lmp);
+}
+template <class T> Pair *pair_creator(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+template <class T> Command *command_creator(LAMMPS *lmp)
+{
+  return new T(lmp);
+}
+template <class T> Fix *fix_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
+}
+template <class T> Compute *compute_creator(LAMMPS *lmp, int narg, char **arg)
+{
+  return new T(lmp, narg, arg);
 }
 
-static Command *magi_set_creator(LAMMPS *lmp)
+// Register with the stock loader (so 'plugin list' shows the style), then
+// make sure this instance's creator map has it: the loader keeps one
+// process-wide list and skips a style that another instance loaded already.
+template <class Map, class Creator>
+void add_style(LAMMPS *lmp, void *handle, lammpsplugin_regfunc reg, const char *style,
+               const char *name, const char *info, Map *map, Creator creator, bool v2)
 {
-  return new MagiSet(lmp);
-}
-
-extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc)
-{
-  auto lmp = static_cast<LAMMPS *>(ptr);
-  auto register_plugin = (lammpsplugin_regfunc) regfunc;
-
-  // The stock loader has no "atom" style category, so the atom style goes
-  // straight into this instance's creator map (Atom::avec_map is public).
-  (*lmp->atom->avec_map)["magi"] = &atom_vec_magi_creator;
-
   lammpsplugin_t plugin;
   plugin.version = LAMMPS_VERSION;
   plugin.author = "MAGI-SPH developers";
   plugin.handle = handle;
+  plugin.style = style;
+  plugin.name = name;
+  plugin.info = info;
+  if (v2)
+    plugin.creator.v2 = (lammpsplugin_factory2 *) creator;
+  else
+    plugin.creator.v1 = (lammpsplugin_factory1 *) creator;
+  (*reg)(&plugin, lmp);
+  if (map->count(name) == 0) (*map)[name] = creator;
+}
 
-  plugin.style = "command";
-  plugin.name = "magi/set";
-  plugin.info = "magi/set command: set atom_style magi fields";
-  plugin.creator.v1 = (lammpsplugin_factory1 *) &magi_set_creator;
-  (*register_plugin)(&plugin, lmp);
-  // The loader keeps one process-wide list and ignores a style that another
-  // LAMMPS instance already loaded; make sure this instance has it anyway.
-  if (lmp->input->command_map->count("magi/set") == 0)
-    (*lmp->input->command_map)["magi/set"] = (Input::CommandCreator) &magi_set_creator;
+}    // namespace
+
+extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc)
+{
+  auto lmp = static_cast<LAMMPS *>(ptr);
+  auto reg = (lammpsplugin_regfunc) regfunc;
+
+  // The stock loader has no "atom" style category, so the atom style goes
+  // straight into this instance's creator map (Atom::avec_map is public).
+  (*lmp->atom->avec_map)["magi"] = &atom_creator<AtomVecMagi>;
+
+  add_style(lmp, handle, reg, "pair", "magi", "MAGI SPH sums (report eqs. 19-38)",
+            lmp->force->pair_map, &pair_creator<PairMagi>, false);
+  add_style(lmp, handle, reg, "fix", "magi/leapfrog", "MAGI leap-frog integrator with CFL step",
+            lmp->modify->fix_map, &fix_creator<FixMagiLeapfrog>, true);
+  add_style(lmp, handle, reg, "fix", "magi/mirror", "MAGI reflecting planes",
+            lmp->modify->fix_map, &fix_creator<FixMagiMirror>, true);
+  add_style(lmp, handle, reg, "compute", "magi/atom", "MAGI per-atom pressure, stress, ...",
+            lmp->modify->compute_map, &compute_creator<ComputeMagiAtom>, true);
+  add_style(lmp, handle, reg, "compute", "magi/global", "MAGI energies and momentum",
+            lmp->modify->compute_map, &compute_creator<ComputeMagiGlobal>, true);
+  add_style(lmp, handle, reg, "command", "magi/set", "set atom_style magi fields",
+            lmp->input->command_map, &command_creator<MagiSet>, false);
 }

@@ -34,7 +34,7 @@ def data_file(n: int) -> str:
     return "\n".join(lines) + "\n"
 
 
-SCALARS = ("rho", "e", "h", "p", "cs", "epsp")
+SCALARS = ("rho", "e", "h", "p", "cs", "epsp", "divv")
 ARRAYS = {"s": 6, "vhalf": 3}
 
 
@@ -50,6 +50,7 @@ def expected(tags: np.ndarray) -> dict[str, np.ndarray]:
         "p": np.sqrt(t + 0.5),
         "cs": 2.0 + 1.0 / t,
         "epsp": 0.001 * np.sqrt(2.0 * t),
+        "divv": -np.sqrt(3.0 * t) / 17.0,
         "active": (tags % 3 != 0).astype(np.int32),
     }
     out["s"] = np.stack([np.sqrt(t + k) * (-1.0) ** k / 11.0 for k in range(6)], axis=1)
@@ -99,7 +100,7 @@ def snapshot(lmp, ghosts: bool = False) -> dict[str, np.ndarray]:
         "x": np.array(lmp.numpy.extract_atom("x", nelem=n)[:n]),
         "v": np.array(lmp.numpy.extract_atom("v", nelem=n)[:n]),
     }
-    for name in ("rho", "drho", "e", "de", "h", "s", "vhalf", "vgrad", "p", "cs", "epsp", "active"):
+    for name in ("rho", "drho", "e", "de", "h", "s", "vhalf", "vgrad", "p", "cs", "epsp", "divv", "active"):
         snap[name] = np.array(extract_atom(lmp, name, ghosts=ghosts))
     return snap
 

@@ -38,8 +38,8 @@ snap = lattice.snapshot(lmp, ghosts=True)
 nlocal = lmp.extract_global("nlocal")
 want = lattice.expected(snap["id"])
 # owners carry every field; ghosts get what the pair sums read (borders)
-owned = ("mass", "rho", "e", "h", "p", "cs", "epsp", "s", "vhalf", "active")
-border = ("mass", "rho", "e", "h", "p", "cs", "s", "active")
+owned = ("mass", "rho", "e", "h", "p", "cs", "epsp", "divv", "s", "vhalf", "active")
+border = ("mass", "rho", "e", "h", "p", "cs", "divv", "s", "active")
 bad = [name for name in owned if not np.array_equal(snap[name][:nlocal], want[name][:nlocal])]
 bad += [name + " (ghost)" for name in border
         if not np.array_equal(snap[name][nlocal:], want[name][nlocal:])]

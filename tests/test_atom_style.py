@@ -15,7 +15,7 @@ from magisph import env, extract_atom, field_names
 import lattice
 from conftest import bits, run_lmp
 
-ALL_FIELDS = ["rho", "drho", "e", "de", "h", "s", "vhalf", "vgrad", "p", "cs", "epsp", "active"]
+ALL_FIELDS = ["rho", "drho", "e", "de", "h", "s", "vhalf", "vgrad", "p", "cs", "epsp", "divv", "active"]
 
 
 def assert_same(a: dict, b: dict, names) -> None:
@@ -114,7 +114,7 @@ def test_extract_views_are_writable(lmp):
 def test_compute_property_atom_and_dump_custom(lmp, tmp_path):
     lattice.build(lmp, n=3)
     names = ["rho", "e", "h", "sxx", "syy", "szz", "sxy", "sxz", "syz", "vhx", "vhy", "vhz",
-             "p", "cs", "epsp", "active"]
+             "p", "cs", "epsp", "divv", "active"]
     dump = tmp_path / "fields.dump"
     lmp.commands_string(f"""
         compute f all property/atom {' '.join(names)}
@@ -149,7 +149,7 @@ def test_restart_round_trip_bit_for_bit(lmp, tmp_path):
     lmp.command("clear")
     lmp.command(f"read_restart {tmp_path / 'state.restart'}")
     after = lattice.sort_by_id(lattice.snapshot(lmp))
-    keep = ["id", "type", "mass", "x", "v", "rho", "e", "h", "s", "vhalf", "p", "cs", "epsp", "active"]
+    keep = ["id", "type", "mass", "x", "v", "rho", "e", "h", "s", "vhalf", "p", "cs", "epsp", "divv", "active"]
     assert_same(before, after, keep)
 
 
@@ -168,7 +168,7 @@ def test_data_round_trip_bit_for_bit(lmp, tmp_path):
     # every field a data file carries comes back bit for bit
     assert_same(before, after, ["id", "type", "mass", "x", "v", "rho", "e", "h", "s", "epsp"])
     # the rest is run-time state: derived again when a run starts
-    assert np.all(after["vhalf"] == 0.0) and np.all(after["p"] == 0.0)
+    assert np.all(after["vhalf"] == 0.0) and np.all(after["p"] == 0.0) and np.all(after["divv"] == 0.0)
     assert np.all(after["active"] == 1)
     data2 = tmp_path / "two.data"
     lmp.command(f"write_data {data2}")

@@ -20,7 +20,7 @@ def test_fields_follow_atoms_across_ranks(tmp_path):
     # the scene really migrates atoms and makes ghosts
     assert par["moved"] > 0.9 * len(par["id"])
     assert par["nghost"] > 0
-    for name in ("id", "type", "mass", "x", "v", "rho", "e", "h", "s", "vhalf", "p", "cs", "epsp", "active"):
+    for name in ("id", "type", "mass", "x", "v", "rho", "e", "h", "s", "vhalf", "p", "cs", "epsp", "divv", "active"):
         a, b = serial[name], par[name]
         if a.dtype.kind == "f":
             assert np.array_equal(bits(a), bits(b)), name

@@ -1,0 +1,388 @@
+/* ----------------------------------------------------------------------
+   MAGI-SPH: fix magi/leapfrog.
+
+   Step n (time t^n -> t^{n+1} = t^n + dt^n), with the rates F^n (force per
+   mass), drho^n, de^n, L^n of the force evaluation at t^n:
+     v^{n+1/2} = v^{n-1/2} + (dt^n + dt^{n-1})/2 F^n           eq. (42)
+     x^{n+1}   = x^n + dt^n v^{n+1/2}                          eq. (45)
+     rho^{n+1} = rho^n + dt^n drho^n   (continuity forms)      eq. (41)
+     e^{n+1}   = e^n + dt^n de^n                               eq. (43)
+     S^{n+1}   = S^n + dt^n dS/dt(L^n, S^n), plastic return    eqs. (44), (39)
+     P, c from the EOS at (rho^{n+1}, e^{n+1})
+   all in initial_integrate, so the force evaluation of step n+1 sees a
+   consistent state at t^{n+1}. The rates at t^{n+1} need a velocity there;
+   it is estimated as v^{n+1} = v^{n+1/2} + dt^n/2 F^n (stored in LAMMPS's v,
+   so thermo and dumps show it). The next step dt^{n+1} = omega min h/(c+|v|)
+   is taken from the state at t^{n+1} in end_of_step. The first step starts
+   from v^{-1/2} = v^0 and dt^{-1} = 0, i.e. v^{1/2} = v^0 + dt^0/2 F^0.
+------------------------------------------------------------------------- */
+
+#include "fix_magi_leapfrog.h"
+
+#include "atom.h"
+#include "atom_vec_magi.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_magi_mirror.h"
+#include "force.h"
+#include "modify.h"
+#include "output.h"
+#include "pair_magi.h"
+#include "timer.h"
+#include "update.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+static constexpr double BIG = 1.0e300;
+
+/* ----------------------------------------------------------------------
+   fix ID group magi/leapfrog [cfl omega] [wallheat g1 g2 [eps e] | off]
+                              [tstop T] [dtmin dt] [dtmax dt]
+------------------------------------------------------------------------- */
+
+FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
+    Fix(lmp, narg, arg), cfl(0.3), wallheat(0), g1(0.5), g2(1.0), eps_heat(0.1), tstop(-1.0),
+    dtmin(0.0), dtmax(0.0), started(0), dt_prev(0.0), nlost(0), stopped(0), pair(nullptr),
+    mirror(nullptr), avec(nullptr)
+{
+  time_integrate = 1;
+  restart_global = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 0;
+
+  int iarg = 3;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "cfl") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog cfl", error);
+      cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(cfl > 0.0 && cfl <= 1.0))
+        error->all(FLERR, "fix magi/leapfrog: cfl = {} must be in (0, 1]", arg[iarg + 1]);
+      iarg += 2;
+    } else if (key == "wallheat") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog wallheat", error);
+      if (strcmp(arg[iarg + 1], "off") == 0) {
+        wallheat = 0;
+        iarg += 2;
+        continue;
+      }
+      if (iarg + 3 > narg) error->all(FLERR, "fix magi/leapfrog wallheat needs g1 g2, or off");
+      wallheat = 1;
+      g1 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      g2 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (g1 < 0.0) error->all(FLERR, "fix magi/leapfrog: wallheat g1 = {} must be >= 0", g1);
+      if (g2 < 0.0) error->all(FLERR, "fix magi/leapfrog: wallheat g2 = {} must be >= 0", g2);
+      iarg += 3;
+      if (iarg + 1 < narg && strcmp(arg[iarg], "eps") == 0) {
+        eps_heat = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        if (!(eps_heat > 0.0))
+          error->all(FLERR, "fix magi/leapfrog: wallheat eps = {} must be > 0", eps_heat);
+        iarg += 2;
+      }
+    } else if (key == "tstop") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog tstop", error);
+      tstop = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(tstop > 0.0)) error->all(FLERR, "fix magi/leapfrog: tstop = {} must be > 0", tstop);
+      iarg += 2;
+    } else if (key == "dtmin" || key == "dtmax") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog " + key, error);
+      const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(val > 0.0)) error->all(FLERR, "fix magi/leapfrog: {} = {} must be > 0", key, val);
+      (key == "dtmin" ? dtmin : dtmax) = val;
+      iarg += 2;
+    } else {
+      error->all(FLERR,
+                 "fix magi/leapfrog: unknown keyword {}; valid keywords are cfl, wallheat, tstop, "
+                 "dtmin, dtmax",
+                 key);
+    }
+  }
+  if (dtmax > 0.0 && dtmin > dtmax)
+    error->all(FLERR, "fix magi/leapfrog: dtmin = {} exceeds dtmax = {}", dtmin, dtmax);
+}
+
+/* ---------------------------------------------------------------------- */
+
+int FixMagiLeapfrog::setmask()
+{
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_EXCHANGE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::init()
+{
+  avec = dynamic_cast<AtomVecMagi *>(atom->avec);
+  if (!avec) error->all(FLERR, "fix magi/leapfrog requires atom_style magi, not {}", atom->get_style());
+  pair = dynamic_cast<PairMagi *>(force->pair);
+  if (!pair) error->all(FLERR, "fix magi/leapfrog requires pair_style magi");
+  if (utils::strmatch(update->integrate_style, "^respa"))
+    error->all(FLERR, "fix magi/leapfrog does not support run_style respa");
+  if (modify->get_fix_by_style("^magi/leapfrog$").size() > 1)
+    error->all(FLERR, "Only one fix magi/leapfrog may be defined");
+
+  pair->set_wall_heating(wallheat, g1, g2, eps_heat);
+  const auto mirrors = modify->get_fix_by_style("^magi/mirror$");
+  mirror = mirrors.empty() ? nullptr : dynamic_cast<FixMagiMirror *>(mirrors.front());
+}
+
+/* ----------------------------------------------------------------------
+   before the setup force: half-step velocities of a fresh start, and the
+   EOS of the initial state (ghosts get p and c at the following borders)
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::setup_pre_exchange()
+{
+  const int nlocal = atom->nlocal;
+  double **v = atom->v;
+  if (!started) {
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 3; k++) avec->vhalf[i][k] = v[i][k];
+    dt_prev = 0.0;
+    started = 1;
+  }
+  for (int i = 0; i < nlocal; i++) pair->update_eos(i);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::setup(int /*vflag*/)
+{
+  update_divergence();
+  stopped = 0;
+  if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
+    if (comm->me == 0)
+      utils::logmesg(lmp, "fix magi/leapfrog: simulated time {} already at tstop {}\n",
+                     simulated_time(), tstop);
+    timer->force_timeout();
+    stopped = 1;
+    return;
+  }
+  set_dt(cfl_step());
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+  const double dtbar = 0.5 * (dt + dt_prev);
+  const bool advance_rho = pair->density_mode() != PairMagi::SUMMATION;
+  const bool strength = pair->any_strength();
+  double **vhalf = avec->vhalf;
+  double *rho = avec->rho, *drho = avec->drho, *e = avec->e, *de = avec->de;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double im = 1.0 / rmass[i];
+    for (int k = 0; k < 3; k++) {
+      const double a = f[i][k] * im;
+      vhalf[i][k] += dtbar * a;             // eq. (42)
+      x[i][k] += dt * vhalf[i][k];          // eq. (45)
+      v[i][k] = vhalf[i][k] + 0.5 * dt * a;    // estimate at t^{n+1}
+    }
+    if (mirror) mirror->constrain(i);
+    if (advance_rho) rho[i] += dt * drho[i];    // eq. (41)
+    e[i] += dt * de[i];                          // eq. (43)
+    if (strength) pair->update_stress(i, dt);    // eqs. (44), (39)
+    pair->update_eos(i);
+  }
+  dt_prev = dt;
+}
+
+/* ----------------------------------------------------------------------
+   after the force evaluation: velocity divergence for the wall heating of
+   the next step (continuity sum, D = -drho/rho)
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::final_integrate()
+{
+  update_divergence();
+}
+
+void FixMagiLeapfrog::update_divergence()
+{
+  // the continuity sum in drho, m_j v_ij.gradW (eq. 24, also accumulated
+  // under summation density) or rho_i V_j v_ij.gradW (eq. 19), is -rho div v
+  const int nlocal = atom->nlocal;
+  for (int i = 0; i < nlocal; i++) avec->divv[i] = -avec->drho[i] / avec->rho[i];
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::end_of_step()
+{
+  if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
+    if (comm->me == 0)
+      utils::logmesg(lmp, "fix magi/leapfrog: reached tstop {} at step {}\n", tstop,
+                     update->ntimestep);
+    timer->force_timeout();
+    stopped = 1;
+    return;
+  }
+  set_dt(cfl_step());
+}
+
+/* ----------------------------------------------------------------------
+   dt = omega min h / (c + |v|) over the group (report, "Time integration")
+------------------------------------------------------------------------- */
+
+double FixMagiLeapfrog::cfl_step()
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **v = atom->v;
+  struct {
+    double value;
+    int rank;
+  } local = {BIG, comm->me}, global;
+  int imin = -1;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+    const double denom = avec->cs[i] + speed;
+    if (!(denom > 0.0)) continue;
+    const double dt = cfl * avec->h[i] / denom;
+    if (dt < local.value) {
+      local.value = dt;
+      imin = i;
+    }
+  }
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  double dt = global.value;
+  if (dt >= BIG) dt = dtmax > 0.0 ? dtmax : update->dt;    // nothing moves, no sound
+  if (!std::isfinite(dt) || dt < dtmin) {
+    if (comm->me == global.rank && imin >= 0) {
+      const int i = imin;
+      error->one(FLERR,
+                 "fix magi/leapfrog: time step {:.6g} below dtmin {:.6g} set by atom {} "
+                 "(h {:.6g}, c {:.6g}, rho {:.6g}, e {:.6g}): the particle is crushed or its "
+                 "state is unphysical",
+                 dt, dtmin, atom->tag[i], avec->h[i], avec->cs[i], avec->rho[i], avec->e[i]);
+    }
+    MPI_Barrier(world);
+    error->all(FLERR, "fix magi/leapfrog: time step {:.6g} below dtmin {:.6g}", dt, dtmin);
+  }
+  if (dtmax > 0.0) dt = std::min(dt, dtmax);
+  if (tstop > 0.0) {
+    const double left = tstop - simulated_time();
+    if (left > 0.0 && dt > left) dt = left;
+  }
+  return dt;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double FixMagiLeapfrog::simulated_time() const
+{
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+}
+
+/* ----------------------------------------------------------------------
+   change the step as fix dt/reset does: book the elapsed time first, then
+   tell every class that depends on the step size
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::set_dt(double dt)
+{
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  update->dt_default = 0;
+  if (force->pair) force->pair->reset_dt();
+  for (auto &ifix : modify->get_fix_list())
+    if (ifix != this) ifix->reset_dt();
+  output->reset_dt();
+}
+
+/* ----------------------------------------------------------------------
+   remove atoms that left a fixed (non-periodic, non-shrink-wrapped) box
+   before LAMMPS would lose them in the exchange
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::pre_exchange()
+{
+  int fixed[3];
+  for (int d = 0; d < 3; d++)
+    fixed[d] = !domain->periodicity[d] && domain->boundary[d][0] != 2 && domain->boundary[d][1] != 2;
+  if (!fixed[0] && !fixed[1] && !fixed[2]) return;
+
+  double **x = atom->x;
+  int nlocal = atom->nlocal;
+  const double *lo = domain->boxlo, *hi = domain->boxhi;
+  int ndel = 0;
+  for (int i = nlocal - 1; i >= 0; i--) {
+    bool out = false;
+    for (int d = 0; d < domain->dimension; d++)
+      if (fixed[d] && (x[i][d] < lo[d] || x[i][d] >= hi[d])) out = true;
+    if (!out) continue;
+    atom->avec->copy(nlocal - 1, i, 1);
+    nlocal--;
+    ndel++;
+  }
+  bigint nd = ndel, alldel = 0;
+  MPI_Allreduce(&nd, &alldel, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  if (alldel == 0) return;
+  atom->nlocal = nlocal;
+  atom->natoms -= alldel;
+  nlost += alldel;
+  if (atom->map_style != Atom::MAP_NONE) {
+    atom->nghost = 0;
+    atom->map_init();
+    atom->map_set();
+  }
+  if (comm->me == 0)
+    utils::logmesg(lmp, "fix magi/leapfrog: removed {} atoms that left the box at step {} ({} in all)\n",
+                   alldel, update->ntimestep, nlost);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::post_run()
+{
+  if (stopped) timer->reset_timeout();
+  stopped = 0;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::write_restart(FILE *fp)
+{
+  const double list[3] = {static_cast<double>(started), dt_prev, static_cast<double>(nlost)};
+  const int n = 3;
+  if (comm->me == 0) {
+    const int size = n * sizeof(double);
+    fwrite(&size, sizeof(int), 1, fp);
+    fwrite(list, sizeof(double), n, fp);
+  }
+}
+
+void FixMagiLeapfrog::restart(char *buf)
+{
+  const auto *list = reinterpret_cast<double *>(buf);
+  started = static_cast<int>(list[0]);
+  dt_prev = list[1];
+  nlost = static_cast<bigint>(list[2]);
+}
+
+/* ----------------------------------------------------------------------
+   1 = current dt, 2 = simulated time, 3 = atoms removed after leaving the box
+------------------------------------------------------------------------- */
+
+double FixMagiLeapfrog::compute_vector(int n)
+{
+  if (n == 0) return update->dt;
+  if (n == 1) return simulated_time();
+  return static_cast<double>(nlost);
+}

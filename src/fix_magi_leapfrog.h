@@ -1,0 +1,57 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MAGI-SPH: fix magi/leapfrog, the report's variable-step leap-frog
+   (eqs. 41-45) under a CFL limit, with the EOS and plastic return.
+------------------------------------------------------------------------- */
+
+#ifdef FIX_CLASS
+#else
+
+#ifndef LMP_FIX_MAGI_LEAPFROG_H
+#define LMP_FIX_MAGI_LEAPFROG_H
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixMagiLeapfrog : public Fix {
+ public:
+  FixMagiLeapfrog(class LAMMPS *, int, char **);
+
+  int setmask() override;
+  void init() override;
+  void setup_pre_exchange() override;
+  void setup(int) override;
+  void initial_integrate(int) override;
+  void final_integrate() override;
+  void end_of_step() override;
+  void pre_exchange() override;
+  void post_run() override;
+  void write_restart(FILE *) override;
+  void restart(char *) override;
+  double compute_vector(int) override;
+
+ private:
+  double cfl;                  // omega of the CFL limit
+  int wallheat;
+  double g1, g2, eps_heat;
+  double tstop;                // < 0: no stop time
+  double dtmin, dtmax;         // dtmax <= 0: no cap
+  int started;                 // 1 once the half-step velocities exist
+  double dt_prev;              // dt^{n-1} of eq. (42)
+  bigint nlost;                // atoms removed after leaving a fixed box
+  int stopped;                 // this fix ended the run at tstop
+
+  class PairMagi *pair;
+  class FixMagiMirror *mirror;
+  class AtomVecMagi *avec;
+
+  double simulated_time() const;
+  double cfl_step();
+  void set_dt(double dt);
+  void update_divergence();
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif

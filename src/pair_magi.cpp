@@ -1,0 +1,902 @@
+/* ----------------------------------------------------------------------
+   MAGI-SPH: pair style magi.
+
+   The SPH sums of the MAGI solver for one force evaluation: density rate
+   (eq. 19 or 24) or summation density (eq. 23), acceleration (eq. 20 with
+   sigma = P I - S and the Monaghan-Gingold viscosity, eqs. 25-27),
+   specific energy rate (eq. 21 with viscous heating; artificial heat
+   conduction, eqs. 28-30, when the integrator switches it on) and the
+   velocity gradient (eqs. 36-38) for the Jaumann stress rate. Mirror planes
+   of fix magi/mirror enter as reflected images of real particles. See
+   docs/theory.md for the equations and their signs.
+------------------------------------------------------------------------- */
+
+#include "pair_magi.h"
+
+#include "atom.h"
+#include "atom_vec_magi.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "force.h"
+#include "memory.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "physics/viscosity.h"
+
+#include <cmath>
+#include <cstring>
+
+using namespace LAMMPS_NS;
+
+namespace {
+
+// State of one particle as the pair sums see it (possibly a mirror image).
+struct PState {
+  double x[3], v[3];
+  double m, rho, vol, p_r2, c, e, xi, h;
+  double t[6];    // S / rho^2
+};
+
+// Contributions of one interaction to one particle.
+struct Contrib {
+  double f[3] = {0, 0, 0};
+  double drho = 0, de = 0;
+  double L[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+};
+
+inline void tdot(const double *t, const double *g, double *out)
+{
+  out[0] = t[0] * g[0] + t[3] * g[1] + t[4] * g[2];
+  out[1] = t[3] * g[0] + t[1] * g[1] + t[5] * g[2];
+  out[2] = t[4] * g[0] + t[5] * g[1] + t[2] * g[2];
+}
+
+}    // namespace
+
+/* ---------------------------------------------------------------------- */
+
+PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp)
+{
+  single_enable = 0;
+  restartinfo = 1;
+  manybody_flag = 0;
+  comm_forward = 0;
+  comm_reverse = 0;
+
+  density = CONTINUITY;
+  viscosity = 1;
+  alpha = 0.5;
+  beta = 1.0;
+  eps_visc = 0.1;
+  wallheat = 0;
+  g1 = 0.5;
+  g2 = 1.0;
+  eps_heat = 0.1;
+  dimension = 3;
+  nstrength = 0;
+  avec = nullptr;
+  comm_stage = COMM_STATE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+PairMagi::~PairMagi()
+{
+  if (allocated) {
+    memory->destroy(setflag);
+    memory->destroy(cutsq);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMagi::allocate()
+{
+  allocated = 1;
+  const int n = atom->ntypes;
+  // Materials are per type and cross-type pairs need no coefficients, so
+  // every pair counts as set; init_style() checks that each type with atoms
+  // has a material and names the one that does not.
+  memory->create(setflag, n + 1, n + 1, "pair:setflag");
+  for (int i = 1; i <= n; i++)
+    for (int j = i; j <= n; j++) setflag[i][j] = 1;
+  memory->create(cutsq, n + 1, n + 1, "pair:cutsq");
+  eos.resize(n + 1);
+  strength.resize(n + 1);
+  coeff_args.assign(n + 1, std::string());
+  htype.assign(n + 1, 0.0);
+  hmax.assign(n + 1, 0.0);
+}
+
+/* ----------------------------------------------------------------------
+   pair_style magi [density continuity|continuity/volume|summation]
+                   [viscosity alpha beta eps | viscosity off] [kernel cubic]
+------------------------------------------------------------------------- */
+
+void PairMagi::settings(int narg, char **arg)
+{
+  if (!allocated) allocate();
+  density = CONTINUITY;
+  viscosity = 1;
+  alpha = 0.5;
+  beta = 1.0;
+  eps_visc = 0.1;
+
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "density") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi density", error);
+      const std::string mode = arg[iarg + 1];
+      if (mode == "continuity")
+        density = CONTINUITY;
+      else if (mode == "continuity/volume")
+        density = CONTINUITY_VOLUME;
+      else if (mode == "summation")
+        density = SUMMATION;
+      else
+        error->all(FLERR,
+                   "pair_style magi: unknown density form {}; use continuity, continuity/volume "
+                   "or summation",
+                   mode);
+      iarg += 2;
+    } else if (key == "viscosity") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi viscosity", error);
+      if (strcmp(arg[iarg + 1], "off") == 0) {
+        viscosity = 0;
+        iarg += 2;
+      } else {
+        if (iarg + 4 > narg)
+          error->all(FLERR, "pair_style magi viscosity needs alpha beta eps, or off");
+        viscosity = 1;
+        alpha = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        beta = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+        eps_visc = utils::numeric(FLERR, arg[iarg + 3], false, lmp);
+        if (alpha < 0.0) error->all(FLERR, "pair_style magi viscosity alpha = {} must be >= 0", alpha);
+        if (beta < 0.0) error->all(FLERR, "pair_style magi viscosity beta = {} must be >= 0", beta);
+        if (eps_visc <= 0.0)
+          error->all(FLERR, "pair_style magi viscosity eps = {} must be > 0", eps_visc);
+        iarg += 4;
+      }
+    } else if (key == "kernel") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi kernel", error);
+      if (strcmp(arg[iarg + 1], "cubic") != 0)
+        error->all(FLERR, "pair_style magi: unknown kernel {}; available: cubic", arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR, "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, kernel",
+                 key);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   pair_coeff I J [h value] eos STYLE args [strength STYLE args]
+   materials are per type: only I == J pairs are set; cross-type pairs use
+   each particle's own material
+------------------------------------------------------------------------- */
+
+void PairMagi::coeff(int narg, char **arg)
+{
+  if (narg < 4) utils::missing_cmd_args(FLERR, "pair_coeff magi", error);
+  if (!allocated) allocate();
+
+  int ilo, ihi, jlo, jhi;
+  utils::bounds_typelabel(FLERR, arg[0], 1, atom->ntypes, ilo, ihi, lmp, Atom::ATOM);
+  utils::bounds_typelabel(FLERR, arg[1], 1, atom->ntypes, jlo, jhi, lmp, Atom::ATOM);
+  if (ilo != jlo || ihi != jhi)
+    error->all(FLERR,
+               "pair_coeff magi {} {}: materials are per atom type, give the same type (range) "
+               "twice; pairs of different types need no pair_coeff",
+               arg[0], arg[1]);
+
+  std::vector<std::string> args(arg + 2, arg + narg);
+  for (int i = ilo; i <= ihi; i++) parse_material(i, args);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMagi::parse_material(int itype, const std::vector<std::string> &args)
+{
+  auto number = [&](size_t k, const std::string &what) {
+    if (k >= args.size()) error->all(FLERR, "pair_coeff magi: missing value for {}", what);
+    return utils::numeric(FLERR, args[k], false, lmp);
+  };
+  auto positive = [&](double v, const std::string &what) {
+    if (!(v > 0.0)) error->all(FLERR, "pair_coeff magi: {} = {} must be > 0", what, v);
+    return v;
+  };
+
+  std::unique_ptr<magi::Eos> neweos;
+  std::unique_ptr<magi::Strength> newstrength;
+  double hval = 0.0;
+  bool strength_given = false;
+
+  size_t k = 0;
+  while (k < args.size()) {
+    const std::string &key = args[k];
+    if (key == "h") {
+      hval = positive(number(k + 1, "h"), "h");
+      k += 2;
+    } else if (key == "eos") {
+      if (k + 1 >= args.size()) error->all(FLERR, "pair_coeff magi: eos needs a style");
+      const std::string style = args[k + 1];
+      k += 2;
+      if (style == "ideal-gas") {
+        const double gamma = number(k, "ideal-gas gamma");
+        if (!(gamma > 1.0)) error->all(FLERR, "pair_coeff magi: ideal-gas gamma = {} must be > 1", gamma);
+        neweos = std::make_unique<magi::IdealGasEos>(gamma);
+        k += 1;
+      } else if (style == "mie-gruneisen" || style == "linear") {
+        const bool mg = style == "mie-gruneisen";
+        double rho0 = -1, c0 = -1, s = -1, gamma = -1;
+        while (k < args.size() && args[k] != "strength" && args[k] != "h" && args[k] != "eos") {
+          const std::string &p = args[k];
+          if (p == "rho0")
+            rho0 = positive(number(k + 1, "rho0"), "rho0");
+          else if (p == "c0")
+            c0 = positive(number(k + 1, "c0"), "c0");
+          else if (mg && p == "s") {
+            s = number(k + 1, "s");
+            if (s < 0.0) error->all(FLERR, "pair_coeff magi: mie-gruneisen s = {} must be >= 0", s);
+          } else if (mg && p == "gamma") {
+            gamma = number(k + 1, "gamma");
+            if (gamma < 0.0)
+              error->all(FLERR, "pair_coeff magi: mie-gruneisen gamma = {} must be >= 0", gamma);
+          } else
+            error->all(FLERR, "pair_coeff magi: unknown {} parameter {}; expected {}", style, p,
+                       mg ? "rho0, c0, s, gamma" : "rho0, c0");
+          k += 2;
+        }
+        if (rho0 < 0) error->all(FLERR, "pair_coeff magi: eos {} needs rho0", style);
+        if (c0 < 0) error->all(FLERR, "pair_coeff magi: eos {} needs c0", style);
+        if (mg) {
+          if (s < 0) error->all(FLERR, "pair_coeff magi: eos mie-gruneisen needs s");
+          if (gamma < 0) error->all(FLERR, "pair_coeff magi: eos mie-gruneisen needs gamma");
+          neweos = std::make_unique<magi::MieGruneisenEos>(rho0, c0, s, gamma);
+        } else
+          neweos = std::make_unique<magi::LinearEos>(rho0, c0);
+      } else
+        error->all(FLERR, "pair_coeff magi: unknown eos {}; available: ideal-gas, mie-gruneisen, linear",
+                   style);
+    } else if (key == "strength") {
+      if (k + 1 >= args.size()) error->all(FLERR, "pair_coeff magi: strength needs a style");
+      const std::string style = args[k + 1];
+      k += 2;
+      strength_given = true;
+      if (style == "none") {
+        newstrength.reset();
+      } else if (style == "elastic" || style == "elastic-plastic") {
+        const bool plastic = style == "elastic-plastic";
+        double shear = -1, yield = -1;
+        while (k < args.size() && args[k] != "eos" && args[k] != "h" && args[k] != "strength") {
+          const std::string &p = args[k];
+          if (p == "shear")
+            shear = positive(number(k + 1, "shear"), "shear");
+          else if (plastic && p == "yield")
+            yield = positive(number(k + 1, "yield"), "yield");
+          else
+            error->all(FLERR, "pair_coeff magi: unknown {} parameter {}; expected {}", style, p,
+                       plastic ? "shear, yield" : "shear");
+          k += 2;
+        }
+        if (shear < 0) error->all(FLERR, "pair_coeff magi: strength {} needs shear", style);
+        if (plastic) {
+          if (yield < 0) error->all(FLERR, "pair_coeff magi: strength elastic-plastic needs yield");
+          newstrength = std::make_unique<magi::ElasticPlasticStrength>(shear, yield);
+        } else
+          newstrength = std::make_unique<magi::ElasticStrength>(shear);
+      } else
+        error->all(FLERR,
+                   "pair_coeff magi: unknown strength {}; available: none, elastic, elastic-plastic",
+                   style);
+    } else {
+      error->all(FLERR, "pair_coeff magi: unknown keyword {}; valid keywords are h, eos, strength", key);
+    }
+  }
+  if (!neweos) error->all(FLERR, "pair_coeff magi: type {} needs an eos", itype);
+  if (!strength_given) newstrength.reset();
+
+  eos[itype] = std::move(neweos);
+  strength[itype] = std::move(newstrength);
+  htype[itype] = hval;
+  std::string joined;
+  for (const auto &a : args) joined += (joined.empty() ? "" : " ") + a;
+  coeff_args[itype] = joined;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMagi::init_style()
+{
+  avec = dynamic_cast<AtomVecMagi *>(atom->avec);
+  if (!avec) error->all(FLERR, "pair_style magi requires atom_style magi, not {}", atom->get_style());
+  if (force->ftm2v != 1.0)
+    error->all(FLERR,
+               "pair_style magi supports unit systems with force = mass * acceleration "
+               "(lj, si, cgs, micro, nano), not units {}",
+               update->unit_style);
+  if (domain->dimension == 2 && domain->zperiodic == 0)
+    error->all(FLERR, "pair_style magi in 2d needs a periodic z dimension");
+  dimension = domain->dimension;
+  kernel = std::make_unique<magi::CubicSpline>(dimension);
+
+  // the rates need the velocities of ghost atoms
+  comm->ghost_velocity = 1;
+
+  const int ntypes = atom->ntypes;
+  if (!allocated) allocate();
+  {
+    std::vector<bigint> count(ntypes + 1, 0), total(ntypes + 1, 0);
+    for (int i = 0; i < atom->nlocal; i++) count[atom->type[i]]++;
+    MPI_Allreduce(count.data(), total.data(), ntypes + 1, MPI_LMP_BIGINT, MPI_SUM, world);
+    for (int t = 1; t <= ntypes; t++)
+      if (total[t] > 0 && !eos[t])
+        error->all(FLERR, "pair_style magi: atom type {} has {} atoms but no pair_coeff material", t,
+                   total[t]);
+  }
+  nstrength = 0;
+  for (int t = 1; t <= ntypes; t++)
+    if (strength[t]) nstrength++;
+
+  // smoothing lengths: pair_coeff h overrides the per-atom values of a type
+  double *h = avec->h, *rho = avec->rho, *rmass = atom->rmass;
+  int *type = atom->type;
+  std::vector<double> hloc(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = type[i];
+    if (htype[t] > 0.0) h[i] = htype[t];
+    if (!(h[i] > 0.0))
+      error->one(FLERR, "pair_style magi: atom {} has smoothing length h = {}; set it with magi/set or pair_coeff h",
+                 atom->tag[i], h[i]);
+    if (!(rho[i] > 0.0))
+      error->one(FLERR, "pair_style magi: atom {} has density rho = {}; set it with magi/set", atom->tag[i],
+                 rho[i]);
+    if (!(rmass[i] > 0.0))
+      error->one(FLERR, "pair_style magi: atom {} has mass = {}; set it with magi/set or set mass",
+                 atom->tag[i], rmass[i]);
+    hloc[t] = std::max(hloc[t], h[i]);
+  }
+  MPI_Allreduce(hloc.data(), hmax.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+
+  // fix magi/leapfrog and fix magi/mirror switch these on in their init(),
+  // which follows this one; a fix that was removed leaves nothing behind
+  planes.clear();
+  wallheat = 0;
+
+  comm_forward = 4 + (nstrength ? 6 : 0) + (wallheat ? 1 : 0);
+  comm_reverse = (nstrength ? 9 : 0);
+  if (density == SUMMATION) comm_reverse = std::max(comm_reverse, 1);
+
+  neighbor->add_request(this);
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairMagi::init_one(int i, int j)
+{
+  // kernel support is 2h; the pair's h is the mean of the two particles' h
+  const double cut = magi::CubicSpline::support * std::max(hmax[i], hmax[j]);
+  return cut;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMagi::set_wall_heating(bool on, double a, double b, double eps)
+{
+  wallheat = on ? 1 : 0;
+  g1 = a;
+  g2 = b;
+  eps_heat = eps;
+  comm_forward = 4 + (nstrength ? 6 : 0) + (wallheat ? 1 : 0);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMagi::update_eos(int i)
+{
+  const int t = atom->type[i];
+  double p, c;
+  eos[t]->evaluate(avec->rho[i], avec->e[i], p, c);
+  if (strength[t]) c = std::sqrt(c * c + 4.0 * strength[t]->shear_modulus() / (3.0 * avec->rho[i]));
+  avec->p[i] = p;
+  avec->cs[i] = c;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMagi::update_stress(int i, double dt)
+{
+  const magi::Strength *m = strength[atom->type[i]].get();
+  if (!m) return;
+  double ds[6];
+  double *s = avec->s[i];
+  magi::jaumann_rate(avec->vgrad[i], s, m->shear_modulus(), ds);
+  for (int k = 0; k < 6; k++) s[k] += dt * ds[k];
+  m->plastic_return(s, avec->epsp[i]);
+}
+
+/* ----------------------------------------------------------------------
+   bitmask of the mirror planes within reach of position x
+------------------------------------------------------------------------- */
+
+int PairMagi::plane_mask(const double *x, double reach) const
+{
+  int mask = 0;
+  for (size_t k = 0; k < planes.size(); k++)
+    if (std::fabs(x[planes[k].axis] - planes[k].coord) < reach) mask |= 1 << k;
+  return mask;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMagi::compute(int eflag, int vflag)
+{
+  ev_init(eflag, vflag);
+
+  // ghosts get the fields that changed since borders (rho, e, p, c, [S], [divv])
+  comm_stage = COMM_STATE;
+  comm->forward_comm(this);
+
+  if (density == SUMMATION) {
+    const bool mirror = !planes.empty();
+    if (force->newton_pair)
+      mirror ? sum_density<1, 1>() : sum_density<1, 0>();
+    else
+      mirror ? sum_density<0, 1>() : sum_density<0, 0>();
+    for (int i = 0; i < atom->nlocal; i++) update_eos(i);
+    comm_stage = COMM_STATE;
+    comm->forward_comm(this);
+  }
+
+  eval_dispatch();
+
+  if (nstrength && force->newton_pair) {
+    comm_stage = COMM_STATE;
+    comm->reverse_comm(this);
+  }
+  if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ---------------------------------------------------------------------- */
+
+void PairMagi::eval_dispatch()
+{
+  const int n = force->newton_pair ? 1 : 0;
+  const int m = planes.empty() ? 0 : 1;
+  const int s = nstrength ? 1 : 0;
+  // 3 x 2 x 2 x 2 x 2 x 2 instantiations: every switch is decided once per
+  // call, so physics that a scene does not use costs nothing in the loop
+#define MAGI_EVAL(D, V, H, S, N, M) \
+  if (density == D && viscosity == V && wallheat == H && s == S && n == N && m == M) \
+    return eval<D, V, H, S, N, M>();
+#define MAGI_EVAL_NM(D, V, H, S) \
+  MAGI_EVAL(D, V, H, S, 0, 0) MAGI_EVAL(D, V, H, S, 0, 1) MAGI_EVAL(D, V, H, S, 1, 0) MAGI_EVAL(D, V, H, S, 1, 1)
+#define MAGI_EVAL_S(D, V, H) MAGI_EVAL_NM(D, V, H, 0) MAGI_EVAL_NM(D, V, H, 1)
+#define MAGI_EVAL_H(D, V) MAGI_EVAL_S(D, V, 0) MAGI_EVAL_S(D, V, 1)
+#define MAGI_EVAL_V(D) MAGI_EVAL_H(D, 0) MAGI_EVAL_H(D, 1)
+  MAGI_EVAL_V(CONTINUITY)
+  MAGI_EVAL_V(CONTINUITY_VOLUME)
+  MAGI_EVAL_V(SUMMATION)
+#undef MAGI_EVAL_V
+#undef MAGI_EVAL_H
+#undef MAGI_EVAL_S
+#undef MAGI_EVAL_NM
+#undef MAGI_EVAL
+  error->all(FLERR, "pair_style magi: internal error, no kernel for this combination of options");
+}
+
+/* ----------------------------------------------------------------------
+   the force evaluation: one pass over the half neighbor list
+------------------------------------------------------------------------- */
+
+template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR>
+void PairMagi::eval()
+{
+  double **x = atom->x, **v = atom->v, **f = atom->f;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  double *rho = avec->rho, *drho = avec->drho, *e = avec->e, *de = avec->de;
+  const double *h = avec->h, *p = avec->p, *cs = avec->cs, *divv = avec->divv;
+  double **s = avec->s, **vgrad = avec->vgrad;
+  const int nlocal = atom->nlocal;
+  const magi::CubicSpline &kern = *kernel;
+
+  double hmax_all = 0.0;
+  for (double hm : hmax) hmax_all = std::max(hmax_all, hm);
+  const double reach = magi::CubicSpline::support * hmax_all;
+
+  auto load = [&](int i, PState &q) {
+    for (int a = 0; a < 3; a++) {
+      q.x[a] = x[i][a];
+      q.v[a] = v[i][a];
+    }
+    q.m = rmass[i];
+    q.rho = rho[i];
+    q.vol = q.m / q.rho;
+    const double ir2 = 1.0 / (q.rho * q.rho);
+    q.p_r2 = p[i] * ir2;
+    q.c = cs[i];
+    q.e = e[i];
+    q.h = h[i];
+    if (HEAT) q.xi = magi::heat_diffusivity(q.h, q.c, divv[i], g1, g2);
+    if (STRENGTH)
+      for (int k = 0; k < 6; k++) q.t[k] = s[i][k] * ir2;
+  };
+
+  // One interaction a <-> b: adds to ca (on a) and cb (on b).
+  auto interact = [&](const PState &a, const PState &b, Contrib &ca, Contrib &cb) -> bool {
+    const double dx[3] = {a.x[0] - b.x[0], a.x[1] - b.x[1], a.x[2] - b.x[2]};
+    const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+    const double hij = 0.5 * (a.h + b.h);
+    if (rsq >= 4.0 * hij * hij) return false;
+    const double r = std::sqrt(rsq);
+    const double fw = kern.grad_over_r(r, hij);
+    const double g[3] = {dx[0] * fw, dx[1] * fw, dx[2] * fw};    // grad_a W_ab
+    const double dv[3] = {a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]};
+    const double vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+    const double vdotg = fw * vdotr;
+
+    // density rate: eq. (24) m_b v_ab . grad W, or eq. (19) rho_a V_b v_ab . grad W
+    if (DENS == CONTINUITY_VOLUME) {
+      ca.drho += a.rho * b.vol * vdotg;
+      cb.drho += b.rho * a.vol * vdotg;
+    } else {
+      ca.drho += b.m * vdotg;
+      cb.drho += a.m * vdotg;
+    }
+
+    double visc = 0.0;
+    if (VISC)
+      visc = magi::monaghan_pi(vdotr, rsq, hij, 0.5 * (a.c + b.c), 0.5 * (a.rho + b.rho), alpha,
+                               beta, eps_visc);
+
+    // momentum, eq. (20): f_a = -m_a m_b [(P_a/rho_a^2 + P_b/rho_b^2 + Pi) g - (S_a/rho_a^2 + S_b/rho_b^2) g]
+    const double iso = a.p_r2 + b.p_r2 + visc;
+    const double mm = a.m * b.m;
+    double fa[3] = {-mm * iso * g[0], -mm * iso * g[1], -mm * iso * g[2]};
+    double wa = a.p_r2 * vdotg, wb = b.p_r2 * vdotg;    // work terms of eq. (21)
+    if (STRENGTH) {
+      double ta[3], tb[3];
+      tdot(a.t, g, ta);
+      tdot(b.t, g, tb);
+      for (int k = 0; k < 3; k++) fa[k] += mm * (ta[k] + tb[k]);
+      wa -= dv[0] * ta[0] + dv[1] * ta[1] + dv[2] * ta[2];
+      wb -= dv[0] * tb[0] + dv[1] * tb[1] + dv[2] * tb[2];
+      // velocity gradient L^ab = sum V_j (v_j - v_i)^a grad^b W_ij (eq. 36)
+      for (int aa = 0; aa < 3; aa++)
+        for (int bb = 0; bb < 3; bb++) {
+          ca.L[3 * aa + bb] -= b.vol * dv[aa] * g[bb];
+          cb.L[3 * aa + bb] -= a.vol * dv[aa] * g[bb];
+        }
+    }
+    for (int k = 0; k < 3; k++) {
+      ca.f[k] += fa[k];
+      cb.f[k] -= fa[k];
+    }
+
+    // energy, eq. (21) with viscous heating: de_a = m_b [sigma_a/rho_a^2 : v_ab (x) g + Pi/2 v_ab . g]
+    const double vh = 0.5 * visc * vdotg;
+    ca.de += b.m * (wa + vh);
+    cb.de += a.m * (wb + vh);
+
+    if (HEAT) {
+      const double hp = magi::heat_pair(0.5 * (a.xi + b.xi), 0.5 * (a.rho + b.rho), fw * rsq, rsq,
+                                        hij, eps_heat);
+      ca.de += b.m * hp * (a.e - b.e);
+      cb.de += a.m * hp * (b.e - a.e);
+    }
+    return true;
+  };
+
+  // image of q in the planes of mask P: positions and normal velocities
+  // reflected, S' = M S M
+  auto reflect_state = [&](const PState &q, int P, PState &out) {
+    out = q;
+    for (size_t k = 0; k < planes.size(); k++) {
+      if (!(P & (1 << k))) continue;
+      const int ax = planes[k].axis;
+      out.x[ax] = 2.0 * planes[k].coord - out.x[ax];
+      out.v[ax] = -out.v[ax];
+      if (STRENGTH) {
+        // off-diagonal components with one index along ax change sign
+        if (ax == 0) {
+          out.t[3] = -out.t[3];
+          out.t[4] = -out.t[4];
+        } else if (ax == 1) {
+          out.t[3] = -out.t[3];
+          out.t[5] = -out.t[5];
+        } else {
+          out.t[4] = -out.t[4];
+          out.t[5] = -out.t[5];
+        }
+      }
+    }
+  };
+  // a contribution to an image, mapped back onto the real particle
+  auto reflect_contrib = [&](Contrib &c, int P) {
+    int sg[3] = {1, 1, 1};
+    for (size_t k = 0; k < planes.size(); k++)
+      if (P & (1 << k)) sg[planes[k].axis] = -sg[planes[k].axis];
+    for (int a = 0; a < 3; a++) {
+      c.f[a] *= sg[a];
+      if (STRENGTH)
+        for (int b = 0; b < 3; b++) c.L[3 * a + b] *= sg[a] * sg[b];
+    }
+  };
+  auto apply = [&](int i, const Contrib &c) {
+    for (int k = 0; k < 3; k++) f[i][k] += c.f[k];
+    drho[i] += c.drho;
+    de[i] += c.de;
+    if (STRENGTH)
+      for (int k = 0; k < 9; k++) vgrad[i][k] += c.L[k];
+  };
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  PState pi, pj, img;
+
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    load(i, pi);
+    Contrib ci;
+    const int maski = MIRROR ? plane_mask(pi.x, reach) : 0;
+    const int *jlist = firstneigh[i];
+    const int jnum = numneigh[i];
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsq[type[i]][type[j]]) continue;
+      const double hij = 0.5 * (h[i] + h[j]);
+      // images are never closer than the particle itself
+      if (rsq >= 4.0 * hij * hij) continue;
+      load(j, pj);
+      Contrib cj;
+      interact(pi, pj, ci, cj);
+      if (MIRROR) {
+        const int common = maski & plane_mask(pj.x, reach);
+        for (int P = common; P; P = (P - 1) & common) {
+          reflect_state(pj, P, img);
+          Contrib cimg;
+          if (interact(pi, img, ci, cimg)) {
+            // j feels i's image as i feels j's image, reflected
+            reflect_contrib(cimg, P);
+            for (int k = 0; k < 3; k++) cj.f[k] += cimg.f[k];
+            cj.drho += cimg.drho;
+            cj.de += cimg.de;
+            if (STRENGTH)
+              for (int k = 0; k < 9; k++) cj.L[k] += cimg.L[k];
+          }
+        }
+      }
+      if (NEWTON || j < nlocal) apply(j, cj);
+    }
+    if (MIRROR)
+      for (int P = maski; P; P = (P - 1) & maski) {
+        reflect_state(pi, P, img);
+        Contrib unused;
+        interact(pi, img, ci, unused);
+      }
+    apply(i, ci);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   summation density, eq. (23): rho_i = sum_j m_j W_ij, self and images
+   included; ghosts' partial sums return to their owners
+------------------------------------------------------------------------- */
+
+template <int NEWTON, int MIRROR> void PairMagi::sum_density()
+{
+  double **x = atom->x;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  double *rho = avec->rho;
+  const double *h = avec->h;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const magi::CubicSpline &kern = *kernel;
+  double hmax_all = 0.0;
+  for (double hm : hmax) hmax_all = std::max(hmax_all, hm);
+  const double reach = magi::CubicSpline::support * hmax_all;
+
+  for (int i = 0; i < (NEWTON ? nall : nlocal); i++) rho[i] = 0.0;
+
+  // sum of m W over the images of particle b (mask P) seen from point a
+  auto image_sum = [&](const double *xa, const double *xb, double hij, int mask) {
+    double sum = 0.0;
+    for (int P = mask; P; P = (P - 1) & mask) {
+      double d2 = 0.0;
+      for (int a = 0; a < 3; a++) {
+        double xb_a = xb[a];
+        for (size_t k = 0; k < planes.size(); k++)
+          if ((P & (1 << k)) && planes[k].axis == a) xb_a = 2.0 * planes[k].coord - xb_a;
+        d2 += (xa[a] - xb_a) * (xa[a] - xb_a);
+      }
+      sum += kern.w(std::sqrt(d2), hij);
+    }
+    return sum;
+  };
+
+  const int inum = list->inum;
+  const int *ilist = list->ilist, *numneigh = list->numneigh;
+  int **firstneigh = list->firstneigh;
+  for (int ii = 0; ii < inum; ii++) {
+    const int i = ilist[ii];
+    const int maski = MIRROR ? plane_mask(x[i], reach) : 0;
+    rho[i] += rmass[i] * kern.w(0.0, h[i]);
+    if (MIRROR) rho[i] += rmass[i] * image_sum(x[i], x[i], h[i], maski);
+    const int *jlist = firstneigh[i];
+    for (int jj = 0; jj < numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      if (rsq >= cutsq[type[i]][type[j]]) continue;
+      const double hij = 0.5 * (h[i] + h[j]);
+      double w = kern.w(std::sqrt(rsq), hij);
+      if (MIRROR) {
+        const int common = maski & plane_mask(x[j], reach);
+        // |x_i - x_j'| = |x_j - x_i'|: one image sum serves both particles
+        if (common) w += image_sum(x[i], x[j], hij, common);
+      }
+      rho[i] += rmass[j] * w;
+      if (NEWTON || j < nlocal) rho[j] += rmass[i] * w;
+    }
+  }
+  if (NEWTON) {
+    comm_stage = COMM_RHO;
+    comm->reverse_comm(this);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    buf[m++] = avec->rho[j];
+    buf[m++] = avec->e[j];
+    buf[m++] = avec->p[j];
+    buf[m++] = avec->cs[j];
+    if (nstrength)
+      for (int c = 0; c < 6; c++) buf[m++] = avec->s[j][c];
+    if (wallheat) buf[m++] = avec->divv[j];
+  }
+  return m;
+}
+
+void PairMagi::unpack_forward_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    avec->rho[i] = buf[m++];
+    avec->e[i] = buf[m++];
+    avec->p[i] = buf[m++];
+    avec->cs[i] = buf[m++];
+    if (nstrength)
+      for (int c = 0; c < 6; c++) avec->s[i][c] = buf[m++];
+    if (wallheat) avec->divv[i] = buf[m++];
+  }
+}
+
+int PairMagi::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++) {
+    if (comm_stage == COMM_RHO)
+      buf[m++] = avec->rho[i];
+    else
+      for (int c = 0; c < 9; c++) buf[m++] = avec->vgrad[i][c];
+  }
+  return m;
+}
+
+void PairMagi::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++) {
+    const int j = list[k];
+    if (comm_stage == COMM_RHO)
+      avec->rho[j] += buf[m++];
+    else
+      for (int c = 0; c < 9; c++) avec->vgrad[j][c] += buf[m++];
+  }
+}
+
+/* ----------------------------------------------------------------------
+   restart: settings, then each type's pair_coeff arguments, re-parsed
+------------------------------------------------------------------------- */
+
+void PairMagi::write_restart_settings(FILE *fp)
+{
+  const int ival[2] = {static_cast<int>(density), viscosity};
+  const double dval[3] = {alpha, beta, eps_visc};
+  fwrite(ival, sizeof(int), 2, fp);
+  fwrite(dval, sizeof(double), 3, fp);
+}
+
+void PairMagi::read_restart_settings(FILE *fp)
+{
+  int ival[2];
+  double dval[3];
+  if (comm->me == 0) {
+    utils::sfread(FLERR, ival, sizeof(int), 2, fp, nullptr, error);
+    utils::sfread(FLERR, dval, sizeof(double), 3, fp, nullptr, error);
+  }
+  MPI_Bcast(ival, 2, MPI_INT, 0, world);
+  MPI_Bcast(dval, 3, MPI_DOUBLE, 0, world);
+  density = static_cast<DensityMode>(ival[0]);
+  viscosity = ival[1];
+  alpha = dval[0];
+  beta = dval[1];
+  eps_visc = dval[2];
+}
+
+void PairMagi::write_restart(FILE *fp)
+{
+  write_restart_settings(fp);
+  for (int t = 1; t <= atom->ntypes; t++) {
+    const int len = eos[t] ? static_cast<int>(coeff_args[t].size()) : -1;
+    fwrite(&len, sizeof(int), 1, fp);
+    if (len > 0) fwrite(coeff_args[t].data(), 1, len, fp);
+  }
+}
+
+void PairMagi::read_restart(FILE *fp)
+{
+  read_restart_settings(fp);
+  if (!allocated) allocate();
+  for (int t = 1; t <= atom->ntypes; t++) {
+    int len = 0;
+    if (comm->me == 0) utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&len, 1, MPI_INT, 0, world);
+    if (len < 0) continue;
+    std::string text(len, ' ');
+    if (comm->me == 0 && len > 0) utils::sfread(FLERR, text.data(), 1, len, fp, nullptr, error);
+    MPI_Bcast(text.data(), len, MPI_CHAR, 0, world);
+    parse_material(t, utils::split_words(text));
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string PairMagi::describe_materials() const
+{
+  std::string out;
+  for (int t = 1; t < (int) eos.size(); t++) {
+    if (!eos[t]) continue;
+    out += fmt::format("  type {}: eos {}, strength {}{}\n", t, eos[t]->describe(),
+                       strength[t] ? strength[t]->describe() : "none",
+                       htype[t] > 0.0 ? fmt::format(", h {}", htype[t]) : "");
+  }
+  return out;
+}
+
+std::string PairMagi::describe_terms() const
+{
+  const char *dens = density == CONTINUITY ? "continuity (eq. 24)"
+      : density == CONTINUITY_VOLUME       ? "continuity/volume (eq. 19)"
+                                           : "summation (eq. 23)";
+  std::string out = fmt::format("  density: {}\n", dens);
+  out += viscosity ? fmt::format("  viscosity: alpha {} beta {} eps {}\n", alpha, beta, eps_visc)
+                   : std::string("  viscosity: off\n");
+  out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", g1, g2, eps_heat)
+                  : std::string("  wall heating: off\n");
+  out += nstrength ? fmt::format("  strength: on for {} type(s)\n", nstrength)
+                   : std::string("  strength: off (no deviatoric stress work)\n");
+  out += fmt::format("  mirror planes: {}\n", planes.size());
+  return out;
+}
+
+/* ---------------------------------------------------------------------- */
+
+double PairMagi::memory_usage()
+{
+  return Pair::memory_usage();
+}

@@ -1,0 +1,104 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MAGI-SPH: pair style magi, the SPH sums of the MAGI solver
+   (report eqs. 19-30, 36-38) over LAMMPS half neighbor lists.
+------------------------------------------------------------------------- */
+
+#ifdef PAIR_CLASS
+#else
+
+#ifndef LMP_PAIR_MAGI_H
+#define LMP_PAIR_MAGI_H
+
+#include "pair.h"
+
+#include "physics/eos.h"
+#include "physics/kernel.h"
+#include "physics/strength.h"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class AtomVecMagi;
+
+class PairMagi : public Pair {
+ public:
+  enum DensityMode { CONTINUITY, CONTINUITY_VOLUME, SUMMATION };
+
+  // A reflecting plane: x[axis] = coord, material on the side 'side' (+1
+  // above, -1 below). Set by fix magi/mirror.
+  struct Plane {
+    int axis;
+    double coord;
+    int side;
+  };
+
+  PairMagi(class LAMMPS *);
+  ~PairMagi() override;
+
+  void compute(int, int) override;
+  void settings(int, char **) override;
+  void coeff(int, char **) override;
+  void init_style() override;
+  double init_one(int, int) override;
+  void write_restart(FILE *) override;
+  void read_restart(FILE *) override;
+  void write_restart_settings(FILE *) override;
+  void read_restart_settings(FILE *) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
+
+  // --- interface for fix magi/leapfrog and fix magi/mirror ---
+  // Wall heating (eqs. 28-30), switched and parameterised by the integrator.
+  void set_wall_heating(bool on, double g1, double g2, double eps);
+  void set_planes(const std::vector<Plane> &p) { planes = p; }
+  // Pressure and sound speed of atom i from its EOS (sound speed includes the
+  // elastic part for solids: c^2 = c_eos^2 + 4G/(3 rho)).
+  void update_eos(int i);
+  // Advance the deviatoric stress of atom i by dt with its velocity gradient
+  // (Jaumann rate, eqs. 35-38 corrected) and apply the plastic return (39).
+  void update_stress(int i, double dt);
+  bool has_strength(int type) const { return strength[type] != nullptr; }
+  bool any_strength() const { return nstrength > 0; }
+  DensityMode density_mode() const { return density; }
+  std::string describe_materials() const;
+  std::string describe_terms() const;
+
+ protected:
+  DensityMode density;
+  int viscosity;
+  double alpha, beta, eps_visc;
+  int wallheat;
+  double g1, g2, eps_heat;
+  int dimension;
+
+  std::unique_ptr<magi::CubicSpline> kernel;
+  std::vector<std::unique_ptr<magi::Eos>> eos;              // per type, 1..ntypes
+  std::vector<std::unique_ptr<magi::Strength>> strength;    // nullptr = none
+  std::vector<std::string> coeff_args;                      // for restart
+  std::vector<double> htype;      // pair_coeff h (0 = per-atom h as set)
+  std::vector<double> hmax;       // largest per-atom h of each type
+  int nstrength;
+  std::vector<Plane> planes;
+
+  AtomVecMagi *avec;
+  int comm_stage;                 // what pack/unpack (forward/reverse) moves
+  enum { COMM_STATE, COMM_RHO };
+
+  void allocate();
+  void parse_material(int itype, const std::vector<std::string> &args);
+  template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR> void eval();
+  template <int NEWTON, int MIRROR> void sum_density();
+  void eval_dispatch();
+  int plane_mask(const double *x, double reach) const;
+};
+
+}    // namespace LAMMPS_NS
+
+#endif
+#endif
