@@ -33,6 +33,9 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   register_field("h", &h, Atom::DOUBLE, 0);
   register_field("s", &s, Atom::DOUBLE, 6, {"sxx", "syy", "szz", "sxy", "sxz", "syz"});
   register_field("vhalf", &vhalf, Atom::DOUBLE, 3, {"vhx", "vhy", "vhz"});
+  register_field("rhoh", &rhoh, Atom::DOUBLE, 0);
+  register_field("eh", &eh, Atom::DOUBLE, 0);
+  register_field("sh", &sh, Atom::DOUBLE, 6, {"shxx", "shyy", "shzz", "shxy", "shxz", "shyz"});
   register_field("vgrad", &vgrad, Atom::DOUBLE, 9,
                  {"lxx", "lxy", "lxz", "lyx", "lyy", "lyz", "lzx", "lzy", "lzz"});
   register_field("p", &p, Atom::DOUBLE, 0);
@@ -45,8 +48,10 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   // read; per-step forward communication of the fields that change is left
   // to the pair style, which knows which physics is on. Rates are summed
   // over pairs, so ghost contributions come back by reverse communication.
-  fields_grow = {"rmass", "magi_rho", "magi_drho", "magi_e", "magi_de", "magi_h", "magi_s",
-                 "magi_vhalf", "magi_vgrad", "magi_p", "magi_cs", "magi_epsp", "magi_divv", "magi_active"};
+  fields_grow = {"rmass",     "magi_rho",   "magi_drho", "magi_e",  "magi_de",
+                 "magi_h",    "magi_s",     "magi_vhalf", "magi_rhoh", "magi_eh",
+                 "magi_sh",   "magi_vgrad", "magi_p",    "magi_cs", "magi_epsp",
+                 "magi_divv", "magi_active"};
   fields_copy = fields_grow;
   fields_comm = {};
   fields_comm_vel = {};
@@ -54,9 +59,12 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   fields_border = {"rmass", "magi_rho", "magi_e",  "magi_h",    "magi_s",
                    "magi_p", "magi_cs",  "magi_divv", "magi_active"};
   fields_border_vel = fields_border;
-  fields_exchange = {"rmass",  "magi_rho", "magi_e",    "magi_h",    "magi_s",   "magi_vhalf",
-                     "magi_p", "magi_cs",  "magi_epsp", "magi_divv", "magi_active"};
-  fields_restart = fields_exchange;
+  // restart files are written between steps, where the half-step values
+  // have no meaning; atoms that migrate mid-step carry them
+  fields_restart = {"rmass", "magi_rho", "magi_e",    "magi_h",    "magi_s",
+                    "magi_p", "magi_cs",  "magi_epsp", "magi_divv", "magi_active"};
+  fields_exchange = fields_restart;
+  fields_exchange.insert(fields_exchange.end(), {"magi_vhalf", "magi_rhoh", "magi_eh", "magi_sh"});
   fields_create = fields_grow;
   // Data files hold the physical state; the integrator's half-step velocity,
   // the EOS outputs and the rates are derived when a run starts.

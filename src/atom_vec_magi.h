@@ -23,7 +23,10 @@ struct AtomVecMagiStorage {
   double *de = nullptr;       // d e / dt (accumulated over pairs)
   double *h = nullptr;        // smoothing length
   double **s = nullptr;       // deviatoric stress: xx yy zz xy xz yz
-  double **vhalf = nullptr;   // leap-frog half-step velocity v^{n-1/2}
+  double **vhalf = nullptr;   // half-step velocity v^{n+1/2} of the current step
+  double *rhoh = nullptr;     // rho, e, S at the half step (time-centred scheme):
+  double *eh = nullptr;       //   transient within a step, carried only when
+  double **sh = nullptr;      //   atoms migrate between the two halves
   double **vgrad = nullptr;   // velocity gradient L^ab = dv^a/dx^b, row major
   double *p = nullptr;        // pressure from the equation of state
   double *cs = nullptr;       // sound speed (bulk, plus elastic for solids)

@@ -1,20 +1,25 @@
 /* ----------------------------------------------------------------------
    MAGI-SPH: fix magi/leapfrog.
 
-   Step n (time t^n -> t^{n+1} = t^n + dt^n), with the rates F^n (force per
-   mass), drho^n, de^n, L^n of the force evaluation at t^n:
-     v^{n+1/2} = v^{n-1/2} + (dt^n + dt^{n-1})/2 F^n           eq. (42)
-     x^{n+1}   = x^n + dt^n v^{n+1/2}                          eq. (45)
-     rho^{n+1} = rho^n + dt^n drho^n   (continuity forms)      eq. (41)
-     e^{n+1}   = e^n + dt^n de^n                               eq. (43)
-     S^{n+1}   = S^n + dt^n dS/dt(L^n, S^n), plastic return    eqs. (44), (39)
-     P, c from the EOS at (rho^{n+1}, e^{n+1})
-   all in initial_integrate, so the force evaluation of step n+1 sees a
-   consistent state at t^{n+1}. The rates at t^{n+1} need a velocity there;
-   it is estimated as v^{n+1} = v^{n+1/2} + dt^n/2 F^n (stored in LAMMPS's v,
-   so thermo and dumps show it). The next step dt^{n+1} = omega min h/(c+|v|)
-   is taken from the state at t^{n+1} in end_of_step. The first step starts
-   from v^{-1/2} = v^0 and dt^{-1} = 0, i.e. v^{1/2} = v^0 + dt^0/2 F^0.
+   The report's leap-frog (eqs. 41-45) with a variable step dt^n from the
+   CFL limit, written in kick-drift-kick form so that LAMMPS's two
+   integration hooks bracket one force evaluation. With a^n = F^n/m and the
+   rates drho^n, de^n, L^n of the force evaluation at t^n:
+
+   initial_integrate (before the force of step n+1):
+     v^{n+1/2} = v^n + dt^n/2 a^n, x^{n+1} = x^n + dt^n v^{n+1/2}    (45)
+     chained over steps this is v^{n+1/2} = v^{n-1/2} + (dt^n + dt^{n-1})/2 a^n,
+     the report's eq. (42), with the full-step velocity v^n in between.
+     rho, e, S: rho^{n+1} = rho^n + dt^n drho^n, e and S likewise       (41, 43, 44)
+     with the plastic return (39), then P and c from the EOS; the rates at
+     t^{n+1} use these and the velocity estimate v^n + dt^n a^n.
+   final_integrate (after the force of step n+1):
+     v^{n+1} = v^{n+1/2} + dt^n/2 a^{n+1}
+     scheme centred (default): rho^{n+1} = rho^n + dt^n (drho^n + drho^{n+1})/2,
+       e and S likewise, the plastic return, the EOS: second order in dt.
+     scheme report: the forward values of initial_integrate are kept, as
+       eqs. (41), (43), (44) print them: first order in dt for rho, e, S.
+   end_of_step: dt^{n+1} = omega min h/(c + |v|) from the state at t^{n+1}.
 ------------------------------------------------------------------------- */
 
 #include "fix_magi_leapfrog.h"
@@ -46,9 +51,9 @@ static constexpr double BIG = 1.0e300;
 ------------------------------------------------------------------------- */
 
 FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cfl(0.3), wallheat(0), g1(0.5), g2(1.0), eps_heat(0.1), tstop(-1.0),
-    dtmin(0.0), dtmax(0.0), started(0), dt_prev(0.0), nlost(0), stopped(0), pair(nullptr),
-    mirror(nullptr), avec(nullptr)
+    Fix(lmp, narg, arg), cfl(0.3), centred(1), wallheat(0), g1(0.5), g2(1.0), eps_heat(0.1),
+    tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0), pair(nullptr), mirror(nullptr),
+    avec(nullptr)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -86,6 +91,15 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
           error->all(FLERR, "fix magi/leapfrog: wallheat eps = {} must be > 0", eps_heat);
         iarg += 2;
       }
+    } else if (key == "scheme") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog scheme", error);
+      if (strcmp(arg[iarg + 1], "centred") == 0 || strcmp(arg[iarg + 1], "centered") == 0)
+        centred = 1;
+      else if (strcmp(arg[iarg + 1], "report") == 0)
+        centred = 0;
+      else
+        error->all(FLERR, "fix magi/leapfrog: unknown scheme {}; use centred or report", arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "tstop") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog tstop", error);
       tstop = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -99,8 +113,8 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else {
       error->all(FLERR,
-                 "fix magi/leapfrog: unknown keyword {}; valid keywords are cfl, wallheat, tstop, "
-                 "dtmin, dtmax",
+                 "fix magi/leapfrog: unknown keyword {}; valid keywords are cfl, scheme, wallheat, "
+                 "tstop, dtmin, dtmax",
                  key);
     }
   }
@@ -134,21 +148,13 @@ void FixMagiLeapfrog::init()
 }
 
 /* ----------------------------------------------------------------------
-   before the setup force: half-step velocities of a fresh start, and the
-   EOS of the initial state (ghosts get p and c at the following borders)
+   before the setup force: the EOS of the initial state (ghosts get p and
+   c at the borders that follow)
 ------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::setup_pre_exchange()
 {
-  const int nlocal = atom->nlocal;
-  double **v = atom->v;
-  if (!started) {
-    for (int i = 0; i < nlocal; i++)
-      for (int k = 0; k < 3; k++) avec->vhalf[i][k] = v[i][k];
-    dt_prev = 0.0;
-    started = 1;
-  }
-  for (int i = 0; i < nlocal; i++) pair->update_eos(i);
+  for (int i = 0; i < atom->nlocal; i++) pair->update_eos(i);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -176,38 +182,77 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   const double *rmass = atom->rmass;
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  const double dt = update->dt;
-  const double dtbar = 0.5 * (dt + dt_prev);
+  const double dt = update->dt, dth = 0.5 * dt;
   const bool advance_rho = pair->density_mode() != PairMagi::SUMMATION;
   const bool strength = pair->any_strength();
-  double **vhalf = avec->vhalf;
+  double **vhalf = avec->vhalf, **s = avec->s, **sh = avec->sh;
   double *rho = avec->rho, *drho = avec->drho, *e = avec->e, *de = avec->de;
+  double *rhoh = avec->rhoh, *eh = avec->eh, *epsp = avec->epsp;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double im = 1.0 / rmass[i];
     for (int k = 0; k < 3; k++) {
       const double a = f[i][k] * im;
-      vhalf[i][k] += dtbar * a;             // eq. (42)
-      x[i][k] += dt * vhalf[i][k];          // eq. (45)
-      v[i][k] = vhalf[i][k] + 0.5 * dt * a;    // estimate at t^{n+1}
+      vhalf[i][k] = v[i][k] + dth * a;
+      x[i][k] += dt * vhalf[i][k];
+      v[i][k] = vhalf[i][k] + dth * a;    // estimate of v^{n+1} for the rates
     }
     if (mirror) mirror->constrain(i);
-    if (advance_rho) rho[i] += dt * drho[i];    // eq. (41)
-    e[i] += dt * de[i];                          // eq. (43)
-    if (strength) pair->update_stress(i, dt);    // eqs. (44), (39)
+    if (centred) {
+      rhoh[i] = rho[i] + dth * drho[i];
+      eh[i] = e[i] + dth * de[i];
+    }
+    if (advance_rho) rho[i] += dt * drho[i];
+    e[i] += dt * de[i];
+    if (strength) {
+      double ds[6];
+      pair->stress_rate(i, s[i], ds);
+      for (int k = 0; k < 6; k++) {
+        if (centred) sh[i][k] = s[i][k] + dth * ds[k];
+        s[i][k] += dt * ds[k];
+      }
+      // the predictor's plastic strain is not booked: the corrector's is
+      double scratch = epsp[i];
+      pair->plastic_return(i, s[i], centred ? scratch : epsp[i]);
+    }
     pair->update_eos(i);
   }
-  dt_prev = dt;
 }
 
 /* ----------------------------------------------------------------------
-   after the force evaluation: velocity divergence for the wall heating of
-   the next step (continuity sum, D = -drho/rho)
+   after the force evaluation: second velocity half-kick, the time-centred
+   correction of rho, e, S, and the velocity divergence for wall heating
 ------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::final_integrate()
 {
+  double **v = atom->v, **f = atom->f;
+  const double *rmass = atom->rmass;
+  const int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  const double dth = 0.5 * update->dt;
+  const bool advance_rho = pair->density_mode() != PairMagi::SUMMATION;
+  const bool strength = pair->any_strength();
+  double **vhalf = avec->vhalf, **s = avec->s, **sh = avec->sh;
+  double *rho = avec->rho, *drho = avec->drho, *e = avec->e, *de = avec->de;
+  double *rhoh = avec->rhoh, *eh = avec->eh, *epsp = avec->epsp;
+
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double im = 1.0 / rmass[i];
+    for (int k = 0; k < 3; k++) v[i][k] = vhalf[i][k] + dth * f[i][k] * im;
+    if (!centred) continue;
+    if (advance_rho) rho[i] = rhoh[i] + dth * drho[i];
+    e[i] = eh[i] + dth * de[i];
+    if (strength) {
+      double ds[6];
+      pair->stress_rate(i, s[i], ds);
+      for (int k = 0; k < 6; k++) s[i][k] = sh[i][k] + dth * ds[k];
+      pair->plastic_return(i, s[i], epsp[i]);
+    }
+    pair->update_eos(i);
+  }
   update_divergence();
 }
 
@@ -359,21 +404,19 @@ void FixMagiLeapfrog::post_run()
 
 void FixMagiLeapfrog::write_restart(FILE *fp)
 {
-  const double list[3] = {static_cast<double>(started), dt_prev, static_cast<double>(nlost)};
-  const int n = 3;
+  // the state between steps is all per-atom; only the count of lost atoms
+  // is the fix's own
+  const double list[1] = {static_cast<double>(nlost)};
   if (comm->me == 0) {
-    const int size = n * sizeof(double);
+    const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), n, fp);
+    fwrite(list, sizeof(double), 1, fp);
   }
 }
 
 void FixMagiLeapfrog::restart(char *buf)
 {
-  const auto *list = reinterpret_cast<double *>(buf);
-  started = static_cast<int>(list[0]);
-  dt_prev = list[1];
-  nlost = static_cast<bigint>(list[2]);
+  nlost = static_cast<bigint>(reinterpret_cast<double *>(buf)[0]);
 }
 
 /* ----------------------------------------------------------------------

@@ -32,12 +32,11 @@ class FixMagiLeapfrog : public Fix {
 
  private:
   double cfl;                  // omega of the CFL limit
+  int centred;                 // 1: time-centred rho, e, S (2nd order); 0: as printed
   int wallheat;
   double g1, g2, eps_heat;
   double tstop;                // < 0: no stop time
   double dtmin, dtmax;         // dtmax <= 0: no cap
-  int started;                 // 1 once the half-step velocities exist
-  double dt_prev;              // dt^{n-1} of eq. (42)
   bigint nlost;                // atoms removed after leaving a fixed box
   int stopped;                 // this fix ended the run at tstop
 

@@ -118,7 +118,9 @@ void PairMagi::allocate()
 
 void PairMagi::settings(int narg, char **arg)
 {
-  if (!allocated) allocate();
+  // allocated here already so that a type without pair_coeff gets the
+  // named error of init_style() rather than a generic one
+  if (!allocated && domain->box_exist) allocate();
   density = CONTINUITY;
   viscosity = 1;
   alpha = 0.5;
@@ -408,15 +410,20 @@ void PairMagi::update_eos(int i)
 
 /* ---------------------------------------------------------------------- */
 
-void PairMagi::update_stress(int i, double dt)
+void PairMagi::stress_rate(int i, const double *s, double *ds) const
 {
   const magi::Strength *m = strength[atom->type[i]].get();
-  if (!m) return;
-  double ds[6];
-  double *s = avec->s[i];
+  if (!m) {
+    for (int k = 0; k < 6; k++) ds[k] = 0.0;
+    return;
+  }
   magi::jaumann_rate(avec->vgrad[i], s, m->shear_modulus(), ds);
-  for (int k = 0; k < 6; k++) s[k] += dt * ds[k];
-  m->plastic_return(s, avec->epsp[i]);
+}
+
+void PairMagi::plastic_return(int i, double *s, double &epsp) const
+{
+  const magi::Strength *m = strength[atom->type[i]].get();
+  if (m) m->plastic_return(s, epsp);
 }
 
 /* ----------------------------------------------------------------------

@@ -60,9 +60,11 @@ class PairMagi : public Pair {
   // Pressure and sound speed of atom i from its EOS (sound speed includes the
   // elastic part for solids: c^2 = c_eos^2 + 4G/(3 rho)).
   void update_eos(int i);
-  // Advance the deviatoric stress of atom i by dt with its velocity gradient
-  // (Jaumann rate, eqs. 35-38 corrected) and apply the plastic return (39).
-  void update_stress(int i, double dt);
+  // Jaumann rate dS/dt of atom i for deviatoric stress s (eqs. 35-38
+  // corrected) from its velocity gradient; zero for types without strength.
+  void stress_rate(int i, const double *s, double *ds) const;
+  // Plastic return of eq. (39) for atom i's material, adding to epsp.
+  void plastic_return(int i, double *s, double &epsp) const;
   bool has_strength(int type) const { return strength[type] != nullptr; }
   bool any_strength() const { return nstrength > 0; }
   DensityMode density_mode() const { return density; }
