@@ -9,5 +9,6 @@ if [[ -f $PLUGIN_BUILD_DIR/CTestTestfile.cmake ]] && grep -q add_test -r "$PLUGI
   ctest --test-dir "$PLUGIN_BUILD_DIR" --output-on-failure || status=1
 fi
 log "pytest"
-"$VENV_DIR/bin/python" -m pytest "$MAGI_ROOT/tests" "$@" || status=1
+# arguments, if any, replace the default (e.g. tests/test_solver_1d.py -x)
+"$VENV_DIR/bin/python" -m pytest "${@:-$MAGI_ROOT/tests}" || status=1
 exit $status

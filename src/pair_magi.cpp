@@ -31,6 +31,8 @@
 
 using namespace LAMMPS_NS;
 
+static constexpr double BIG_Y = 1.0e300;
+
 namespace {
 
 // State of one particle as the pair sums see it (possibly a mirror image).
@@ -76,6 +78,7 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp)
   g2 = 1.0;
   eps_heat = 0.1;
   dimension = 3;
+  kernel_dim = 0;
   nstrength = 0;
   avec = nullptr;
   comm_stage = COMM_STATE;
@@ -126,6 +129,7 @@ void PairMagi::settings(int narg, char **arg)
   alpha = 0.5;
   beta = 1.0;
   eps_visc = 0.1;
+  kernel_dim = 0;
 
   int iarg = 0;
   while (iarg < narg) {
@@ -163,13 +167,21 @@ void PairMagi::settings(int narg, char **arg)
           error->all(FLERR, "pair_style magi viscosity eps = {} must be > 0", eps_visc);
         iarg += 4;
       }
+    } else if (key == "dimension") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi dimension", error);
+      const std::string d = arg[iarg + 1];
+      if (d != "1" && d != "auto")
+        error->all(FLERR, "pair_style magi: dimension {} not supported; use 1 (particles on a line "
+                   "in a 2d box) or auto (the run's dimension)", d);
+      kernel_dim = d == "1" ? 1 : 0;
+      iarg += 2;
     } else if (key == "kernel") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi kernel", error);
       if (strcmp(arg[iarg + 1], "cubic") != 0)
         error->all(FLERR, "pair_style magi: unknown kernel {}; available: cubic", arg[iarg + 1]);
       iarg += 2;
     } else {
-      error->all(FLERR, "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, kernel",
+      error->all(FLERR, "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, dimension, kernel",
                  key);
     }
   }
@@ -324,6 +336,22 @@ void PairMagi::init_style()
   if (domain->dimension == 2 && domain->zperiodic == 0)
     error->all(FLERR, "pair_style magi in 2d needs a periodic z dimension");
   dimension = domain->dimension;
+  if (kernel_dim == 1) {
+    // 1-D SPH: particles on one line along x of a 2d box, 1-D kernel
+    if (dimension != 2) error->all(FLERR, "pair_style magi dimension 1 needs a 2d box (dimension 2)");
+    if (domain->yperiodic) error->all(FLERR, "pair_style magi dimension 1 needs a non-periodic y boundary");
+    double ymin = BIG_Y, ymax = -BIG_Y, all[2];
+    for (int i = 0; i < atom->nlocal; i++) {
+      ymin = std::min(ymin, atom->x[i][1]);
+      ymax = std::max(ymax, atom->x[i][1]);
+    }
+    double loc[2] = {ymin, -ymax};
+    MPI_Allreduce(loc, all, 2, MPI_DOUBLE, MPI_MIN, world);
+    if (atom->natoms > 0 && all[0] != -all[1])
+      error->all(FLERR, "pair_style magi dimension 1: all atoms must have the same y (found {} to {})",
+                 all[0], -all[1]);
+    dimension = 1;
+  }
   kernel = std::make_unique<magi::CubicSpline>(dimension);
 
   // the rates need the velocities of ghost atoms
@@ -822,24 +850,25 @@ void PairMagi::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairMagi::write_restart_settings(FILE *fp)
 {
-  const int ival[2] = {static_cast<int>(density), viscosity};
+  const int ival[3] = {static_cast<int>(density), viscosity, kernel_dim};
   const double dval[3] = {alpha, beta, eps_visc};
-  fwrite(ival, sizeof(int), 2, fp);
+  fwrite(ival, sizeof(int), 3, fp);
   fwrite(dval, sizeof(double), 3, fp);
 }
 
 void PairMagi::read_restart_settings(FILE *fp)
 {
-  int ival[2];
+  int ival[3];
   double dval[3];
   if (comm->me == 0) {
-    utils::sfread(FLERR, ival, sizeof(int), 2, fp, nullptr, error);
+    utils::sfread(FLERR, ival, sizeof(int), 3, fp, nullptr, error);
     utils::sfread(FLERR, dval, sizeof(double), 3, fp, nullptr, error);
   }
-  MPI_Bcast(ival, 2, MPI_INT, 0, world);
+  MPI_Bcast(ival, 3, MPI_INT, 0, world);
   MPI_Bcast(dval, 3, MPI_DOUBLE, 0, world);
   density = static_cast<DensityMode>(ival[0]);
   viscosity = ival[1];
+  kernel_dim = ival[2];
   alpha = dval[0];
   beta = dval[1];
   eps_visc = dval[2];
@@ -890,7 +919,7 @@ std::string PairMagi::describe_terms() const
   const char *dens = density == CONTINUITY ? "continuity (eq. 24)"
       : density == CONTINUITY_VOLUME       ? "continuity/volume (eq. 19)"
                                            : "summation (eq. 23)";
-  std::string out = fmt::format("  density: {}\n", dens);
+  std::string out = fmt::format("  kernel: cubic B-spline, {}-d\n  density: {}\n", dimension, dens);
   out += viscosity ? fmt::format("  viscosity: alpha {} beta {} eps {}\n", alpha, beta, eps_visc)
                    : std::string("  viscosity: off\n");
   out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", g1, g2, eps_heat)

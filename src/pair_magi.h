@@ -77,7 +77,8 @@ class PairMagi : public Pair {
   double alpha, beta, eps_visc;
   int wallheat;
   double g1, g2, eps_heat;
-  int dimension;
+  int dimension;                  // of the kernel: the run's, or 1
+  int kernel_dim;                 // 0 = the run's dimension, 1 = 1-D
 
   std::unique_ptr<magi::CubicSpline> kernel;
   std::vector<std::unique_ptr<magi::Eos>> eos;              // per type, 1..ntypes

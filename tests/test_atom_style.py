@@ -15,7 +15,8 @@ from magisph import env, extract_atom, field_names
 import lattice
 from conftest import bits, run_lmp
 
-ALL_FIELDS = ["rho", "drho", "e", "de", "h", "s", "vhalf", "vgrad", "p", "cs", "epsp", "divv", "active"]
+ALL_FIELDS = ["rho", "drho", "e", "de", "h", "s", "vhalf", "rhoh", "eh", "sh", "vgrad", "p", "cs",
+              "epsp", "divv", "active"]
 
 
 def assert_same(a: dict, b: dict, names) -> None:
@@ -149,7 +150,8 @@ def test_restart_round_trip_bit_for_bit(lmp, tmp_path):
     lmp.command("clear")
     lmp.command(f"read_restart {tmp_path / 'state.restart'}")
     after = lattice.sort_by_id(lattice.snapshot(lmp))
-    keep = ["id", "type", "mass", "x", "v", "rho", "e", "h", "s", "vhalf", "p", "cs", "epsp", "divv", "active"]
+    # everything but the pair-summed rates and the mid-step values
+    keep = ["id", "type", "mass", "x", "v", "rho", "e", "h", "s", "p", "cs", "epsp", "divv", "active"]
     assert_same(before, after, keep)
 
 
