@@ -36,6 +36,12 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   register_field("rhoh", &rhoh, Atom::DOUBLE, 0);
   register_field("eh", &eh, Atom::DOUBLE, 0);
   register_field("sh", &sh, Atom::DOUBLE, 6, {"shxx", "shyy", "shzz", "shxy", "shxz", "shyz"});
+  register_field("voff", &voff, Atom::DOUBLE, 3, {"voffx", "voffy", "voffz"});
+  register_field("rhooff", &rhooff, Atom::DOUBLE, 0);
+  register_field("eoff", &eoff, Atom::DOUBLE, 0);
+  register_field("divvoff", &divvoff, Atom::DOUBLE, 0);
+  register_field("soff", &soff, Atom::DOUBLE, 6,
+                 {"soffxx", "soffyy", "soffzz", "soffxy", "soffxz", "soffyz"});
   register_field("vgrad", &vgrad, Atom::DOUBLE, 9,
                  {"lxx", "lxy", "lxz", "lyx", "lyy", "lyz", "lzx", "lzy", "lzz"});
   register_field("p", &p, Atom::DOUBLE, 0);
@@ -51,7 +57,7 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   fields_grow = {"rmass",     "magi_rho",   "magi_drho", "magi_e",  "magi_de",
                  "magi_h",    "magi_s",     "magi_vhalf", "magi_rhoh", "magi_eh",
                  "magi_sh",   "magi_vgrad", "magi_p",    "magi_cs", "magi_epsp",
-                 "magi_divv", "magi_active"};
+                 "magi_divv", "magi_active", "magi_voff", "magi_rhooff", "magi_eoff", "magi_soff", "magi_divvoff"};
   fields_copy = fields_grow;
   fields_comm = {};
   fields_comm_vel = {};
@@ -61,8 +67,9 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   fields_border_vel = fields_border;
   // restart files are written between steps, where the half-step values
   // have no meaning; atoms that migrate mid-step carry them
-  fields_restart = {"rmass", "magi_rho", "magi_e",    "magi_h",    "magi_s",
-                    "magi_p", "magi_cs",  "magi_epsp", "magi_divv", "magi_active"};
+  fields_restart = {"rmass",     "magi_rho",    "magi_e",    "magi_h",     "magi_s",
+                    "magi_p",    "magi_cs",     "magi_epsp", "magi_divv",  "magi_active",
+                    "magi_voff", "magi_rhooff", "magi_eoff", "magi_soff", "magi_divvoff"};
   fields_exchange = fields_restart;
   fields_exchange.insert(fields_exchange.end(), {"magi_vhalf", "magi_rhoh", "magi_eh", "magi_sh"});
   fields_create = fields_grow;
@@ -194,6 +201,9 @@ void AtomVecMagi::data_atom_post(int ilocal)
   for (int k = 0; k < 9; ++k) vgrad[ilocal][k] = 0.0;
   vhalf[ilocal][0] = vhalf[ilocal][1] = vhalf[ilocal][2] = 0.0;
   p[ilocal] = cs[ilocal] = divv[ilocal] = 0.0;
+  rhooff[ilocal] = eoff[ilocal] = divvoff[ilocal] = 0.0;
+  for (int k = 0; k < 3; ++k) voff[ilocal][k] = 0.0;
+  for (int k = 0; k < 6; ++k) soff[ilocal][k] = 0.0;
   active[ilocal] = 1;
 }
 

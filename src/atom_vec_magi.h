@@ -27,6 +27,14 @@ struct AtomVecMagiStorage {
   double *rhoh = nullptr;     // rho, e, S at the half step (time-centred scheme):
   double *eh = nullptr;       //   transient within a step, carried only when
   double **sh = nullptr;      //   atoms migrate between the two halves
+  // The force of a step is evaluated on the predicted state; these offsets
+  // (predicted minus stored) let the setup force of the next run, or of a
+  // restart, see exactly that state again: exact continuation.
+  double **voff = nullptr;
+  double *rhooff = nullptr;
+  double *eoff = nullptr;
+  double **soff = nullptr;
+  double *divvoff = nullptr;
   double **vgrad = nullptr;   // velocity gradient L^ab = dv^a/dx^b, row major
   double *p = nullptr;        // pressure from the equation of state
   double *cs = nullptr;       // sound speed (bulk, plus elastic for solids)

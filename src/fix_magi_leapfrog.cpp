@@ -52,7 +52,7 @@ static constexpr double BIG = 1.0e300;
 
 FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), cfl(0.3), centred(1), wallheat(0), g1(0.5), g2(1.0), eps_heat(0.1),
-    tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0), pair(nullptr), mirror(nullptr),
+    tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0), rates_valid(0), pair(nullptr), mirror(nullptr),
     avec(nullptr)
 {
   time_integrate = 1;
@@ -148,20 +148,43 @@ void FixMagiLeapfrog::init()
 }
 
 /* ----------------------------------------------------------------------
-   before the setup force: the EOS of the initial state (ghosts get p and
-   c at the borders that follow)
+   before the setup force: put back the predicted state that the last
+   force evaluation of the previous run (or of the run a restart file came
+   from) saw, so the setup force reproduces its rates and the run continues
+   exactly; zero offsets on a fresh start. Then the EOS (ghosts get p and c
+   at the borders that follow).
 ------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::setup_pre_exchange()
 {
-  for (int i = 0; i < atom->nlocal; i++) pair->update_eos(i);
+  apply_offsets(1.0);
+}
+
+void FixMagiLeapfrog::apply_offsets(double sign)
+{
+  const int nlocal = atom->nlocal;
+  const int *mask = atom->mask;
+  double **v = atom->v;
+  for (int i = 0; i < nlocal; i++) {
+    if (mask[i] & groupbit) {
+      for (int k = 0; k < 3; k++) v[i][k] += sign * avec->voff[i][k];
+      avec->rho[i] += sign * avec->rhooff[i];
+      avec->e[i] += sign * avec->eoff[i];
+      for (int k = 0; k < 6; k++) avec->s[i][k] += sign * avec->soff[i][k];
+    }
+    avec->divv[i] += sign * avec->divvoff[i];
+    pair->update_eos(i);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::setup(int /*vflag*/)
 {
-  update_divergence();
+  apply_offsets(-1.0);
+  // a fresh start has no divergence yet: take it from the setup force
+  if (!rates_valid) update_divergence();
+  rates_valid = 1;
   stopped = 0;
   if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
     if (comm->me == 0)
@@ -238,18 +261,39 @@ void FixMagiLeapfrog::final_integrate()
   double *rho = avec->rho, *drho = avec->drho, *e = avec->e, *de = avec->de;
   double *rhoh = avec->rhoh, *eh = avec->eh, *epsp = avec->epsp;
 
+  double **voff = avec->voff, **soff = avec->soff;
+  double *rhooff = avec->rhooff, *eoff = avec->eoff;
+
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double im = 1.0 / rmass[i];
-    for (int k = 0; k < 3; k++) v[i][k] = vhalf[i][k] + dth * f[i][k] * im;
+    for (int k = 0; k < 3; k++) {
+      const double vnew = vhalf[i][k] + dth * f[i][k] * im;
+      voff[i][k] = v[i][k] - vnew;
+      v[i][k] = vnew;
+    }
     if (!centred) continue;
-    if (advance_rho) rho[i] = rhoh[i] + dth * drho[i];
-    e[i] = eh[i] + dth * de[i];
+    if (advance_rho) {
+      const double rnew = rhoh[i] + dth * drho[i];
+      rhooff[i] = rho[i] - rnew;
+      rho[i] = rnew;
+    }
+    const double enew = eh[i] + dth * de[i];
+    eoff[i] = e[i] - enew;
+    e[i] = enew;
     if (strength) {
       double ds[6];
       pair->stress_rate(i, s[i], ds);
-      for (int k = 0; k < 6; k++) s[i][k] = sh[i][k] + dth * ds[k];
+      for (int k = 0; k < 6; k++) {
+        const double snew = sh[i][k] + dth * ds[k];
+        soff[i][k] = s[i][k] - snew;
+        s[i][k] = snew;
+      }
+      // the return can move S further; the offset stays the predictor's
+      double before[6];
+      for (int k = 0; k < 6; k++) before[k] = s[i][k];
       pair->plastic_return(i, s[i], epsp[i]);
+      for (int k = 0; k < 6; k++) soff[i][k] += before[k] - s[i][k];
     }
     pair->update_eos(i);
   }
@@ -261,7 +305,11 @@ void FixMagiLeapfrog::update_divergence()
   // the continuity sum in drho, m_j v_ij.gradW (eq. 24, also accumulated
   // under summation density) or rho_i V_j v_ij.gradW (eq. 19), is -rho div v
   const int nlocal = atom->nlocal;
-  for (int i = 0; i < nlocal; i++) avec->divv[i] = -avec->drho[i] / avec->rho[i];
+  for (int i = 0; i < nlocal; i++) {
+    const double d = -avec->drho[i] / avec->rho[i];
+    avec->divvoff[i] = avec->divv[i] - d;    // the value the last force used
+    avec->divv[i] = d;
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -406,17 +454,19 @@ void FixMagiLeapfrog::write_restart(FILE *fp)
 {
   // the state between steps is all per-atom; only the count of lost atoms
   // is the fix's own
-  const double list[1] = {static_cast<double>(nlost)};
+  const double list[2] = {static_cast<double>(nlost), static_cast<double>(rates_valid)};
   if (comm->me == 0) {
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 1, fp);
+    fwrite(list, sizeof(double), 2, fp);
   }
 }
 
 void FixMagiLeapfrog::restart(char *buf)
 {
-  nlost = static_cast<bigint>(reinterpret_cast<double *>(buf)[0]);
+  const auto *list = reinterpret_cast<double *>(buf);
+  nlost = static_cast<bigint>(list[0]);
+  rates_valid = static_cast<int>(list[1]);
 }
 
 /* ----------------------------------------------------------------------

@@ -39,6 +39,7 @@ class FixMagiLeapfrog : public Fix {
   double dtmin, dtmax;         // dtmax <= 0: no cap
   bigint nlost;                // atoms removed after leaving a fixed box
   int stopped;                 // this fix ended the run at tstop
+  int rates_valid;             // a force evaluation has set divv (and offsets)
 
   class PairMagi *pair;
   class FixMagiMirror *mirror;
@@ -48,6 +49,7 @@ class FixMagiLeapfrog : public Fix {
   double cfl_step();
   void set_dt(double dt);
   void update_divergence();
+  void apply_offsets(double sign);
 };
 
 }    // namespace LAMMPS_NS

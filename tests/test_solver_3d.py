@@ -1,0 +1,302 @@
+"""Solver checks in 2-D and 3-D: conservation, objectivity, yield, mirror
+planes, MPI and restart."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from magisph import env
+
+import scenes
+from conftest import run_lmp
+
+CU = "eos mie-gruneisen rho0 8.93 c0 3.94 s 1.49 gamma 2.0 strength elastic-plastic shear 46.0 yield 0.45"
+AL = "eos mie-gruneisen rho0 2.70 c0 5.35 s 1.34 gamma 2.0 strength elastic-plastic shear 26.0 yield 0.55"
+
+
+def lattice(n, dx, origin=(0.0, 0.0, 0.0), dim=3):
+    """Simple cubic (or square) lattice, n = (nx, ny, nz), cell centres."""
+    idx = np.stack(np.meshgrid(*[np.arange(k) for k in n], indexing="ij"), -1).reshape(-1, 3)
+    x = (idx + 0.5) * dx + np.asarray(origin)
+    if dim == 2:
+        x[:, 2] = 0.0
+    return x
+
+
+def globals_(lmp):
+    return np.array([lmp.extract_compute("g", 0, 1)[k] for k in range(8)])
+
+
+# ---------------------------------------------------------------- conservation
+
+def impact_scene(lmp, cfl=0.3):
+    """Copper block on an aluminium plate at 5.55 km/s (mm, us, mg units)."""
+    dx, h = 0.25, 0.5     # 2 particles per h, as the report (h = 1.2 dx blows up: see docs)
+    plate = lattice((8, 8, 3), dx)
+    proj = lattice((4, 4, 3), dx, origin=(0.5, 0.5, 0.85))
+    x = np.vstack([plate, proj])
+    types = np.r_[np.full(len(plate), 2), np.full(len(proj), 1)]
+    rho = np.where(types == 1, 8.93, 2.70)
+    v = np.zeros_like(x)
+    v[types == 1, 2] = -5.55
+    scenes.load(lmp, scenes.HEADER_3D.format(b="s s s"), x=x, types=types, mass=rho * dx ** 3,
+                rho=rho, h=h, v=v, box=((0, 2), (0, 2), (0, 2)))
+    lmp.commands_string(f"""
+        pair_style magi
+        pair_coeff 1 1 {CU}
+        pair_coeff 2 2 {AL}
+        fix step all magi/leapfrog cfl {cfl}
+        compute g all magi/global
+        thermo_style custom step time c_g[3]
+    """)
+
+
+def test_multimaterial_impact_conserves_momentum_and_energy():
+    lmp = env.lammps_instance()
+    impact_scene(lmp)
+    lmp.command("run 0")
+    g0 = globals_(lmp)
+    lmp.command("run 60")
+    g1 = globals_(lmp)
+    lmp.close()
+    p0 = abs(g0[5])
+    assert p0 > 1.0
+    # momentum to round-off: each pair force is applied with opposite signs
+    assert np.all(np.abs(g1[3:6] - g0[3:6]) < 1e-12 * p0)
+    # a strong shock formed: kinetic energy became internal energy
+    assert g1[1] - g0[1] > 0.2 * g0[0]
+    # total energy to time-integration error
+    assert abs(g1[2] - g0[2]) < 5e-3 * g0[0]
+
+
+def gas_wave_energy_error(cfl):
+    n = 8
+    x = lattice((n, n, n), 1.0)
+    v = np.zeros_like(x)
+    v[:, 0] = 0.1 * np.sin(2 * np.pi * x[:, 0] / n)
+    lmp = env.lammps_instance()
+    scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.2, v=v,
+                box=((0, n), (0, n), (0, n)))
+    lmp.commands_string(f"""
+        pair_style magi viscosity 0.5 1.0 0.1
+        pair_coeff 1 1 eos ideal-gas 1.6667
+        fix step all magi/leapfrog cfl {cfl} wallheat 0.5 1.0 tstop 20.0
+        compute g all magi/global
+        thermo_style custom step time c_g[3]
+        run 0
+    """)
+    g0 = globals_(lmp)
+    lmp.command("run 10000")
+    g1 = globals_(lmp)
+    lmp.close()
+    return abs(g1[2] - g0[2]) / g0[0], g1[1] - g0[1]
+
+
+def test_energy_conserved_with_viscosity_and_wall_heating():
+    # measured: |dE|/KE0 = 3.8e-2, 4.9e-3, 5.7e-4, 5.7e-5 at cfl 0.4, 0.2, 0.1, 0.05
+    err1, heat = gas_wave_energy_error(0.1)
+    err2, _ = gas_wave_energy_error(0.05)
+    assert heat > 0.5          # viscosity and heat conduction turned most KE into heat
+    assert err1 < 1e-3         # relative to the initial kinetic energy
+    assert err1 / err2 > 3.0   # and it is time-integration error: dt^2 or better
+
+
+# ---------------------------------------------------------------- strength
+
+def test_jaumann_objectivity_in_rigid_rotation():
+    """A pre-stressed spinning block keeps S = Q S0 Q^T in its interior.
+    Nothing holds the block together against the centrifugal motion, so the
+    particles fly straight on: x = (I + t W) x0, whose polar rotation (and the
+    time integral of the spin skew(L)) is atan(w t), not w t. G is tiny, so
+    the stretching part of that motion adds no stress."""
+    n, dx, h, w, T = 12, 1.0, 2.0, 0.1, 5.0
+    x = lattice((n, n, n), dx)
+    c = x.mean(axis=0)
+    v = np.zeros_like(x)
+    v[:, 0] = -w * (x[:, 1] - c[1])
+    v[:, 1] = w * (x[:, 0] - c[0])
+    s0 = np.array([0.02, -0.005, -0.015, 0.01, 0.004, -0.006])
+    lmp = env.lammps_instance()
+    scenes.load(lmp, scenes.HEADER_3D.format(b="s s s"), x=x, mass=1.0, rho=1.0, h=h, v=v, s=s0,
+                box=((0, n), (0, n), (0, n)))
+    lmp.commands_string(f"""
+        pair_style magi viscosity off
+        pair_coeff 1 1 eos linear rho0 1.0 c0 0.02 strength elastic shear 1e-6
+        fix step all magi/leapfrog cfl 0.3 tstop {T} dtmax 0.05
+        run 100000
+    """)
+    st = scenes.state(lmp)
+    lmp.close()
+    angle = np.arctan(w * T)
+    ct, sn = np.cos(angle), np.sin(angle)
+    Q = np.array([[ct, -sn, 0], [sn, ct, 0], [0, 0, 1]])
+    S0 = np.array([[s0[0], s0[3], s0[4]], [s0[3], s0[1], s0[5]], [s0[4], s0[5], s0[2]]])
+    R = Q @ S0 @ Q.T
+    want = np.array([R[0, 0], R[1, 1], R[2, 2], R[0, 1], R[0, 2], R[1, 2]])
+    x0 = lattice((n, n, n), dx)
+    inner = np.all(np.abs(x0 - c) < 1.6, axis=1)
+    assert inner.sum() >= 27
+    err = np.abs(st["s"][inner] - want).max() / np.abs(s0).max()
+    assert err < 0.01, err
+    # without the rotation terms S would have stayed S0: the test can tell
+    assert np.abs(want - s0).max() / np.abs(s0).max() > 0.3
+
+
+def test_uniaxial_strain_yields_at_y0():
+    """Homogeneous uniaxial compression of a periodic elastic-plastic block:
+    S_xx grows as (4/3) G strain until the von Mises stress reaches Y0,
+    then sigma_yy - sigma_xx = Y0 (= S_yy - S_xx) and plastic strain grows."""
+    n, dx, G, Y, rate = 6, 1.0, 1.0, 0.01, -1e-3
+    x = lattice((n, n, n), dx)
+    v = np.zeros_like(x)
+    v[:, 0] = rate * (x[:, 0] - n / 2)
+    lmp = env.lammps_instance()
+    scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, mass=1.0, rho=1.0, h=2.0, v=v,
+                box=((0, n), (0, n), (0, n)))
+    lmp.commands_string(f"""
+        pair_style magi viscosity off
+        pair_coeff 1 1 eos linear rho0 1.0 c0 1.0 strength elastic-plastic shear {G} yield {Y}
+        fix squeeze all deform 1 x erate {rate} remap v
+        fix step all magi/leapfrog cfl 0.3 tstop 2.0
+        run 100
+    """)
+    early = scenes.state(lmp)
+    t_early = lmp.get_thermo("time")
+    lmp.command("unfix step")
+    lmp.command("fix step all magi/leapfrog cfl 0.3 tstop 10.0")
+    lmp.command("run 100")
+    late = scenes.state(lmp)
+    lmp.close()
+    strain = -np.expm1(rate * t_early)   # compressive engineering strain ~ |rate| t
+    sxx = early["s"][:, 0]
+    assert np.allclose(sxx, -(4.0 / 3.0) * G * strain, rtol=0.02)
+    assert np.all(early["epsp"] == 0.0)
+    s = late["s"]
+    seq = np.sqrt(1.5 * (s[:, :3] ** 2).sum(1) + 3.0 * (s[:, 3:] ** 2).sum(1))
+    assert np.allclose(seq, Y, rtol=1e-12)
+    assert np.allclose(s[:, 1] - s[:, 0], Y, rtol=1e-9)
+    assert np.all(late["epsp"] > 0.0)
+
+
+# ---------------------------------------------------------------- mirrors, MPI, restart
+
+BLAST_MATERIAL = "eos mie-gruneisen rho0 1.0 c0 1.0 s 1.5 gamma 1.5 strength elastic-plastic shear 0.3 yield 0.05"
+
+
+def blast_2d(full: bool, n=10, dx=1.0):
+    """2-D solid with a hot spot at the origin; the full square, or the
+    quarter x, y > 0 with two mirror planes."""
+    if full:
+        x = lattice((2 * n, 2 * n, 1), dx, origin=(-n * dx, -n * dx, 0), dim=2)
+    else:
+        x = lattice((n, n, 1), dx, dim=2)
+    r2 = (x[:, 0] ** 2 + x[:, 1] ** 2) / 9.0
+    e = 0.2 * np.exp(-r2)
+    v = np.zeros_like(x)
+    v[:, 0] = 0.05 * np.sin(0.3 * x[:, 0]) * np.cos(0.2 * x[:, 1])   # odd in x, even in y
+    v[:, 1] = 0.03 * np.cos(0.25 * x[:, 0]) * np.sin(0.4 * x[:, 1])
+    L = n * dx + 3.0
+    box = ((-L, L), (-L, L), (-0.5, 0.5)) if full else ((0.0, L), (0.0, L), (-0.5, 0.5))
+    return x, e, v, box
+
+
+def blast_commands(full: bool) -> str:
+    mirror = "" if full else "fix walls all magi/mirror xlo EDGE ylo EDGE"
+    return f"""
+        pair_style magi
+        pair_coeff 1 1 {BLAST_MATERIAL}
+        {mirror}
+        fix step all magi/leapfrog cfl 0.3 wallheat 0.5 1.0
+    """
+
+
+def load_blast(lmp, full):
+    x, e, v, box = blast_2d(full)
+    b = "s s p" if full else "fs fs p"
+    scenes.load(lmp, scenes.HEADER_3D.format(b=b).replace("dimension 3", "dimension 2"), x=x,
+                mass=1.0, rho=1.0, e=e, h=1.5, v=v, box=box)
+    lmp.commands_string(blast_commands(full))
+
+
+def test_quarter_with_two_mirror_planes_equals_full_domain():
+    full = env.lammps_instance()
+    load_blast(full, True)
+    full.command("run 40")
+    sf = scenes.state(full)
+    full.close()
+    quarter = env.lammps_instance()
+    load_blast(quarter, False)
+    quarter.command("run 40")
+    sq = scenes.state(quarter)
+    quarter.close()
+    # quarter particle k starts where full-domain particle m(k) starts
+    x0f, _, _, _ = blast_2d(True)
+    x0q, _, _, _ = blast_2d(False)
+    key = lambda p: tuple(np.round(p[:2], 6))
+    where = {key(p): i for i, p in enumerate(x0f)}
+    m = np.array([where[key(p)] for p in x0q])
+    assert np.abs(sq["x"] - sf["x"][m]).max() < 1e-10
+    assert np.abs(sq["v"] - sf["v"][m]).max() < 1e-10
+    for name in ("rho", "e", "s"):
+        scale = np.abs(sf[name]).max()
+        assert np.abs(sq[name] - sf[name][m]).max() < 1e-10 * scale, name
+    assert np.abs(sf["s"][:, 3]).max() > 1e-4       # shear stress was part of it
+
+
+def dump_script(tmp_path, nsteps, restart=None, read=None):
+    """Input script for the quarter blast: fresh or from a restart file."""
+    x, e, v, box = blast_2d(False)
+    if read is None:
+        scenes.write_data(tmp_path / "blast.data", x=x, mass=1.0, rho=1.0, e=e, h=1.5, v=v, box=box)
+        head = scenes.HEADER_3D.format(b="fs fs p").replace("dimension 3", "dimension 2")
+        head += f"\nread_data {tmp_path / 'blast.data'}\n" + blast_commands(False)
+    else:
+        head = f"read_restart {read}\nfix walls all magi/mirror xlo EDGE ylo EDGE\n" \
+               "fix step all magi/leapfrog cfl 0.3 wallheat 0.5 1.0\n"
+    tail = f"run {nsteps}\n"
+    if restart:
+        tail += f"write_restart {restart}\n"
+    tail += ("compute q all property/atom rho e sxx syy szz sxy\n"
+             "dump d all custom 1 final.dump id x y vx vy c_q[*]\n"
+             "dump_modify d sort id format float %.17g\nrun 0\n")
+    return head + tail
+
+
+def read_dump(path):
+    return np.loadtxt(path, skiprows=9)
+
+
+@pytest.mark.parametrize("nprocs", [2, 4])
+def test_mpi_matches_serial(tmp_path, nprocs):
+    """Atoms migrate between ranks (the blast pushes them out) and ghosts
+    cross the mirror planes; the result agrees with the serial run to
+    round-off (different summation order only)."""
+    ref_dir = tmp_path / "np1"
+    par_dir = tmp_path / f"np{nprocs}"
+    ref_dir.mkdir()
+    par_dir.mkdir()
+    run_lmp(dump_script(ref_dir, 60), ref_dir)
+    out = run_lmp(dump_script(par_dir, 60), par_dir, np_=nprocs).stdout
+    assert f"{nprocs} by 1 by 1" in out or f"1 by {nprocs} by 1" in out or "2 by 2 by 1" in out
+    a, b = read_dump(ref_dir / "final.dump"), read_dump(par_dir / "final.dump")
+    assert a.shape == b.shape
+    scale = np.abs(a).max(axis=0) + 1e-300
+    assert np.all(np.abs(a - b).max(axis=0) <= 1e-9 * scale)
+
+
+def test_restart_continues_exactly(tmp_path):
+    """run 2N equals run N, write_restart, read_restart, run N (to round-off:
+    the restarted run rebuilds neighbor lists, so sums run in another order)."""
+    one, two = tmp_path / "one", tmp_path / "two"
+    one.mkdir()
+    two.mkdir()
+    run_lmp(dump_script(one, 60), one)
+    run_lmp(dump_script(two, 30, restart=two / "half.restart"), two)
+    (two / "final.dump").unlink()
+    run_lmp(dump_script(two, 30, read=two / "half.restart"), two)
+    a, b = read_dump(one / "final.dump"), read_dump(two / "final.dump")
+    scale = np.abs(a).max(axis=0) + 1e-300
+    assert np.all(np.abs(a - b).max(axis=0) <= 1e-10 * scale)
+    log = (two / "log.lammps").read_text()
+    assert "pair_style magi" not in log.split("read_restart")[1].split("run")[0]
