@@ -330,8 +330,8 @@ void PairMagi::init_style()
   if (!avec) error->all(FLERR, "pair_style magi requires atom_style magi, not {}", atom->get_style());
   if (force->ftm2v != 1.0)
     error->all(FLERR,
-               "pair_style magi supports unit systems with force = mass * acceleration "
-               "(lj, si, cgs, micro, nano), not units {}",
+               "pair_style magi: units {} not supported; use units with force = mass * "
+               "acceleration (lj, si, cgs, micro, nano)",
                update->unit_style);
   if (domain->dimension == 2 && domain->zperiodic == 0)
     error->all(FLERR, "pair_style magi in 2d needs a periodic z dimension");

@@ -15,8 +15,8 @@ from magisph import env, extract_atom, field_names
 import lattice
 from conftest import bits, run_lmp
 
-ALL_FIELDS = ["rho", "drho", "e", "de", "h", "s", "vhalf", "rhoh", "eh", "sh", "vgrad", "p", "cs",
-              "epsp", "divv", "active"]
+ALL_FIELDS = ["rho", "drho", "e", "de", "h", "s", "vhalf", "rhoh", "eh", "sh", "voff", "rhooff",
+              "eoff", "divvoff", "soff", "vgrad", "p", "cs", "epsp", "divv", "active"]
 
 
 def assert_same(a: dict, b: dict, names) -> None:

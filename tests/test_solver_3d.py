@@ -300,3 +300,84 @@ def test_restart_continues_exactly(tmp_path):
     assert np.all(np.abs(a - b).max(axis=0) <= 1e-10 * scale)
     log = (two / "log.lammps").read_text()
     assert "pair_style magi" not in log.split("read_restart")[1].split("run")[0]
+
+
+# ---------------------------------------------------------------- bad input
+
+def solver_error(setup: str) -> str:
+    lmp = env.lammps_instance()
+    x = lattice((3, 3, 3), 1.0)
+    try:
+        scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, types=np.r_[np.ones(26, int), 2],
+                    mass=1.0, rho=1.0, e=1.0, h=1.0, box=((0, 3), (0, 3), (0, 3)))
+        lmp.commands_string(setup)
+    except Exception as exc:
+        return str(exc)
+    finally:
+        lmp.close()
+    raise AssertionError("no error")
+
+
+GAS = "pair_coeff * * eos ideal-gas 1.4\n"
+BAD_SOLVER_INPUT = [
+    ("pair_style magi bogus 1", r"unknown keyword bogus"),
+    ("pair_style magi density cheese", r"unknown density form cheese"),
+    ("pair_style magi viscosity 0.5 1.0", r"viscosity needs alpha beta eps"),
+    ("pair_style magi viscosity -1 1 0.1", r"alpha = -1 must be >= 0"),
+    ("pair_style magi kernel gauss", r"unknown kernel gauss"),
+    ("pair_style magi\npair_coeff 1 2 eos ideal-gas 1.4", r"materials are per atom type"),
+    ("pair_style magi\npair_coeff * * eos ideal-gas 1.0", r"gamma = 1 must be > 1"),
+    ("pair_style magi\npair_coeff * * eos ideal-gas", r"missing value for ideal-gas gamma"),
+    ("pair_style magi\npair_coeff * * eos steam", r"unknown eos steam"),
+    ("pair_style magi\npair_coeff * * eos mie-gruneisen rho0 -1 c0 1 s 1 gamma 1", r"rho0 = -1 must be > 0"),
+    ("pair_style magi\npair_coeff * * eos mie-gruneisen rho0 1 c0 0 s 1 gamma 1", r"c0 = 0 must be > 0"),
+    ("pair_style magi\npair_coeff * * eos mie-gruneisen rho0 1 c0 1 s 1", r"needs gamma"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength elastic-plastic shear 1 yield 0",
+     r"yield = 0 must be > 0"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength elastic-plastic shear 1",
+     r"needs yield"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength putty", r"unknown strength putty"),
+    ("pair_style magi\npair_coeff * * h -1 eos ideal-gas 1.4", r"h = -1 must be > 0"),
+    ("pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4\nrun 0", r"atom type 2 has 1 atoms but no pair_coeff"),
+    ("pair_style magi\n" + GAS + "fix s all magi/leapfrog cfl 1.5", r"cfl = 1.5 must be in \(0, 1\]"),
+    ("pair_style magi\n" + GAS + "fix s all magi/leapfrog cfl 0", r"cfl = 0 must be in \(0, 1\]"),
+    ("pair_style magi\n" + GAS + "fix s all magi/leapfrog tstop -1", r"tstop = -1 must be > 0"),
+    ("pair_style magi\n" + GAS + "fix s all magi/leapfrog warp 9", r"unknown keyword warp"),
+    ("pair_style magi\n" + GAS + "fix s all magi/leapfrog scheme euler", r"unknown scheme euler"),
+    ("pair_style zero 1.0\npair_coeff * *\nfix s all magi/leapfrog\nrun 0", r"requires pair_style magi"),
+    ("pair_style magi\n" + GAS + "fix m all magi/mirror xlo 0.0", r"needs a non-periodic x boundary"),
+]
+
+
+@pytest.mark.parametrize("setup,message", BAD_SOLVER_INPUT, ids=[m for _, m in BAD_SOLVER_INPUT])
+def test_bad_solver_input_gives_clear_error(setup, message):
+    import re
+    err = solver_error(setup)
+    assert re.search(message, err), err
+
+
+def test_unsupported_units_error():
+    lmp = env.lammps_instance()
+    try:
+        lmp.commands_string("units metal\natom_style magi\nregion b block 0 2 0 2 0 2\ncreate_box 1 b\n"
+                            "create_atoms 1 single 1 1 1\nmagi/set group all mass 1 rho 1 h 1\n"
+                            "pair_style magi\npair_coeff * * eos ideal-gas 1.4\nrun 0")
+    except Exception as exc:
+        assert "units metal not supported" in str(exc)
+    else:
+        raise AssertionError("no error")
+    finally:
+        lmp.close()
+
+
+def test_mirror_plane_outside_box_or_along_z_in_2d():
+    lmp = env.lammps_instance()
+    try:
+        lmp.commands_string("dimension 2\nboundary f f p\natom_style magi\nregion b block 0 2 0 2 -0.5 0.5\n"
+                            "create_box 1 b\nfix m all magi/mirror xlo -1.0")
+    except Exception as exc:
+        assert "lies outside the box" in str(exc)
+    else:
+        raise AssertionError("no error")
+    finally:
+        lmp.close()
