@@ -35,20 +35,6 @@ static constexpr double BIG_Y = 1.0e300;
 
 namespace {
 
-// State of one particle as the pair sums see it (possibly a mirror image).
-struct PState {
-  double x[3], v[3];
-  double m, rho, vol, p_r2, c, e, xi, h;
-  double t[6];    // S / rho^2
-};
-
-// Contributions of one interaction to one particle.
-struct Contrib {
-  double f[3] = {0, 0, 0};
-  double drho = 0, de = 0;
-  double L[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
-};
-
 inline void tdot(const double *t, const double *g, double *out)
 {
   out[0] = t[0] * g[0] + t[3] * g[1] + t[4] * g[2];
@@ -82,12 +68,17 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp)
   nstrength = 0;
   avec = nullptr;
   comm_stage = COMM_STATE;
+  work = nullptr;
+  accum = nullptr;
+  nmax_work = 0;
 }
 
 /* ---------------------------------------------------------------------- */
 
 PairMagi::~PairMagi()
 {
+  memory->destroy(work);
+  memory->destroy(accum);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -534,190 +525,207 @@ void PairMagi::eval()
   double **x = atom->x, **v = atom->v, **f = atom->f;
   const double *rmass = atom->rmass;
   const int *type = atom->type;
-  double *rho = avec->rho, *drho = avec->drho, *e = avec->e, *de = avec->de;
-  const double *h = avec->h, *p = avec->p, *cs = avec->cs, *divv = avec->divv;
+  const double *rho = avec->rho, *e = avec->e, *h = avec->h, *p = avec->p, *cs = avec->cs;
+  const double *divv = avec->divv;
+  double *drho = avec->drho, *de = avec->de;
   double **s = avec->s, **vgrad = avec->vgrad;
-  const int nlocal = atom->nlocal;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const magi::CubicSpline &kern = *kernel;
 
   double hmax_all = 0.0;
   for (double hm : hmax) hmax_all = std::max(hmax_all, hm);
   const double reach = magi::CubicSpline::support * hmax_all;
 
-  auto load = [&](int i, PState &q) {
-    for (int a = 0; a < 3; a++) {
-      q.x[a] = x[i][a];
-      q.v[a] = v[i][a];
+  // One contiguous record per atom (locals and ghosts) with everything the
+  // pair sums read, and one with everything they accumulate: a neighbor
+  // costs two cache-line regions instead of a dozen arrays, and the
+  // per-atom factors (V, P/rho^2, S/rho^2, 1/h, xi) are computed once per
+  // atom instead of once per pair.
+  if (atom->nmax > nmax_work) {
+    nmax_work = atom->nmax;
+    memory->destroy(work);
+    memory->destroy(accum);
+    memory->create(work, nmax_work, R_SIZE, "pair:work");
+    memory->create(accum, nmax_work, A_SIZE, "pair:accum");
+  }
+  const int nacc = NEWTON ? nall : nlocal;
+  for (int i = 0; i < nall; i++) {
+    double *w = work[i];
+    const double ir = 1.0 / rho[i];
+    for (int k = 0; k < 3; k++) {
+      w[R_X + k] = x[i][k];
+      w[R_V + k] = v[i][k];
     }
-    q.m = rmass[i];
-    q.rho = rho[i];
-    q.vol = q.m / q.rho;
-    const double ir2 = 1.0 / (q.rho * q.rho);
-    q.p_r2 = p[i] * ir2;
-    q.c = cs[i];
-    q.e = e[i];
-    q.h = h[i];
-    if (HEAT) q.xi = magi::heat_diffusivity(q.h, q.c, divv[i], g1, g2);
+    w[R_M] = rmass[i];
+    w[R_RHO] = rho[i];
+    w[R_VOL] = rmass[i] * ir;
+    w[R_PR2] = p[i] * ir * ir;
+    w[R_C] = cs[i];
+    w[R_E] = e[i];
+    w[R_H] = h[i];
+    w[R_IH] = 1.0 / h[i];
+    if (HEAT) w[R_XI] = magi::heat_diffusivity(h[i], cs[i], divv[i], g1, g2);
     if (STRENGTH)
-      for (int k = 0; k < 6; k++) q.t[k] = s[i][k] * ir2;
-  };
+      for (int k = 0; k < 6; k++) w[R_T + k] = s[i][k] * ir * ir;
+  }
+  const int nacc_cols = STRENGTH ? A_SIZE : A_L;
+  for (int i = 0; i < nacc; i++)
+    for (int k = 0; k < nacc_cols; k++) accum[i][k] = 0.0;
 
-  // One interaction a <-> b: adds to ca (on a) and cb (on b).
-  auto interact = [&](const PState &a, const PState &b, Contrib &ca, Contrib &cb) -> bool {
-    const double dx[3] = {a.x[0] - b.x[0], a.x[1] - b.x[1], a.x[2] - b.x[2]};
-    const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-    const double hij = 0.5 * (a.h + b.h);
-    if (rsq >= 4.0 * hij * hij) return false;
+  // One interaction a <-> b of two records: adds to ca (on a) and cb (on b).
+  auto interact = [&](const double *a, const double *b, double rsq, double hij, double *ca,
+                      double *cb) {
     const double r = std::sqrt(rsq);
-    const double fw = kern.grad_over_r(r, hij);
+    const double inv_r = 1.0 / r;
+    // equal smoothing lengths (the common case) reuse the atom's 1/h
+    const double inv_h = a[R_H] == b[R_H] ? a[R_IH] : 1.0 / hij;
+    const double fw = kern.grad_over_r_inv(r, inv_r, hij, inv_h);
+    const double dx[3] = {a[R_X] - b[R_X], a[R_X + 1] - b[R_X + 1], a[R_X + 2] - b[R_X + 2]};
     const double g[3] = {dx[0] * fw, dx[1] * fw, dx[2] * fw};    // grad_a W_ab
-    const double dv[3] = {a.v[0] - b.v[0], a.v[1] - b.v[1], a.v[2] - b.v[2]};
+    const double dv[3] = {a[R_V] - b[R_V], a[R_V + 1] - b[R_V + 1], a[R_V + 2] - b[R_V + 2]};
     const double vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
     const double vdotg = fw * vdotr;
+    const double ma = a[R_M], mb = b[R_M];
 
     // density rate: eq. (24) m_b v_ab . grad W, or eq. (19) rho_a V_b v_ab . grad W
     if (DENS == CONTINUITY_VOLUME) {
-      ca.drho += a.rho * b.vol * vdotg;
-      cb.drho += b.rho * a.vol * vdotg;
+      ca[A_DRHO] += a[R_RHO] * b[R_VOL] * vdotg;
+      cb[A_DRHO] += b[R_RHO] * a[R_VOL] * vdotg;
     } else {
-      ca.drho += b.m * vdotg;
-      cb.drho += a.m * vdotg;
+      ca[A_DRHO] += mb * vdotg;
+      cb[A_DRHO] += ma * vdotg;
     }
 
     double visc = 0.0;
     if (VISC)
-      visc = magi::monaghan_pi(vdotr, rsq, hij, 0.5 * (a.c + b.c), 0.5 * (a.rho + b.rho), alpha,
-                               beta, eps_visc);
+      visc = magi::monaghan_pi(vdotr, rsq, hij, 0.5 * (a[R_C] + b[R_C]), 0.5 * (a[R_RHO] + b[R_RHO]),
+                               alpha, beta, eps_visc);
 
-    // momentum, eq. (20): f_a = -m_a m_b [(P_a/rho_a^2 + P_b/rho_b^2 + Pi) g - (S_a/rho_a^2 + S_b/rho_b^2) g]
-    const double iso = a.p_r2 + b.p_r2 + visc;
-    const double mm = a.m * b.m;
+    // momentum, eq. (20):
+    // f_a = -m_a m_b [(P_a/rho_a^2 + P_b/rho_b^2 + Pi) g - (S_a/rho_a^2 + S_b/rho_b^2) g]
+    const double iso = a[R_PR2] + b[R_PR2] + visc;
+    const double mm = ma * mb;
     double fa[3] = {-mm * iso * g[0], -mm * iso * g[1], -mm * iso * g[2]};
-    double wa = a.p_r2 * vdotg, wb = b.p_r2 * vdotg;    // work terms of eq. (21)
+    double wa = a[R_PR2] * vdotg, wb = b[R_PR2] * vdotg;    // work terms of eq. (21)
     if (STRENGTH) {
       double ta[3], tb[3];
-      tdot(a.t, g, ta);
-      tdot(b.t, g, tb);
+      tdot(a + R_T, g, ta);
+      tdot(b + R_T, g, tb);
       for (int k = 0; k < 3; k++) fa[k] += mm * (ta[k] + tb[k]);
       wa -= dv[0] * ta[0] + dv[1] * ta[1] + dv[2] * ta[2];
       wb -= dv[0] * tb[0] + dv[1] * tb[1] + dv[2] * tb[2];
       // velocity gradient L^ab = sum V_j (v_j - v_i)^a grad^b W_ij (eq. 36)
       for (int aa = 0; aa < 3; aa++)
         for (int bb = 0; bb < 3; bb++) {
-          ca.L[3 * aa + bb] -= b.vol * dv[aa] * g[bb];
-          cb.L[3 * aa + bb] -= a.vol * dv[aa] * g[bb];
+          ca[A_L + 3 * aa + bb] -= b[R_VOL] * dv[aa] * g[bb];
+          cb[A_L + 3 * aa + bb] -= a[R_VOL] * dv[aa] * g[bb];
         }
     }
     for (int k = 0; k < 3; k++) {
-      ca.f[k] += fa[k];
-      cb.f[k] -= fa[k];
+      ca[A_F + k] += fa[k];
+      cb[A_F + k] -= fa[k];
     }
 
-    // energy, eq. (21) with viscous heating: de_a = m_b [sigma_a/rho_a^2 : v_ab (x) g + Pi/2 v_ab . g]
+    // energy, eq. (21) with viscous heating:
+    // de_a = m_b [sigma_a/rho_a^2 : v_ab (x) g + Pi/2 v_ab . g]
     const double vh = 0.5 * visc * vdotg;
-    ca.de += b.m * (wa + vh);
-    cb.de += a.m * (wb + vh);
+    ca[A_DE] += mb * (wa + vh);
+    cb[A_DE] += ma * (wb + vh);
 
     if (HEAT) {
-      const double hp = magi::heat_pair(0.5 * (a.xi + b.xi), 0.5 * (a.rho + b.rho), fw * rsq, rsq,
-                                        hij, eps_heat);
-      ca.de += b.m * hp * (a.e - b.e);
-      cb.de += a.m * hp * (b.e - a.e);
+      const double hp = magi::heat_pair(0.5 * (a[R_XI] + b[R_XI]), 0.5 * (a[R_RHO] + b[R_RHO]),
+                                        fw * rsq, rsq, hij, eps_heat);
+      ca[A_DE] += mb * hp * (a[R_E] - b[R_E]);
+      cb[A_DE] += ma * hp * (b[R_E] - a[R_E]);
     }
-    return true;
   };
 
-  // image of q in the planes of mask P: positions and normal velocities
-  // reflected, S' = M S M
-  auto reflect_state = [&](const PState &q, int P, PState &out) {
-    out = q;
+  // image of record q in the planes of mask P: positions and normal
+  // velocities reflected, S' = M S M
+  auto reflect_record = [&](const double *q, int P, double *out) {
+    for (int k = 0; k < R_SIZE; k++) out[k] = q[k];
     for (size_t k = 0; k < planes.size(); k++) {
       if (!(P & (1 << k))) continue;
       const int ax = planes[k].axis;
-      out.x[ax] = 2.0 * planes[k].coord - out.x[ax];
-      out.v[ax] = -out.v[ax];
+      out[R_X + ax] = 2.0 * planes[k].coord - out[R_X + ax];
+      out[R_V + ax] = -out[R_V + ax];
       if (STRENGTH) {
         // off-diagonal components with one index along ax change sign
-        if (ax == 0) {
-          out.t[3] = -out.t[3];
-          out.t[4] = -out.t[4];
-        } else if (ax == 1) {
-          out.t[3] = -out.t[3];
-          out.t[5] = -out.t[5];
-        } else {
-          out.t[4] = -out.t[4];
-          out.t[5] = -out.t[5];
-        }
+        const int c1 = ax == 2 ? 4 : 3, c2 = ax == 0 ? 4 : 5;
+        out[R_T + c1] = -out[R_T + c1];
+        out[R_T + c2] = -out[R_T + c2];
       }
     }
   };
-  // a contribution to an image, mapped back onto the real particle
-  auto reflect_contrib = [&](Contrib &c, int P) {
+  // add a contribution to an image onto the real particle (reflected back)
+  auto add_reflected = [&](const double *c, int P, double *to) {
     int sg[3] = {1, 1, 1};
     for (size_t k = 0; k < planes.size(); k++)
       if (P & (1 << k)) sg[planes[k].axis] = -sg[planes[k].axis];
-    for (int a = 0; a < 3; a++) {
-      c.f[a] *= sg[a];
-      if (STRENGTH)
-        for (int b = 0; b < 3; b++) c.L[3 * a + b] *= sg[a] * sg[b];
-    }
-  };
-  auto apply = [&](int i, const Contrib &c) {
-    for (int k = 0; k < 3; k++) f[i][k] += c.f[k];
-    drho[i] += c.drho;
-    de[i] += c.de;
+    for (int a = 0; a < 3; a++) to[A_F + a] += sg[a] * c[A_F + a];
+    to[A_DRHO] += c[A_DRHO];
+    to[A_DE] += c[A_DE];
     if (STRENGTH)
-      for (int k = 0; k < 9; k++) vgrad[i][k] += c.L[k];
+      for (int a = 0; a < 3; a++)
+        for (int b = 0; b < 3; b++) to[A_L + 3 * a + b] += sg[a] * sg[b] * c[A_L + 3 * a + b];
   };
 
   const int inum = list->inum;
   const int *ilist = list->ilist, *numneigh = list->numneigh;
   int **firstneigh = list->firstneigh;
-  PState pi, pj, img;
+  double img[R_SIZE], cimg[A_SIZE], discard[A_SIZE];
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
-    load(i, pi);
-    Contrib ci;
-    const int maski = MIRROR ? plane_mask(pi.x, reach) : 0;
+    const double *wi = work[i];
+    double ci[A_SIZE] = {0.0};
+    const int maski = MIRROR ? plane_mask(wi + R_X, reach) : 0;
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double *wj = work[j];
+      const double dx = wi[R_X] - wj[R_X], dy = wi[R_X + 1] - wj[R_X + 1],
+                   dz = wi[R_X + 2] - wj[R_X + 2];
       const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutsq[type[i]][type[j]]) continue;
-      const double hij = 0.5 * (h[i] + h[j]);
-      // images are never closer than the particle itself
+      const double hij = 0.5 * (wi[R_H] + wj[R_H]);
+      // the kernel's support; images are never closer than the particle itself
       if (rsq >= 4.0 * hij * hij) continue;
-      load(j, pj);
-      Contrib cj;
-      interact(pi, pj, ci, cj);
+      double *cj = (NEWTON || j < nlocal) ? accum[j] : discard;
+      interact(wi, wj, rsq, hij, ci, cj);
       if (MIRROR) {
-        const int common = maski & plane_mask(pj.x, reach);
+        const int common = maski & plane_mask(wj + R_X, reach);
         for (int P = common; P; P = (P - 1) & common) {
-          reflect_state(pj, P, img);
-          Contrib cimg;
-          if (interact(pi, img, ci, cimg)) {
-            // j feels i's image as i feels j's image, reflected
-            reflect_contrib(cimg, P);
-            for (int k = 0; k < 3; k++) cj.f[k] += cimg.f[k];
-            cj.drho += cimg.drho;
-            cj.de += cimg.de;
-            if (STRENGTH)
-              for (int k = 0; k < 9; k++) cj.L[k] += cimg.L[k];
-          }
+          reflect_record(wj, P, img);
+          double d2 = 0.0;
+          for (int k = 0; k < 3; k++) d2 += (wi[R_X + k] - img[R_X + k]) * (wi[R_X + k] - img[R_X + k]);
+          if (d2 >= 4.0 * hij * hij) continue;
+          for (int k = 0; k < A_SIZE; k++) cimg[k] = 0.0;
+          // j feels i's image as i feels j's image, reflected
+          interact(wi, img, d2, hij, ci, cimg);
+          add_reflected(cimg, P, cj);
         }
       }
-      if (NEWTON || j < nlocal) apply(j, cj);
     }
     if (MIRROR)
       for (int P = maski; P; P = (P - 1) & maski) {
-        reflect_state(pi, P, img);
-        Contrib unused;
-        interact(pi, img, ci, unused);
+        reflect_record(wi, P, img);
+        double d2 = 0.0;
+        for (int k = 0; k < 3; k++) d2 += (wi[R_X + k] - img[R_X + k]) * (wi[R_X + k] - img[R_X + k]);
+        if (d2 >= 4.0 * wi[R_H] * wi[R_H]) continue;
+        interact(wi, img, d2, wi[R_H], ci, discard);
       }
-    apply(i, ci);
+    double *acci = accum[i];
+    for (int k = 0; k < nacc_cols; k++) acci[k] += ci[k];
+  }
+
+  for (int i = 0; i < nacc; i++) {
+    const double *a = accum[i];
+    for (int k = 0; k < 3; k++) f[i][k] += a[A_F + k];
+    drho[i] += a[A_DRHO];
+    de[i] += a[A_DE];
+    if (STRENGTH)
+      for (int k = 0; k < 9; k++) vgrad[i][k] += a[A_L + k];
   }
 }
 
@@ -934,5 +942,5 @@ std::string PairMagi::describe_terms() const
 
 double PairMagi::memory_usage()
 {
-  return Pair::memory_usage();
+  return Pair::memory_usage() + static_cast<double>(nmax_work) * (R_SIZE + A_SIZE) * sizeof(double);
 }

@@ -90,6 +90,12 @@ class PairMagi : public Pair {
   std::vector<Plane> planes;
 
   AtomVecMagi *avec;
+  // per-atom records of the pair sums: what they read (R_*) and what they
+  // accumulate (A_*), one contiguous row per atom
+  enum { R_X = 0, R_V = 3, R_M = 6, R_RHO, R_VOL, R_PR2, R_C, R_E, R_H, R_IH, R_XI, R_T, R_SIZE = R_T + 6 };
+  enum { A_F = 0, A_DRHO = 3, A_DE, A_L, A_SIZE = A_L + 9 };
+  double **work, **accum;
+  int nmax_work;
   int comm_stage;                 // what pack/unpack (forward/reverse) moves
   enum { COMM_STATE, COMM_RHO };
 

@@ -39,6 +39,23 @@ class CubicSpline {
     return sigma * f / hpow(h);
   }
 
+  // (dW/dr)/r from r, its inverse and the inverse of h: the form the pair
+  // loop uses (no division inside). Same value as grad_over_r(r, h).
+  double grad_over_r_inv(double r, double inv_r, double h, double inv_h) const
+  {
+    const double q = r * inv_h;
+    double g;    // f'(q)/q, written with 1/q = h/r
+    if (q < 1.0)
+      g = -2.0 + 1.5 * q;
+    else if (q < 2.0) {
+      const double t = 2.0 - q;
+      g = -0.5 * t * t * h * inv_r;
+    } else
+      return 0.0;
+    const double ih2 = inv_h * inv_h;
+    return sigma * g * ih2 * (dim == 1 ? inv_h : dim == 2 ? ih2 : ih2 * inv_h);
+  }
+
   // (dW/dr)/r, so that grad_i W_ij = (x_i - x_j) * grad_over_r(r_ij, h).
   // Finite at r = 0 (-2 sigma/h^(d+2)); negative inside the support.
   double grad_over_r(double r, double h) const

@@ -96,3 +96,12 @@ TEST(Kernel, NormalisationConstants)
   EXPECT_DOUBLE_EQ(CubicSpline::normalisation(2), 15.0 / (7.0 * pi));
   EXPECT_DOUBLE_EQ(CubicSpline::normalisation(3), 3.0 / (2.0 * pi));
 }
+
+TEST_P(KernelDim, DivisionFreeGradientAgrees)
+{
+  const CubicSpline k(GetParam());
+  for (double h : {0.7, 1.0, 2.3})
+    for (double r = 0.01; r < 2.0 * h; r += 0.013 * h)
+      EXPECT_NEAR(k.grad_over_r_inv(r, 1.0 / r, h, 1.0 / h), k.grad_over_r(r, h),
+                  1e-12 * std::fabs(k.grad_over_r(0.0, h)));
+}

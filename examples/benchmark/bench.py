@@ -1,0 +1,165 @@
+"""Throughput of pair_style magi against stock LAMMPS SPH styles, on the same
+particles, cutoffs and neighbor settings, in one process.
+
+    python bench.py [--steps N] [--case gas|solid2|solid4|all]
+    mpirun -np 2 python bench.py ...          (same, on 2 ranks)
+
+gas    : the shock-tube lattice of examples/PACKAGES/sph/shock_tube/shock3d.lmp
+         (16,064 particles, spacing 1, kernel support 4) with
+         pair sph/rhosum + sph/idealgas + fix sph, against pair magi (ideal gas,
+         continuity density, viscosity) + fix magi/leapfrog.
+solid2 : ARMCO iron rod, radius 3.8 mm, length 25.4 mm, simple cubic 0.38 mm
+solid4   (about 21,000 particles), support 2 or 4 spacings, moving at 221 m/s:
+         pair smd/ulsph (linear EOS, linear-plastic strength) + fix
+         smd/integrate_ulsph, against pair magi (linear EOS, elastic-plastic)
+         + fix magi/leapfrog.
+Prints katom-step/s of each and the ratio magi/stock.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import time
+
+# numpy's OpenBLAS threads spin on the cores LAMMPS runs on; the benchmark
+# does no linear algebra
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+from mpi4py import MPI
+
+from magisph import env
+
+GAS_LATTICE = """
+units lj
+boundary s p p
+{style}
+region box block -100 150 -4 4 -4 4 units box
+create_box 2 box
+lattice sc 1.0
+create_atoms 1 box
+region right block 1 EDGE EDGE EDGE EDGE EDGE units box
+set region right type 2
+neighbor 0.5 bin
+neigh_modify every 5 delay 0 check yes
+"""
+
+GAS_STOCK = GAS_LATTICE.format(style="atom_style sph") + """
+mass 1 1
+mass 2 0.25
+set type 1 sph/e 2.5
+set type 2 sph/e 0.625
+set type 1 sph/rho 1.0
+set type 2 sph/rho 0.25
+pair_style hybrid/overlay sph/rhosum 1 sph/idealgas
+pair_coeff * * sph/rhosum 4.0
+pair_coeff * * sph/idealgas 0.75 4.0
+fix integration_fix all sph
+fix 1 all setforce NULL 0.0 0.0
+timestep 0.05
+"""
+
+GAS_MAGI = GAS_LATTICE.format(style="atom_style magi\natom_modify map array") + """
+magi/set type 1 mass 1.0 rho 1.0 e 2.5 h 2.0
+magi/set type 2 mass 0.25 rho 0.25 e 0.625 h 2.0
+pair_style magi density continuity viscosity 0.75 0.0 0.1
+pair_coeff * * eos ideal-gas 1.4
+fix 1 all setforce NULL 0.0 0.0
+fix step all magi/leapfrog cfl 0.3
+"""
+
+# ARMCO iron in SI units: rho0 7890 kg/m^3, bulk sound speed 4569 m/s,
+# G = 81.8 GPa, Y0 = 0.35 GPa (see docs/performance.md for sources)
+ROD = """
+units si
+dimension 3
+boundary s s s
+{style}
+atom_modify map array
+lattice sc 0.00038
+region rod cylinder z 0 0 0.0038 0 0.0254 units box
+region box block -0.005 0.005 -0.005 0.005 -0.001 0.027 units box
+create_box 1 box
+create_atoms 1 region rod
+neighbor {skin} bin
+neigh_modify every 5 delay 0 check yes
+velocity all set 0 0 -221.0 units box
+"""
+
+
+def solid_stock(support):
+    d = support * 0.00038
+    return ROD.format(style="atom_style smd\ncomm_modify vel yes", skin=0.1 * d) + f"""
+set group all volume {0.00038 ** 3}
+set group all smd/mass/density 7890
+set group all diameter {d}
+set group all smd/contact/radius {0.00019}
+pair_style smd/ulsph *DENSITY_CONTINUITY *VELOCITY_GRADIENT *NO_GRADIENT_CORRECTION
+pair_coeff 1 1 *COMMON 7890 4569 0.5 1.0 0.0 &
+           *EOS_LINEAR &
+           *STRENGTH_LINEAR_PLASTIC 81.8e9 0.35e9 0.0 &
+           *END
+fix integration_fix all smd/integrate_ulsph
+timestep 1e-8
+"""
+
+
+def solid_magi(support):
+    d = support * 0.00038
+    return ROD.format(style="atom_style magi", skin=0.1 * d) + f"""
+magi/set group all mass {7890 * 0.00038 ** 3} rho 7890 e 0 h {d / 2}
+pair_style magi density continuity viscosity 0.5 1.0 0.1
+pair_coeff 1 1 eos linear rho0 7890 c0 4569 strength elastic-plastic shear 81.8e9 yield 0.35e9
+fix step all magi/leapfrog cfl 0.3
+"""
+
+
+def measure(setup: str, steps: int, comm) -> dict:
+    lmp = env.lammps_instance(comm=comm)
+    lmp.commands_string(setup)
+    lmp.command("run 10")     # warm-up: neighbor lists, memory
+    comm.Barrier()
+    t0 = time.perf_counter()
+    lmp.command(f"run {steps} pre no post no")
+    comm.Barrier()
+    wall = time.perf_counter() - t0
+    natoms = lmp.get_natoms()
+    out = {"natoms": natoms, "steps": steps, "wall_s": wall,
+           "katom_step_per_s": natoms * steps / wall / 1e3}
+    lmp.close()
+    return out
+
+
+CASES = {
+    "gas": (GAS_STOCK, GAS_MAGI, "sph/rhosum + sph/idealgas"),
+    "solid2": (solid_stock(2), solid_magi(2), "smd/ulsph"),
+    "solid4": (solid_stock(4), solid_magi(4), "smd/ulsph"),
+}
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--steps", type=int, default=100)
+    ap.add_argument("--case", default="all", choices=["all", *CASES])
+    ap.add_argument("--json", help="write the results to this file")
+    args = ap.parse_args()
+    comm = MPI.COMM_WORLD
+    results = {}
+    for name in CASES if args.case == "all" else [args.case]:
+        stock, magi, label = CASES[name]
+        a = measure(stock, args.steps, comm)
+        b = measure(magi, args.steps, comm)
+        ratio = b["katom_step_per_s"] / a["katom_step_per_s"]
+        results[name] = {"stock": a, "magi": b, "ratio": ratio, "ranks": comm.size}
+        if comm.rank == 0:
+            print(f"{name:7s} {a['natoms']:6d} atoms, {comm.size} rank(s): {label}: "
+                  f"{a['katom_step_per_s']:9.1f} katom-step/s; magi: {b['katom_step_per_s']:9.1f} "
+                  f"katom-step/s; ratio {ratio:.2f}", flush=True)
+    if comm.rank == 0 and args.json:
+        with open(args.json, "w") as fh:
+            json.dump(results, fh, indent=1)
+
+
+if __name__ == "__main__":
+    main()
