@@ -360,8 +360,14 @@ void PairMagi::init_style()
                    total[t]);
   }
   nstrength = 0;
+  shear.assign(ntypes + 1, 0.0);
+  strength_c2.assign(ntypes + 1, 0.0);
   for (int t = 1; t <= ntypes; t++)
-    if (strength[t]) nstrength++;
+    if (strength[t]) {
+      nstrength++;
+      shear[t] = strength[t]->shear_modulus();
+      strength_c2[t] = 4.0 * shear[t] / 3.0;
+    }
 
   // smoothing lengths: pair_coeff h overrides the per-atom values of a type
   double *h = avec->h, *rho = avec->rho, *rmass = atom->rmass;
@@ -416,34 +422,6 @@ void PairMagi::set_wall_heating(bool on, double a, double b, double eps)
 }
 
 /* ---------------------------------------------------------------------- */
-
-void PairMagi::update_eos(int i)
-{
-  const int t = atom->type[i];
-  double p, c;
-  eos[t]->evaluate(avec->rho[i], avec->e[i], p, c);
-  if (strength[t]) c = std::sqrt(c * c + 4.0 * strength[t]->shear_modulus() / (3.0 * avec->rho[i]));
-  avec->p[i] = p;
-  avec->cs[i] = c;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairMagi::stress_rate(int i, const double *s, double *ds) const
-{
-  const magi::Strength *m = strength[atom->type[i]].get();
-  if (!m) {
-    for (int k = 0; k < 6; k++) ds[k] = 0.0;
-    return;
-  }
-  magi::jaumann_rate(avec->vgrad[i], s, m->shear_modulus(), ds);
-}
-
-void PairMagi::plastic_return(int i, double *s, double &epsp) const
-{
-  const magi::Strength *m = strength[atom->type[i]].get();
-  if (m) m->plastic_return(s, epsp);
-}
 
 /* ----------------------------------------------------------------------
    bitmask of the mirror planes within reach of position x
@@ -568,7 +546,7 @@ void PairMagi::eval()
     if (STRENGTH)
       for (int k = 0; k < 6; k++) w[R_T + k] = s[i][k] * ir * ir;
   }
-  const int nacc_cols = STRENGTH ? A_SIZE : A_L;
+  const int nacc_cols = STRENGTH ? A_L + 9 : A_L;
   for (int i = 0; i < nacc; i++)
     for (int k = 0; k < nacc_cols; k++) accum[i][k] = 0.0;
 

@@ -9,19 +9,20 @@
 #ifndef LMP_PAIR_MAGI_H
 #define LMP_PAIR_MAGI_H
 
+#include "atom.h"
+#include "atom_vec_magi.h"
 #include "pair.h"
 
 #include "physics/eos.h"
 #include "physics/kernel.h"
 #include "physics/strength.h"
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
-
-class AtomVecMagi;
 
 class PairMagi : public Pair {
  public:
@@ -59,12 +60,31 @@ class PairMagi : public Pair {
   void set_planes(const std::vector<Plane> &p) { planes = p; }
   // Pressure and sound speed of atom i from its EOS (sound speed includes the
   // elastic part for solids: c^2 = c_eos^2 + 4G/(3 rho)).
-  void update_eos(int i);
+  void update_eos(int i)
+  {
+    const int t = atom->type[i];
+    double p, c;
+    eos[t]->evaluate(avec->rho[i], avec->e[i], p, c);
+    if (strength[t]) c = std::sqrt(c * c + strength_c2[t] / avec->rho[i]);
+    avec->p[i] = p;
+    avec->cs[i] = c;
+  }
   // Jaumann rate dS/dt of atom i for deviatoric stress s (eqs. 35-38
   // corrected) from its velocity gradient; zero for types without strength.
-  void stress_rate(int i, const double *s, double *ds) const;
+  void stress_rate(int i, const double *s, double *ds) const
+  {
+    const int t = atom->type[i];
+    if (strength[t])
+      magi::jaumann_rate(avec->vgrad[i], s, shear[t], ds);
+    else
+      for (int k = 0; k < 6; k++) ds[k] = 0.0;
+  }
   // Plastic return of eq. (39) for atom i's material, adding to epsp.
-  void plastic_return(int i, double *s, double &epsp) const;
+  void plastic_return(int i, double *s, double &epsp) const
+  {
+    const magi::Strength *m = strength[atom->type[i]].get();
+    if (m) m->plastic_return(s, epsp);
+  }
   bool has_strength(int type) const { return strength[type] != nullptr; }
   bool any_strength() const { return nstrength > 0; }
   DensityMode density_mode() const { return density; }
@@ -87,13 +107,17 @@ class PairMagi : public Pair {
   std::vector<double> htype;      // pair_coeff h (0 = per-atom h as set)
   std::vector<double> hmax;       // largest per-atom h of each type
   int nstrength;
+  std::vector<double> shear, strength_c2;    // per type: G and 4G/3
   std::vector<Plane> planes;
 
   AtomVecMagi *avec;
   // per-atom records of the pair sums: what they read (R_*) and what they
-  // accumulate (A_*), one contiguous row per atom
-  enum { R_X = 0, R_V = 3, R_M = 6, R_RHO, R_VOL, R_PR2, R_C, R_E, R_H, R_IH, R_XI, R_T, R_SIZE = R_T + 6 };
-  enum { A_F = 0, A_DRHO = 3, A_DE, A_L, A_SIZE = A_L + 9 };
+  // accumulate (A_*), one contiguous row per atom; ordered so that the
+  // first 64 bytes hold what every neighbor needs, rows padded to whole
+  // cache lines
+  enum { R_X = 0, R_H = 3, R_V = 4, R_M = 7, R_PR2, R_VOL, R_RHO, R_C, R_IH, R_T, R_E = R_T + 6, R_XI,
+         R_SIZE = 24 };
+  enum { A_F = 0, A_DRHO = 3, A_DE, A_L, A_SIZE = 16 };
   double **work, **accum;
   int nmax_work;
   int comm_stage;                 // what pack/unpack (forward/reverse) moves

@@ -22,7 +22,22 @@ double von_mises(const double *s);
 // Jaumann rate of the deviatoric stress (report eqs. 35-38, corrected):
 //   dS/dt = 2 G (D - tr(D)/3 I) + W S - S W,
 //   D = (L + L^T)/2, W = (L - L^T)/2.
-void jaumann_rate(const double *L, const double *s, double shear, double *ds);
+// Inline and written out per component: it runs twice per atom and step.
+inline void jaumann_rate(const double *L, const double *s, double shear, double *ds)
+{
+  // spin components W_xy, W_xz, W_yz (W antisymmetric)
+  const double wxy = 0.5 * (L[1] - L[3]), wxz = 0.5 * (L[2] - L[6]), wyz = 0.5 * (L[5] - L[7]);
+  const double trd3 = (L[0] + L[4] + L[8]) / 3.0;
+  const double g2 = 2.0 * shear;
+  const double sxx = s[0], syy = s[1], szz = s[2], sxy = s[3], sxz = s[4], syz = s[5];
+  // (W S - S W)_ab for symmetric S
+  ds[0] = g2 * (L[0] - trd3) + 2.0 * (wxy * sxy + wxz * sxz);
+  ds[1] = g2 * (L[4] - trd3) + 2.0 * (-wxy * sxy + wyz * syz);
+  ds[2] = g2 * (L[8] - trd3) - 2.0 * (wxz * sxz + wyz * syz);
+  ds[3] = shear * (L[1] + L[3]) + wxy * (syy - sxx) + wxz * syz + wyz * sxz;
+  ds[4] = shear * (L[2] + L[6]) + wxz * (szz - sxx) + wxy * syz - wyz * sxy;
+  ds[5] = shear * (L[5] + L[7]) + wyz * (szz - syy) - wxy * sxz - wxz * sxy;
+}
 
 class Strength {
  public:
