@@ -381,3 +381,66 @@ def test_mirror_plane_outside_box_or_along_z_in_2d():
         raise AssertionError("no error")
     finally:
         lmp.close()
+
+
+# ---------------------------------------------------------------- options
+
+def test_newton_off_equals_newton_on():
+    def run(newton):
+        lmp = env.lammps_instance()
+        x, e, v, box = blast_2d(True)
+        scenes.load(lmp, f"newton {newton}\n" + scenes.HEADER_3D.format(b="s s p").replace("dimension 3", "dimension 2"),
+                    x=x, mass=1.0, rho=1.0, e=e, h=1.5, v=v, box=box)
+        lmp.commands_string(blast_commands(True))
+        lmp.command("run 20")
+        st = scenes.state(lmp)
+        lmp.close()
+        return st
+    a, b = run("on"), run("off")
+    for name in ("x", "v", "rho", "e", "s"):
+        scale = np.abs(a[name]).max()
+        assert np.abs(a[name] - b[name]).max() <= 1e-11 * scale, name
+
+
+def test_summation_density_on_lattice_and_with_mirrors():
+    """Summation density (eq. 23) gives the lattice density in the interior
+    (h = 2 dx: the kernel sum is exact there), less at free surfaces, and a
+    mirror plane restores the full value at the plane."""
+    n, dx = 10, 1.0
+    x = lattice((n, n, 1), dx, dim=2)
+    lmp = env.lammps_instance()
+    scenes.load(lmp, scenes.HEADER_3D.format(b="fs fs p").replace("dimension 3", "dimension 2"), x=x,
+                mass=1.0, rho=1.0, e=0.0, h=2.0, box=((0, n + 2.0), (0, n + 2.0), (-0.5, 0.5)))
+    lmp.commands_string("""
+        pair_style magi density summation viscosity off
+        pair_coeff 1 1 eos linear rho0 1.0 c0 1.0
+        fix walls all magi/mirror xlo EDGE ylo EDGE
+        fix step all magi/leapfrog
+        run 0
+    """)
+    st = scenes.state(lmp)
+    lmp.close()
+    xs, ys = st["x"][:, 0], st["x"][:, 1]
+    # within 4 dx of the mirrored faces and away from the free faces: full density
+    inner = (xs < 4) & (ys < 4)
+    assert np.allclose(st["rho"][inner], 1.0, atol=2e-3)
+    corner_free = (xs > n - 1) & (ys > n - 1)
+    assert np.all(st["rho"][corner_free] < 0.6)
+
+
+def test_atoms_leaving_a_fixed_box_are_removed_and_counted():
+    x = lattice((4, 4, 1), 1.0, dim=2)
+    v = np.zeros_like(x)
+    v[x[:, 0] > 3, 0] = 5.0       # the right column flies out through xhi
+    lmp = env.lammps_instance()
+    scenes.load(lmp, scenes.HEADER_3D.format(b="f f p").replace("dimension 3", "dimension 2"), x=x,
+                mass=1.0, rho=1.0, e=0.01, h=1.0, v=v, box=((0, 4.5), (0, 4.0), (-0.5, 0.5)))
+    lmp.commands_string("""
+        pair_style magi
+        pair_coeff 1 1 eos ideal-gas 1.4
+        fix step all magi/leapfrog dtmax 0.05
+        run 40
+    """)
+    assert lmp.get_natoms() == 12
+    assert lmp.numpy.extract_fix("step", 0, 1, 2) == 4.0
+    lmp.close()

@@ -20,8 +20,10 @@ std::string ElasticStrength::describe() const
 
 bool ElasticPlasticStrength::plastic_return(double *s, double &epsp) const
 {
-  const double seq = von_mises(s);
-  if (seq <= y0) return false;
+  // compare squares first: most calls are elastic and need no sqrt
+  const double seq2 = 1.5 * double_dot(s);
+  if (seq2 <= y0 * y0) return false;
+  const double seq = std::sqrt(seq2);
   const double scale = y0 / seq;
   for (int k = 0; k < 6; ++k) s[k] *= scale;
   epsp += (seq - y0) / (3.0 * g);
