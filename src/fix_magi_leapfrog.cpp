@@ -183,7 +183,7 @@ void FixMagiLeapfrog::setup(int /*vflag*/)
 {
   apply_offsets(-1.0);
   // a fresh start has no divergence yet: take it from the setup force
-  if (!rates_valid) update_divergence();
+  if (!rates_valid && wallheat) update_divergence();
   rates_valid = 1;
   stopped = 0;
   if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
@@ -297,7 +297,8 @@ void FixMagiLeapfrog::final_integrate()
     }
     pair->update_eos(i);
   }
-  update_divergence();
+  // the divergence feeds only the wall heating of the next step
+  if (wallheat) update_divergence();
 }
 
 void FixMagiLeapfrog::update_divergence()

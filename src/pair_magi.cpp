@@ -586,18 +586,25 @@ void PairMagi::eval()
     double fa[3] = {-mm * iso * g[0], -mm * iso * g[1], -mm * iso * g[2]};
     double wa = a[R_PR2] * vdotg, wb = b[R_PR2] * vdotg;    // work terms of eq. (21)
     if (STRENGTH) {
-      double ta[3], tb[3];
-      tdot(a + R_T, g, ta);
-      tdot(b + R_T, g, tb);
-      for (int k = 0; k < 3; k++) fa[k] += mm * (ta[k] + tb[k]);
-      wa -= dv[0] * ta[0] + dv[1] * ta[1] + dv[2] * ta[2];
-      wb -= dv[0] * tb[0] + dv[1] * tb[1] + dv[2] * tb[2];
-      // velocity gradient L^ab = sum V_j (v_j - v_i)^a grad^b W_ij (eq. 36)
+      // (S_a/rho_a^2 + S_b/rho_b^2) g for the force
+      double tsum[6], tg[3];
+      for (int k = 0; k < 6; k++) tsum[k] = a[R_T + k] + b[R_T + k];
+      tdot(tsum, g, tg);
+      for (int k = 0; k < 3; k++) fa[k] += mm * tg[k];
+      // dv (x) g serves the work terms S : (dv (x) g) and the velocity
+      // gradient L^ab = sum V_j (v_j - v_i)^a grad^b W_ij (eq. 36)
+      double dvg[9];
       for (int aa = 0; aa < 3; aa++)
-        for (int bb = 0; bb < 3; bb++) {
-          ca[A_L + 3 * aa + bb] -= b[R_VOL] * dv[aa] * g[bb];
-          cb[A_L + 3 * aa + bb] -= a[R_VOL] * dv[aa] * g[bb];
-        }
+        for (int bb = 0; bb < 3; bb++) dvg[3 * aa + bb] = dv[aa] * g[bb];
+      const double *ta = a + R_T, *tb = b + R_T;
+      const double sxy = dvg[1] + dvg[3], sxz = dvg[2] + dvg[6], syz = dvg[5] + dvg[7];
+      wa -= ta[0] * dvg[0] + ta[1] * dvg[4] + ta[2] * dvg[8] + ta[3] * sxy + ta[4] * sxz + ta[5] * syz;
+      wb -= tb[0] * dvg[0] + tb[1] * dvg[4] + tb[2] * dvg[8] + tb[3] * sxy + tb[4] * sxz + tb[5] * syz;
+      const double va = a[R_VOL], vb = b[R_VOL];
+      for (int k = 0; k < 9; k++) {
+        ca[A_L + k] -= vb * dvg[k];
+        cb[A_L + k] -= va * dvg[k];
+      }
     }
     for (int k = 0; k < 3; k++) {
       ca[A_F + k] += fa[k];
