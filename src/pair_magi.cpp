@@ -54,17 +54,12 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp)
   comm_forward = 0;
   comm_reverse = 0;
 
-  density = CONTINUITY;
-  viscosity = 1;
-  alpha = 0.5;
-  beta = 1.0;
-  eps_visc = 0.1;
+  default_settings();
   wallheat = 0;
   g1 = 0.5;
   g2 = 1.0;
   eps_heat = 0.1;
   dimension = 3;
-  kernel_dim = 0;
   nstrength = 0;
   avec = nullptr;
   comm_stage = COMM_STATE;
@@ -106,6 +101,20 @@ void PairMagi::allocate()
 }
 
 /* ----------------------------------------------------------------------
+   the defaults of pair_style magi (the report's viscosity)
+------------------------------------------------------------------------- */
+
+void PairMagi::default_settings()
+{
+  density = CONTINUITY;
+  viscosity = 1;
+  alpha = 0.5;
+  beta = 1.0;
+  eps_visc = 0.1;
+  kernel_dim = 0;
+}
+
+/* ----------------------------------------------------------------------
    pair_style magi [density continuity|continuity/volume|summation]
                    [viscosity alpha beta eps | viscosity off] [kernel cubic]
 ------------------------------------------------------------------------- */
@@ -115,12 +124,7 @@ void PairMagi::settings(int narg, char **arg)
   // allocated here already so that a type without pair_coeff gets the
   // named error of init_style() rather than a generic one
   if (!allocated && domain->box_exist) allocate();
-  density = CONTINUITY;
-  viscosity = 1;
-  alpha = 0.5;
-  beta = 1.0;
-  eps_visc = 0.1;
-  kernel_dim = 0;
+  default_settings();
 
   int iarg = 0;
   while (iarg < narg) {

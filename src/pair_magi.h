@@ -124,6 +124,7 @@ class PairMagi : public Pair {
   enum { COMM_STATE, COMM_RHO };
 
   void allocate();
+  void default_settings();
   void parse_material(int itype, const std::vector<std::string> &args);
   template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR> void eval();
   template <int NEWTON, int MIRROR> void sum_density();

@@ -63,3 +63,22 @@ def bits(a) -> np.ndarray:
     """Bit patterns of a float array, for bit-for-bit comparisons."""
     a = np.ascontiguousarray(a, dtype=np.float64)
     return a.view(np.uint64)
+
+
+def lammps_error(commands, setup=None) -> str:
+    """The message of the LAMMPS error that the commands (a list, or a text
+    of lines) raise in a fresh instance; setup(lmp) runs first. Fails the
+    test if nothing raises."""
+    inst = env.lammps_instance()
+    if isinstance(commands, str):
+        commands = [c for c in commands.splitlines() if c.strip()]
+    try:
+        if setup:
+            setup(inst)
+        for c in commands:
+            inst.command(c)
+    except Exception as exc:  # LAMMPS raises a plain Exception with its message
+        return str(exc)
+    finally:
+        inst.close()
+    raise AssertionError(f"no error from {commands}")

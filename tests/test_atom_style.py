@@ -13,7 +13,7 @@ import pytest
 from magisph import env, extract_atom, field_names
 
 import lattice
-from conftest import bits, run_lmp
+from conftest import bits, lammps_error, run_lmp
 
 ALL_FIELDS = ["rho", "drho", "e", "de", "h", "s", "vhalf", "rhoh", "eh", "sh", "voff", "rhooff",
               "eoff", "divvoff", "soff", "vgrad", "p", "cs", "epsp", "divv", "active"]
@@ -180,22 +180,6 @@ def test_data_round_trip_bit_for_bit(lmp, tmp_path):
 
 # ---------------------------------------------------------------- errors
 
-def lammps_error(commands: list[str], lattice_n: int = 0) -> str:
-    """The message of the LAMMPS error that commands raise (after building the
-    test lattice of lattice_n^3 atoms if lattice_n > 0)."""
-    inst = env.lammps_instance()
-    try:
-        if lattice_n:
-            lattice.build(inst, n=lattice_n)
-        for c in commands:
-            inst.command(c)
-    except Exception as exc:  # LAMMPS raises a plain Exception with its message
-        return str(exc)
-    finally:
-        inst.close()
-    raise AssertionError(f"no error from {commands}")
-
-
 BAD_INPUT = [
     (["magi/set group all bogus 1.0"], r"unknown keyword bogus; valid keywords are mass, rho"),
     (["magi/set group all rho -1"], r"rho = -1 must be > 0"),
@@ -218,7 +202,7 @@ BAD_INPUT = [
 
 @pytest.mark.parametrize("commands,message", BAD_INPUT, ids=[c[-1] for c, _ in BAD_INPUT])
 def test_bad_input_gives_clear_error(commands, message):
-    err = lammps_error(commands, lattice_n=2)
+    err = lammps_error(commands, setup=lambda inst: lattice.build(inst, n=2))
     assert re.search(message, err), err
 
 

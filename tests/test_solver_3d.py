@@ -9,7 +9,7 @@ import pytest
 from magisph import env
 
 import scenes
-from conftest import run_lmp
+from conftest import lammps_error, run_lmp
 
 CU = "eos mie-gruneisen rho0 8.93 c0 3.94 s 1.49 gamma 2.0 strength elastic-plastic shear 46.0 yield 0.45"
 AL = "eos mie-gruneisen rho0 2.70 c0 5.35 s 1.34 gamma 2.0 strength elastic-plastic shear 26.0 yield 0.55"
@@ -304,18 +304,10 @@ def test_restart_continues_exactly(tmp_path):
 
 # ---------------------------------------------------------------- bad input
 
-def solver_error(setup: str) -> str:
-    lmp = env.lammps_instance()
+def small_set(lmp):
     x = lattice((3, 3, 3), 1.0)
-    try:
-        scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, types=np.r_[np.ones(26, int), 2],
-                    mass=1.0, rho=1.0, e=1.0, h=1.0, box=((0, 3), (0, 3), (0, 3)))
-        lmp.commands_string(setup)
-    except Exception as exc:
-        return str(exc)
-    finally:
-        lmp.close()
-    raise AssertionError("no error")
+    scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, types=np.r_[np.ones(26, int), 2],
+                mass=1.0, rho=1.0, e=1.0, h=1.0, box=((0, 3), (0, 3), (0, 3)))
 
 
 GAS = "pair_coeff * * eos ideal-gas 1.4\n"
@@ -352,35 +344,33 @@ BAD_SOLVER_INPUT = [
 @pytest.mark.parametrize("setup,message", BAD_SOLVER_INPUT, ids=[m for _, m in BAD_SOLVER_INPUT])
 def test_bad_solver_input_gives_clear_error(setup, message):
     import re
-    err = solver_error(setup)
+    err = lammps_error(setup, setup=small_set)
     assert re.search(message, err), err
 
 
 def test_unsupported_units_error():
-    lmp = env.lammps_instance()
-    try:
-        lmp.commands_string("units metal\natom_style magi\nregion b block 0 2 0 2 0 2\ncreate_box 1 b\n"
-                            "create_atoms 1 single 1 1 1\nmagi/set group all mass 1 rho 1 h 1\n"
-                            "pair_style magi\npair_coeff * * eos ideal-gas 1.4\nrun 0")
-    except Exception as exc:
-        assert "units metal not supported" in str(exc)
-    else:
-        raise AssertionError("no error")
-    finally:
-        lmp.close()
+    err = lammps_error("""units metal
+        atom_style magi
+        region b block 0 2 0 2 0 2
+        create_box 1 b
+        create_atoms 1 single 1 1 1
+        magi/set group all mass 1 rho 1 h 1
+        pair_style magi
+        pair_coeff * * eos ideal-gas 1.4
+        run 0""")
+    assert "units metal not supported" in err
 
 
-def test_mirror_plane_outside_box_or_along_z_in_2d():
-    lmp = env.lammps_instance()
-    try:
-        lmp.commands_string("dimension 2\nboundary f f p\natom_style magi\nregion b block 0 2 0 2 -0.5 0.5\n"
-                            "create_box 1 b\nfix m all magi/mirror xlo -1.0")
-    except Exception as exc:
-        assert "lies outside the box" in str(exc)
-    else:
-        raise AssertionError("no error")
-    finally:
-        lmp.close()
+@pytest.mark.parametrize("plane,message", [("xlo -1.0", "lies outside the box"),
+                                           ("zlo -0.5", "along z in a 2d run")])
+def test_mirror_plane_outside_box_or_along_z_in_2d(plane, message):
+    err = lammps_error(f"""dimension 2
+        boundary f f p
+        atom_style magi
+        region b block 0 2 0 2 -0.5 0.5
+        create_box 1 b
+        fix m all magi/mirror {plane}""")
+    assert message in err, err
 
 
 # ---------------------------------------------------------------- options

@@ -14,6 +14,10 @@ solid4   (about 21,000 particles), support 2 or 4 spacings, moving at 221 m/s:
          smd/integrate_ulsph, against pair magi (linear EOS, elastic-plastic)
          + fix magi/leapfrog.
 Prints katom-step/s of each and the ratio magi/stock.
+
+    python bench.py --terms        the cost of each optional physics term:
+                                   the solid4 rod with strength, viscosity
+                                   and wall heating switched on and off
 """
 
 from __future__ import annotations
@@ -105,14 +109,25 @@ timestep 1e-8
 """
 
 
-def solid_magi(support):
+def solid_magi(support, strength=True, viscosity=True, wallheat=False):
     d = support * 0.00038
+    visc = "viscosity 0.5 1.0 0.1" if viscosity else "viscosity off"
+    st = "strength elastic-plastic shear 81.8e9 yield 0.35e9" if strength else "strength none"
+    heat = "wallheat 0.5 1.0" if wallheat else ""
     return ROD.format(style="atom_style magi", skin=0.1 * d) + f"""
 magi/set group all mass {7890 * 0.00038 ** 3} rho 7890 e 0 h {d / 2}
-pair_style magi density continuity viscosity 0.5 1.0 0.1
-pair_coeff 1 1 eos linear rho0 7890 c0 4569 strength elastic-plastic shear 81.8e9 yield 0.35e9
-fix step all magi/leapfrog cfl 0.3
+pair_style magi density continuity {visc}
+pair_coeff 1 1 eos linear rho0 7890 c0 4569 {st}
+fix step all magi/leapfrog cfl 0.3 {heat}
 """
+
+
+TERMS = [
+    ("hydro only (no strength, no viscosity)", dict(strength=False, viscosity=False)),
+    ("+ viscosity", dict(strength=False, viscosity=True)),
+    ("+ strength", dict(strength=True, viscosity=True)),
+    ("+ wall heating", dict(strength=True, viscosity=True, wallheat=True)),
+]
 
 
 def measure(setup: str, steps: int, comm) -> dict:
@@ -143,9 +158,23 @@ def main():
     ap.add_argument("--steps", type=int, default=100)
     ap.add_argument("--case", default="all", choices=["all", *CASES])
     ap.add_argument("--json", help="write the results to this file")
+    ap.add_argument("--terms", action="store_true", help="cost of each optional physics term")
     args = ap.parse_args()
     comm = MPI.COMM_WORLD
     results = {}
+    if args.terms:
+        base = None
+        for label, opts in TERMS:
+            r = measure(solid_magi(4, **opts), args.steps, comm)
+            base = base or r["katom_step_per_s"]
+            results[label] = r
+            if comm.rank == 0:
+                print(f"solid4 {label:42s} {r['katom_step_per_s']:8.1f} katom-step/s, "
+                      f"cost x{base / r['katom_step_per_s']:.2f}", flush=True)
+        if comm.rank == 0 and args.json:
+            with open(args.json, "w") as fh:
+                json.dump(results, fh, indent=1)
+        return
     for name in CASES if args.case == "all" else [args.case]:
         stock, magi, label = CASES[name]
         a = measure(stock, args.steps, comm)
