@@ -112,11 +112,13 @@ class PairMagi : public Pair {
 
   AtomVecMagi *avec;
   // per-atom records of the pair sums: what they read (R_*) and what they
-  // accumulate (A_*), one contiguous row per atom; ordered so that the
-  // first 64 bytes hold what every neighbor needs, rows padded to whole
-  // cache lines
-  enum { R_X = 0, R_H = 3, R_V = 4, R_M = 7, R_PR2, R_VOL, R_RHO, R_C, R_IH, R_T, R_E = R_T + 6, R_XI,
-         R_SIZE = 24 };
+  // accumulate (A_*), one contiguous row per atom, padded to whole cache
+  // lines:
+  // line 1: x, h, v, m (every neighbor); line 2: P/rho^2, V, S/rho^2 (every
+  // neighbor, S only with strength); line 3: rho and c (viscosity, only
+  // for approaching pairs), 1/h (read for i only), e and xi (heat)
+  enum { R_X = 0, R_H = 3, R_V = 4, R_M = 7, R_PR2 = 8, R_VOL = 9, R_T = 10, R_RHO = 16, R_C, R_IH, R_E,
+         R_XI, R_SIZE = 24 };
   enum { A_F = 0, A_DRHO = 3, A_DE, A_L, A_SIZE = 16 };
   double **work, **accum;
   int nmax_work;
