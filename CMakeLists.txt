@@ -40,7 +40,7 @@ add_library(magiplugin MODULE ${MAGI_STYLE_SOURCES})
 target_link_libraries(magiplugin PRIVATE lammps magiphysics)
 # no errno from sqrt: lets the compiler use the sqrt instruction inline
 # (results unchanged; nothing here reads errno)
-target_compile_options(magiplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno)
+target_compile_options(magiplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -funroll-loops)
 # nodelete: LAMMPS unloads plugins on 'clear' before it deletes the atom style
 # object, whose code lives here; the library must stay mapped.
 set_target_properties(magiplugin PROPERTIES PREFIX "" SUFFIX ".so"

@@ -263,37 +263,42 @@ void FixMagiLeapfrog::final_integrate()
 
   double **voff = avec->voff, **soff = avec->soff;
   double *rhooff = avec->rhooff, *eoff = avec->eoff;
+  // The offsets matter only where a later setup can follow: the last step
+  // of the run, a step that writes a restart file, the step that reaches
+  // tstop. (A run stopped by fix halt or a time limit continues with the
+  // offsets of the last such step: O(dt^2) away from exact.)
+  const bigint step = update->ntimestep;
+  const bool keep = step == update->laststep ||
+      (output->restart_flag && step == output->next_restart) ||
+      (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12));
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double im = 1.0 / rmass[i];
     for (int k = 0; k < 3; k++) {
       const double vnew = vhalf[i][k] + dth * f[i][k] * im;
-      voff[i][k] = v[i][k] - vnew;
+      if (keep) voff[i][k] = v[i][k] - vnew;
       v[i][k] = vnew;
     }
     if (!centred) continue;
     if (advance_rho) {
       const double rnew = rhoh[i] + dth * drho[i];
-      rhooff[i] = rho[i] - rnew;
+      if (keep) rhooff[i] = rho[i] - rnew;
       rho[i] = rnew;
     }
     const double enew = eh[i] + dth * de[i];
-    eoff[i] = e[i] - enew;
+    if (keep) eoff[i] = e[i] - enew;
     e[i] = enew;
     if (strength) {
-      double ds[6];
+      double ds[6], pred[6];
       pair->stress_rate(i, s[i], ds);
       for (int k = 0; k < 6; k++) {
-        const double snew = sh[i][k] + dth * ds[k];
-        soff[i][k] = s[i][k] - snew;
-        s[i][k] = snew;
+        pred[k] = s[i][k];
+        s[i][k] = sh[i][k] + dth * ds[k];
       }
-      // the return can move S further; the offset stays the predictor's
-      double before[6];
-      for (int k = 0; k < 6; k++) before[k] = s[i][k];
       pair->plastic_return(i, s[i], epsp[i]);
-      for (int k = 0; k < 6; k++) soff[i][k] += before[k] - s[i][k];
+      if (keep)
+        for (int k = 0; k < 6; k++) soff[i][k] = pred[k] - s[i][k];
     }
     pair->update_eos(i);
   }

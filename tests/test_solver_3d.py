@@ -244,7 +244,7 @@ def test_quarter_with_two_mirror_planes_equals_full_domain():
     assert np.abs(sf["s"][:, 3]).max() > 1e-4       # shear stress was part of it
 
 
-def dump_script(tmp_path, nsteps, restart=None, read=None):
+def dump_script(tmp_path, nsteps, restart=None, read=None, every=None):
     """Input script for the quarter blast: fresh or from a restart file."""
     x, e, v, box = blast_2d(False)
     if read is None:
@@ -254,13 +254,18 @@ def dump_script(tmp_path, nsteps, restart=None, read=None):
     else:
         head = f"read_restart {read}\nfix walls all magi/mirror xlo EDGE ylo EDGE\n" \
                "fix step all magi/leapfrog cfl 0.3 wallheat 0.5 1.0\n"
-    tail = f"run {nsteps}\n"
+    tail = f"restart {every} {every_file(tmp_path)}\n" if every else ""
+    tail += f"run {nsteps}\n"
     if restart:
         tail += f"write_restart {restart}\n"
     tail += ("compute q all property/atom rho e sxx syy szz sxy\n"
              "dump d all custom 1 final.dump id x y vx vy c_q[*]\n"
              "dump_modify d sort id format float %.17g\nrun 0\n")
     return head + tail
+
+
+def every_file(tmp_path):
+    return tmp_path / "periodic.*.restart"
 
 
 def read_dump(path):
@@ -300,6 +305,19 @@ def test_restart_continues_exactly(tmp_path):
     assert np.all(np.abs(a - b).max(axis=0) <= 1e-10 * scale)
     log = (two / "log.lammps").read_text()
     assert "pair_style magi" not in log.split("read_restart")[1].split("run")[0]
+
+
+def test_periodic_restart_mid_run_continues_exactly(tmp_path):
+    """A restart file written by the restart command in the middle of a run
+    continues that run to round-off as well."""
+    one, two = tmp_path / "one", tmp_path / "two"
+    one.mkdir()
+    two.mkdir()
+    run_lmp(dump_script(one, 60, every=20), one)
+    run_lmp(dump_script(two, 20, read=one / "periodic.40.restart"), two)
+    a, b = read_dump(one / "final.dump"), read_dump(two / "final.dump")
+    scale = np.abs(a).max(axis=0) + 1e-300
+    assert np.all(np.abs(a - b).max(axis=0) <= 1e-10 * scale)
 
 
 # ---------------------------------------------------------------- bad input
