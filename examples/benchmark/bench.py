@@ -13,7 +13,9 @@ solid4   (about 21,000 particles), support 2 or 4 spacings, moving at 221 m/s:
          pair smd/ulsph (linear EOS, linear-plastic strength) + fix
          smd/integrate_ulsph, against pair magi (linear EOS, elastic-plastic)
          + fix magi/leapfrog.
-Prints katom-step/s of each and the ratio magi/stock.
+Both run with the same time step (the stock example's fixed step; MAGI's
+CFL step capped to it with dtmax), so both rebuild neighbor lists equally
+often. Prints katom-step/s of each and the ratio magi/stock.
 
     python bench.py --terms        the cost of each optional physics term:
                                    the solid4 rod with strength, viscosity
@@ -70,7 +72,7 @@ magi/set type 2 mass 0.25 rho 0.25 e 0.625 h 2.0
 pair_style magi density continuity viscosity 0.75 0.0 0.1
 pair_coeff * * eos ideal-gas 1.4
 fix 1 all setforce NULL 0.0 0.0
-fix step all magi/leapfrog cfl 0.3
+fix step all magi/leapfrog cfl 0.3 dtmax 0.05
 """
 
 # ARMCO iron in SI units: rho0 7890 kg/m^3, bulk sound speed 4569 m/s,
@@ -118,7 +120,7 @@ def solid_magi(support, strength=True, viscosity=True, wallheat=False):
 magi/set group all mass {7890 * 0.00038 ** 3} rho 7890 e 0 h {d / 2}
 pair_style magi density continuity {visc}
 pair_coeff 1 1 eos linear rho0 7890 c0 4569 {st}
-fix step all magi/leapfrog cfl 0.3 {heat}
+fix step all magi/leapfrog cfl 0.3 dtmax 1e-8 {heat}
 """
 
 
