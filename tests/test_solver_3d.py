@@ -452,3 +452,30 @@ def test_atoms_leaving_a_fixed_box_are_removed_and_counted():
     assert lmp.get_natoms() == 12
     assert lmp.numpy.extract_fix("step", 0, 1, 2) == 4.0
     lmp.close()
+
+
+def test_density_forms_agree_on_uniform_density():
+    """eq. (19) rho_i sum V_j v_ij.gradW and eq. (24) sum m_j v_ij.gradW are
+    the same sum where rho_i = rho_j (uniform initial density); they part
+    once densities differ."""
+    def run(form, nsteps):
+        x = lattice((8, 8, 8), 1.0)
+        v = np.zeros_like(x)
+        v[:, 0] = 0.2 * np.sin(2 * np.pi * x[:, 0] / 8)
+        lmp = env.lammps_instance()
+        scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.2, v=v,
+                    box=((0, 8), (0, 8), (0, 8)))
+        lmp.commands_string(f"""
+            pair_style magi density {form}
+            pair_coeff 1 1 eos ideal-gas 1.6667
+            fix step all magi/leapfrog scheme report
+            run {nsteps}
+        """)
+        st = scenes.state(lmp)
+        lmp.close()
+        return st
+    a, b = run("continuity", 1), run("continuity/volume", 1)
+    assert np.abs(a["rho"] - b["rho"]).max() < 1e-14
+    assert np.abs(a["rho"] - 1.0).max() > 1e-4     # density did change
+    a, b = run("continuity", 30), run("continuity/volume", 30)
+    assert np.abs(a["rho"] - b["rho"]).max() > 1e-8
