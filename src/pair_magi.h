@@ -64,7 +64,19 @@ class PairMagi : public Pair {
   {
     const int t = atom->type[i];
     double p, c;
-    eos[t]->evaluate(avec->rho[i], avec->e[i], p, c);
+    const magi::Eos *m = eos[t].get();
+    const double r = avec->rho[i], en = avec->e[i];
+    // qualified calls of the final classes: inlined, no virtual dispatch
+    switch (m->kind) {
+      case magi::Eos::IDEAL_GAS:
+        static_cast<const magi::IdealGasEos *>(m)->magi::IdealGasEos::evaluate(r, en, p, c);
+        break;
+      case magi::Eos::LINEAR:
+        static_cast<const magi::LinearEos *>(m)->magi::LinearEos::evaluate(r, en, p, c);
+        break;
+      default:
+        m->evaluate(r, en, p, c);
+    }
     if (strength[t]) c = std::sqrt(c * c + strength_c2[t] / avec->rho[i]);
     avec->p[i] = p;
     avec->cs[i] = c;
@@ -83,7 +95,11 @@ class PairMagi : public Pair {
   void plastic_return(int i, double *s, double &epsp) const
   {
     const magi::Strength *m = strength[atom->type[i]].get();
-    if (m) m->plastic_return(s, epsp);
+    if (m && m->kind == magi::Strength::ELASTIC_PLASTIC)
+      static_cast<const magi::ElasticPlasticStrength *>(m)->magi::ElasticPlasticStrength::plastic_return(
+          s, epsp);
+    else if (m)
+      m->plastic_return(s, epsp);
   }
   bool has_strength(int type) const { return strength[type] != nullptr; }
   bool any_strength() const { return nstrength > 0; }

@@ -14,23 +14,13 @@ static std::string fmt_params(const char *name, std::initializer_list<std::pair<
   return out.str();
 }
 
-IdealGasEos::IdealGasEos(double g) : gamma(g) {}
-
-void IdealGasEos::evaluate(double rho, double e, double &p, double &c) const
-{
-  p = (gamma - 1.0) * rho * e;
-  // e < 0 has no meaning for a gas; c = 0 there rather than NaN, and the
-  // integrator's state checks report the particle.
-  c = p > 0.0 ? std::sqrt(gamma * p / rho) : 0.0;
-}
-
 std::string IdealGasEos::describe() const
 {
   return fmt_params("ideal-gas", {{"gamma", gamma}});
 }
 
 MieGruneisenEos::MieGruneisenEos(double r0, double c, double sl, double g0) :
-    rho0(r0), c0(c), s(sl), gamma0(g0)
+    Eos(MIE_GRUNEISEN), rho0(r0), c0(c), s(sl), gamma0(g0)
 {
   a0 = rho0 * c0 * c0;
   b0 = a0 * (1.0 + 2.0 * (s - 1.0));
@@ -62,14 +52,6 @@ void MieGruneisenEos::evaluate(double rho, double e, double &p, double &c) const
 std::string MieGruneisenEos::describe() const
 {
   return fmt_params("mie-gruneisen", {{"rho0", rho0}, {"c0", c0}, {"s", s}, {"gamma", gamma0}});
-}
-
-LinearEos::LinearEos(double r0, double c) : rho0(r0), c0(c) {}
-
-void LinearEos::evaluate(double rho, double, double &p, double &c) const
-{
-  p = c0 * c0 * (rho - rho0);
-  c = c0;
 }
 
 std::string LinearEos::describe() const

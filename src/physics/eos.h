@@ -2,6 +2,7 @@
 #ifndef MAGI_PHYSICS_EOS_H
 #define MAGI_PHYSICS_EOS_H
 
+#include <cmath>
 #include <string>
 
 namespace magi {
@@ -9,7 +10,12 @@ namespace magi {
 // P(rho, e) and the adiabatic sound speed c^2 = dP/drho|_e + (P/rho^2) dP/de|_rho.
 class Eos {
  public:
+  // The concrete type, so that hot loops can call the final classes'
+  // inline evaluate() without a virtual call.
+  enum Kind { IDEAL_GAS, MIE_GRUNEISEN, LINEAR };
+  explicit Eos(Kind k) : kind(k) {}
   virtual ~Eos() = default;
+  const Kind kind;
   virtual void evaluate(double rho, double e, double &p, double &c) const = 0;
   // Reference density (where a solid is unstressed); 0 if the EOS has none.
   virtual double reference_density() const { return 0.0; }
@@ -17,10 +23,16 @@ class Eos {
 };
 
 // Ideal gas, report eq. (33): P = (gamma - 1) rho e, c = sqrt(gamma P / rho).
-class IdealGasEos : public Eos {
+class IdealGasEos final : public Eos {
  public:
-  explicit IdealGasEos(double gamma);
-  void evaluate(double rho, double e, double &p, double &c) const override;
+  explicit IdealGasEos(double g) : Eos(IDEAL_GAS), gamma(g) {}
+  void evaluate(double rho, double e, double &p, double &c) const override
+  {
+    p = (gamma - 1.0) * rho * e;
+    // e < 0 has no meaning for a gas; c = 0 there rather than NaN, and the
+    // integrator's state checks report the particle.
+    c = p > 0.0 ? std::sqrt(gamma * p / rho) : 0.0;
+  }
   std::string describe() const override;
   double gamma;
 };
@@ -32,7 +44,7 @@ class IdealGasEos : public Eos {
 //   a0 = rho0 C0^2, b0 = a0 (1 + 2(S - 1)), c0 = a0 (2(S - 1) + 3(S - 1)^2).
 // P_H is the Hugoniot P = rho0 C0^2 eta (1 + eta)/(1 - (S - 1) eta)^2 to
 // third order in eta.
-class MieGruneisenEos : public Eos {
+class MieGruneisenEos final : public Eos {
  public:
   MieGruneisenEos(double rho0, double c0, double s, double gamma0);
   void evaluate(double rho, double e, double &p, double &c) const override;
@@ -47,10 +59,14 @@ class MieGruneisenEos : public Eos {
 };
 
 // Linear (Tait-free) EOS, as pair smd/ulsph's linear EOS: P = c0^2 (rho - rho0).
-class LinearEos : public Eos {
+class LinearEos final : public Eos {
  public:
-  LinearEos(double rho0, double c0);
-  void evaluate(double rho, double e, double &p, double &c) const override;
+  LinearEos(double r0, double c) : Eos(LINEAR), rho0(r0), c0(c) {}
+  void evaluate(double rho, double, double &p, double &c) const override
+  {
+    p = c0 * c0 * (rho - rho0);
+    c = c0;
+  }
   double reference_density() const override { return rho0; }
   std::string describe() const override;
   double rho0, c0;

@@ -2,6 +2,7 @@
 #ifndef MAGI_PHYSICS_STRENGTH_H
 #define MAGI_PHYSICS_STRENGTH_H
 
+#include <cmath>
 #include <string>
 
 namespace magi {
@@ -41,7 +42,12 @@ inline void jaumann_rate(const double *L, const double *s, double shear, double 
 
 class Strength {
  public:
+  // The concrete type, so that hot loops can call the final classes'
+  // inline plastic_return() without a virtual call.
+  enum Kind { ELASTIC, ELASTIC_PLASTIC };
+  explicit Strength(Kind k) : kind(k) {}
   virtual ~Strength() = default;
+  const Kind kind;
   virtual double shear_modulus() const = 0;
   // Bring S back to the yield surface if needed, accumulating the equivalent
   // plastic strain; returns true if the step was plastic.
@@ -52,7 +58,7 @@ class Strength {
 // Hooke's law with the Jaumann rate, no yield.
 class ElasticStrength : public Strength {
  public:
-  explicit ElasticStrength(double shear) : g(shear) {}
+  explicit ElasticStrength(double shear, Kind k = ELASTIC) : Strength(k), g(shear) {}
   double shear_modulus() const override { return g; }
   bool plastic_return(double *, double &) const override { return false; }
   std::string describe() const override;
@@ -62,10 +68,23 @@ class ElasticStrength : public Strength {
 // Elastic-perfectly plastic, von Mises radial return (eq. 39): if
 // sigma_eq > Y0, S is scaled by Y0/sigma_eq and the equivalent plastic strain
 // grows by (sigma_eq - Y0)/(3 G).
-class ElasticPlasticStrength : public ElasticStrength {
+class ElasticPlasticStrength final : public ElasticStrength {
  public:
-  ElasticPlasticStrength(double shear, double yield) : ElasticStrength(shear), y0(yield) {}
-  bool plastic_return(double *s, double &epsp) const override;
+  ElasticPlasticStrength(double shear, double yield) :
+      ElasticStrength(shear, ELASTIC_PLASTIC), y0(yield)
+  {
+  }
+  bool plastic_return(double *s, double &epsp) const override
+  {
+    // compare squares first: most calls are elastic and need no sqrt
+    const double seq2 = 1.5 * double_dot(s);
+    if (seq2 <= y0 * y0) return false;
+    const double seq = std::sqrt(seq2);
+    const double scale = y0 / seq;
+    for (int k = 0; k < 6; ++k) s[k] *= scale;
+    epsp += (seq - y0) / (3.0 * g);
+    return true;
+  }
   std::string describe() const override;
   double y0;
 };
