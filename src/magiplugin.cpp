@@ -47,9 +47,10 @@ template <class T> Compute *compute_creator(LAMMPS *lmp, int narg, char **arg)
 // Register with the stock loader (so 'plugin list' shows the style), then
 // make sure this instance's creator map has it: the loader keeps one
 // process-wide list and skips a style that another instance loaded already.
-template <class Map, class Creator>
+// V2 = creators with (lmp, narg, arg), as fixes and computes have.
+template <bool V2, class Map, class Creator>
 void add_style(LAMMPS *lmp, void *handle, lammpsplugin_regfunc reg, const char *style,
-               const char *name, const char *info, Map *map, Creator creator, bool v2)
+               const char *name, const char *info, Map *map, Creator creator)
 {
   lammpsplugin_t plugin;
   plugin.version = LAMMPS_VERSION;
@@ -58,7 +59,7 @@ void add_style(LAMMPS *lmp, void *handle, lammpsplugin_regfunc reg, const char *
   plugin.style = style;
   plugin.name = name;
   plugin.info = info;
-  if (v2)
+  if constexpr (V2)
     plugin.creator.v2 = (lammpsplugin_factory2 *) creator;
   else
     plugin.creator.v1 = (lammpsplugin_factory1 *) creator;
@@ -77,16 +78,16 @@ extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc)
   // straight into this instance's creator map (Atom::avec_map is public).
   (*lmp->atom->avec_map)["magi"] = &atom_creator<AtomVecMagi>;
 
-  add_style(lmp, handle, reg, "pair", "magi", "MAGI SPH sums (report eqs. 19-38)",
-            lmp->force->pair_map, &pair_creator<PairMagi>, false);
-  add_style(lmp, handle, reg, "fix", "magi/leapfrog", "MAGI leap-frog integrator with CFL step",
-            lmp->modify->fix_map, &fix_creator<FixMagiLeapfrog>, true);
-  add_style(lmp, handle, reg, "fix", "magi/mirror", "MAGI reflecting planes",
-            lmp->modify->fix_map, &fix_creator<FixMagiMirror>, true);
-  add_style(lmp, handle, reg, "compute", "magi/atom", "MAGI per-atom pressure, stress, ...",
-            lmp->modify->compute_map, &compute_creator<ComputeMagiAtom>, true);
-  add_style(lmp, handle, reg, "compute", "magi/global", "MAGI energies and momentum",
-            lmp->modify->compute_map, &compute_creator<ComputeMagiGlobal>, true);
-  add_style(lmp, handle, reg, "command", "magi/set", "set atom_style magi fields",
-            lmp->input->command_map, &command_creator<MagiSet>, false);
+  add_style<false>(lmp, handle, reg, "pair", "magi", "MAGI SPH sums (report eqs. 19-38)",
+                   lmp->force->pair_map, &pair_creator<PairMagi>);
+  add_style<true>(lmp, handle, reg, "fix", "magi/leapfrog", "MAGI leap-frog integrator with CFL step",
+                  lmp->modify->fix_map, &fix_creator<FixMagiLeapfrog>);
+  add_style<true>(lmp, handle, reg, "fix", "magi/mirror", "MAGI reflecting planes",
+                  lmp->modify->fix_map, &fix_creator<FixMagiMirror>);
+  add_style<true>(lmp, handle, reg, "compute", "magi/atom", "MAGI per-atom pressure, stress, ...",
+                  lmp->modify->compute_map, &compute_creator<ComputeMagiAtom>);
+  add_style<true>(lmp, handle, reg, "compute", "magi/global", "MAGI energies and momentum",
+                  lmp->modify->compute_map, &compute_creator<ComputeMagiGlobal>);
+  add_style<false>(lmp, handle, reg, "command", "magi/set", "set atom_style magi fields",
+                   lmp->input->command_map, &command_creator<MagiSet>);
 }

@@ -506,7 +506,6 @@ void PairMagi::eval()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f;
   const double *rmass = atom->rmass;
-  const int *type = atom->type;
   const double *rho = avec->rho, *e = avec->e, *h = avec->h, *p = avec->p, *cs = avec->cs;
   const double *divv = avec->divv;
   double *drho = avec->drho, *de = avec->de;
