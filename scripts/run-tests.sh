@@ -4,9 +4,9 @@ source "$(dirname "$0")/common.sh"
 
 export LAMMPS_PLUGIN_PATH="$PLUGIN_BUILD_DIR"
 status=0
-if [[ -f $PLUGIN_BUILD_DIR/CTestTestfile.cmake ]] && grep -q add_test -r "$PLUGIN_BUILD_DIR" --include=CTestTestfile.cmake; then
+if [[ -f $PLUGIN_BUILD_DIR/CTestTestfile.cmake ]]; then
   log "C++ unit tests"
-  ctest --test-dir "$PLUGIN_BUILD_DIR" --output-on-failure || status=1
+  ctest --test-dir "$PLUGIN_BUILD_DIR" --output-on-failure --no-tests=error || status=1
 fi
 log "pytest"
 # arguments, if any, replace the default (e.g. tests/test_solver_1d.py -x)
