@@ -1,0 +1,1 @@
+"""Exact solutions and metrics for the validation cases."""
