@@ -51,7 +51,7 @@ static constexpr double BIG = 1.0e300;
 ------------------------------------------------------------------------- */
 
 FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cfl(0.3), centred(1), wallheat(0), g1(0.5), g2(1.0), eps_heat(0.1),
+    Fix(lmp, narg, arg), cfl(0.3), viscous_signal(0), centred(1), wallheat(0), g1(0.5), g2(1.0), eps_heat(0.1),
     tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0), rates_valid(0), pair(nullptr), mirror(nullptr),
     avec(nullptr)
 {
@@ -91,6 +91,15 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
           error->all(FLERR, "fix magi/leapfrog: wallheat eps = {} must be > 0", eps_heat);
         iarg += 2;
       }
+    } else if (key == "signal") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog signal", error);
+      if (strcmp(arg[iarg + 1], "report") == 0)
+        viscous_signal = 0;
+      else if (strcmp(arg[iarg + 1], "viscous") == 0)
+        viscous_signal = 1;
+      else
+        error->all(FLERR, "fix magi/leapfrog: unknown signal {}; use report or viscous", arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "scheme") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog scheme", error);
       if (strcmp(arg[iarg + 1], "centred") == 0 || strcmp(arg[iarg + 1], "centered") == 0)
@@ -113,8 +122,8 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
       iarg += 2;
     } else {
       error->all(FLERR,
-                 "fix magi/leapfrog: unknown keyword {}; valid keywords are cfl, scheme, wallheat, "
-                 "tstop, dtmin, dtmax",
+                 "fix magi/leapfrog: unknown keyword {}; valid keywords are cfl, signal, scheme, "
+                 "wallheat, tstop, dtmin, dtmax",
                  key);
     }
   }
@@ -347,10 +356,19 @@ double FixMagiLeapfrog::cfl_step()
     int rank;
   } local = {BIG, comm->me}, global;
   int imin = -1;
+  // report: h/(c + |v|). viscous: the viscosity's signal speed added, as in
+  // Monaghan's limit h/(c + 1.2 (alpha c + beta max mu)), with mu estimated
+  // per particle as h |div v| in compression (div v = -drho/rho of the last
+  // force evaluation): it keeps a cold gas (c = 0) from imploding in one step.
+  const double a12 = 1.2 * pair->visc_alpha(), b12 = 1.2 * pair->visc_beta();
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double denom = avec->cs[i] + speed;
+    double denom = avec->cs[i] + speed;
+    if (viscous_signal) {
+      const double divv = -avec->drho[i] / avec->rho[i];
+      denom += a12 * avec->cs[i] + b12 * avec->h[i] * (divv < 0.0 ? -divv : 0.0);
+    }
     if (!(denom > 0.0)) continue;
     const double dt = cfl * avec->h[i] / denom;
     if (dt < local.value) {

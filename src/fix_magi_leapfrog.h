@@ -32,6 +32,7 @@ class FixMagiLeapfrog : public Fix {
 
  private:
   double cfl;                  // omega of the CFL limit
+  int viscous_signal;          // 1: the CFL speed includes the viscous signal speed
   int centred;                 // 1: time-centred rho, e, S (2nd order); 0: as printed
   int wallheat;
   double g1, g2, eps_heat;

@@ -104,6 +104,9 @@ class PairMagi : public Pair {
   bool has_strength(int type) const { return strength[type] != nullptr; }
   bool any_strength() const { return nstrength > 0; }
   DensityMode density_mode() const { return density; }
+  // alpha and beta of the viscosity, 0 when it is off
+  double visc_alpha() const { return viscosity ? alpha : 0.0; }
+  double visc_beta() const { return viscosity ? beta : 0.0; }
   std::string describe_materials() const;
   std::string describe_terms() const;
 

@@ -354,6 +354,7 @@ BAD_SOLVER_INPUT = [
     ("pair_style magi\n" + GAS + "fix s all magi/leapfrog tstop -1", r"tstop = -1 must be > 0"),
     ("pair_style magi\n" + GAS + "fix s all magi/leapfrog warp 9", r"unknown keyword warp"),
     ("pair_style magi\n" + GAS + "fix s all magi/leapfrog scheme euler", r"unknown scheme euler"),
+    ("pair_style magi\n" + GAS + "fix s all magi/leapfrog signal sound", r"unknown signal sound"),
     ("pair_style zero 1.0\npair_coeff * *\nfix s all magi/leapfrog\nrun 0", r"requires pair_style magi"),
     ("pair_style magi\n" + GAS + "fix m all magi/mirror xlo 0.0", r"needs a non-periodic x boundary"),
 ]
@@ -479,3 +480,40 @@ def test_density_forms_agree_on_uniform_density():
     assert np.abs(a["rho"] - 1.0).max() > 1e-4     # density did change
     a, b = run("continuity", 30), run("continuity/volume", 30)
     assert np.abs(a["rho"] - b["rho"]).max() > 1e-8
+
+
+def cold_implosion_energy_error(signal):
+    """2-D cold (e = 0, c = 0) gas converging on two mirror planes, with the
+    report's wall heating (its g2 h^2 |div v| conduction is large where the
+    flow converges)."""
+    x = lattice((30, 30, 1), 1.0, dim=2)
+    r = np.hypot(x[:, 0], x[:, 1])
+    x, r = x[r < 30], r[r < 30]
+    v = np.zeros_like(x)
+    v[:, 0], v[:, 1] = -x[:, 0] / r, -x[:, 1] / r
+    lmp = env.lammps_instance()
+    scenes.load(lmp, scenes.HEADER_3D.format(b="fs fs p").replace("dimension 3", "dimension 2"), x=x,
+                mass=1.0, rho=1.0, e=0.0, h=1.0, v=v, box=((0, 32), (0, 32), (-0.5, 0.5)))
+    lmp.commands_string(f"""
+        pair_style magi
+        pair_coeff 1 1 eos ideal-gas 1.6666667
+        fix walls all magi/mirror xlo EDGE ylo EDGE
+        fix step all magi/leapfrog cfl 0.3 signal {signal} wallheat 0.5 1.0 tstop 6.0
+        compute g all magi/global
+        thermo_style custom step c_g[3]
+        run 0
+    """)
+    e0 = lmp.extract_compute("g", 0, 1)[2]
+    lmp.command("run 1000")
+    e1 = lmp.extract_compute("g", 0, 1)[2]
+    lmp.close()
+    return abs(e1 / e0 - 1.0)
+
+
+def test_viscous_signal_speed_keeps_a_cold_implosion_stable():
+    """With c = 0 the report's CFL step is h/|v|, too long for the viscosity
+    and the heat conduction of the converging flow: energy grows by 7.6 %
+    (measured); with the viscous signal speed it stays within 3e-5."""
+    report, viscous = cold_implosion_energy_error("report"), cold_implosion_energy_error("viscous")
+    assert report > 1e-2
+    assert viscous < 1e-3
