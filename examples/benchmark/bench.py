@@ -68,7 +68,7 @@ timestep 0.05
 
 GAS_MAGI = GAS_LATTICE.format(style="atom_style magi\natom_modify map array") + """
 magi/set type 1 mass 1.0 rho 1.0 e 2.5 h 2.0
-magi/set type 2 mass 0.25 rho 0.25 e 0.625 h 2.0
+magi/set type 2 mass 0.25 rho 0.25 e 2.5 h 2.0
 pair_style magi density continuity viscosity 0.75 0.0 0.1
 pair_coeff * * eos ideal-gas 1.4
 fix 1 all setforce NULL 0.0 0.0
