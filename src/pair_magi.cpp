@@ -425,8 +425,6 @@ void PairMagi::set_wall_heating(bool on, double a, double b, double eps)
   comm_forward = 4 + (nstrength ? 6 : 0) + (wallheat ? 1 : 0);
 }
 
-/* ---------------------------------------------------------------------- */
-
 /* ----------------------------------------------------------------------
    bitmask of the mirror planes within reach of position x
 ------------------------------------------------------------------------- */
@@ -437,6 +435,30 @@ int PairMagi::plane_mask(const double *x, double reach) const
   for (size_t k = 0; k < planes.size(); k++)
     if (std::fabs(x[planes[k].axis] - planes[k].coord) < reach) mask |= 1 << k;
   return mask;
+}
+
+/* ----------------------------------------------------------------------
+   how far from a plane a particle can see its images: the largest support
+------------------------------------------------------------------------- */
+
+double PairMagi::mirror_reach() const
+{
+  double hmax_all = 0.0;
+  for (double hm : hmax) hmax_all = std::max(hmax_all, hm);
+  return magi::CubicSpline::support * hmax_all;
+}
+
+/* ----------------------------------------------------------------------
+   squared distance from xa to the image of xb in the planes of mask P
+------------------------------------------------------------------------- */
+
+double PairMagi::image_distsq(const double *xa, const double *xb, int P) const
+{
+  double img[3] = {xb[0], xb[1], xb[2]};
+  for (size_t k = 0; k < planes.size(); k++)
+    if (P & (1 << k)) img[planes[k].axis] = 2.0 * planes[k].coord - img[planes[k].axis];
+  const double dx = xa[0] - img[0], dy = xa[1] - img[1], dz = xa[2] - img[2];
+  return dx * dx + dy * dy + dz * dz;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -513,9 +535,7 @@ void PairMagi::eval()
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const magi::CubicSpline &kern = *kernel;
 
-  double hmax_all = 0.0;
-  for (double hm : hmax) hmax_all = std::max(hmax_all, hm);
-  const double reach = magi::CubicSpline::support * hmax_all;
+  const double reach = mirror_reach();
 
   // One contiguous record per atom (locals and ghosts) with everything the
   // pair sums read, and one with everything they accumulate: a neighbor
@@ -684,10 +704,9 @@ void PairMagi::eval()
       if (MIRROR) {
         const int common = maski & plane_mask(wj + R_X, reach);
         for (int P = common; P; P = (P - 1) & common) {
-          reflect_record(wj, P, img);
-          double d2 = 0.0;
-          for (int k = 0; k < 3; k++) d2 += (wi[R_X + k] - img[R_X + k]) * (wi[R_X + k] - img[R_X + k]);
+          const double d2 = image_distsq(wi + R_X, wj + R_X, P);
           if (d2 >= 4.0 * hij * hij) continue;
+          reflect_record(wj, P, img);
           for (int k = 0; k < A_SIZE; k++) cimg[k] = 0.0;
           // j feels i's image as i feels j's image, reflected
           interact(wi, img, d2, hij, ci, cimg);
@@ -697,10 +716,9 @@ void PairMagi::eval()
     }
     if (MIRROR)
       for (int P = maski; P; P = (P - 1) & maski) {
-        reflect_record(wi, P, img);
-        double d2 = 0.0;
-        for (int k = 0; k < 3; k++) d2 += (wi[R_X + k] - img[R_X + k]) * (wi[R_X + k] - img[R_X + k]);
+        const double d2 = image_distsq(wi + R_X, wi + R_X, P);
         if (d2 >= 4.0 * wi[R_H] * wi[R_H]) continue;
+        reflect_record(wi, P, img);
         interact(wi, img, d2, wi[R_H], ci, discard);
       }
     double *acci = accum[i];
@@ -731,25 +749,14 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
   const double *h = avec->h;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const magi::CubicSpline &kern = *kernel;
-  double hmax_all = 0.0;
-  for (double hm : hmax) hmax_all = std::max(hmax_all, hm);
-  const double reach = magi::CubicSpline::support * hmax_all;
+  const double reach = mirror_reach();
 
   for (int i = 0; i < (NEWTON ? nall : nlocal); i++) rho[i] = 0.0;
 
   // sum of m W over the images of particle b (mask P) seen from point a
   auto image_sum = [&](const double *xa, const double *xb, double hij, int mask) {
     double sum = 0.0;
-    for (int P = mask; P; P = (P - 1) & mask) {
-      double d2 = 0.0;
-      for (int a = 0; a < 3; a++) {
-        double xb_a = xb[a];
-        for (size_t k = 0; k < planes.size(); k++)
-          if ((P & (1 << k)) && planes[k].axis == a) xb_a = 2.0 * planes[k].coord - xb_a;
-        d2 += (xa[a] - xb_a) * (xa[a] - xb_a);
-      }
-      sum += kern.w(std::sqrt(d2), hij);
-    }
+    for (int P = mask; P; P = (P - 1) & mask) sum += kern.w(std::sqrt(image_distsq(xa, xb, P)), hij);
     return sum;
   };
 

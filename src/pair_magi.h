@@ -151,6 +151,8 @@ class PairMagi : public Pair {
   template <int NEWTON, int MIRROR> void sum_density();
   void eval_dispatch();
   int plane_mask(const double *x, double reach) const;
+  double mirror_reach() const;
+  double image_distsq(const double *xa, const double *xb, int P) const;
 };
 
 }    // namespace LAMMPS_NS
