@@ -208,6 +208,20 @@ void AtomVecMagi::data_atom_post(int ilocal)
 }
 
 /* ----------------------------------------------------------------------
+   an atom read from a restart file: the fields the file does not hold
+   (rates, half-step values) start at zero, not at leftover memory
+------------------------------------------------------------------------- */
+
+void AtomVecMagi::unpack_restart_init(int ilocal)
+{
+  drho[ilocal] = de[ilocal] = 0.0;
+  for (int k = 0; k < 9; ++k) vgrad[ilocal][k] = 0.0;
+  for (int k = 0; k < 3; ++k) vhalf[ilocal][k] = 0.0;
+  rhoh[ilocal] = eh[ilocal] = 0.0;
+  for (int k = 0; k < 6; ++k) sh[ilocal][k] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
    Atoms section of write_data. The stock writer prints scalar doubles with
    16 significant digits, which does not round-trip every double; this one
    prints the shortest exact representation of every value, so read_data

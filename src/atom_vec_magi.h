@@ -65,6 +65,7 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
   void force_clear(int, size_t) override;
   void create_atom_post(int) override;
   void data_atom_post(int) override;
+  void unpack_restart_init(int) override;
   void write_data(FILE *, int, double **) override;
   int property_atom(const std::string &) override;
   void pack_property_atom(int, double *, int, int) override;

@@ -51,7 +51,7 @@ void ComputeMagiGlobal::compute_vector()
     local[1] += m[i] * avec->e[i];
     for (int k = 0; k < 3; k++) local[3 + k] += m[i] * v[i][k];
     local[6] += m[i];
-    local[7] += avec->active[i];
+    local[7] += avec->active[i] != 0;
   }
   local[2] = local[0] + local[1];
   MPI_Allreduce(local, vector, NVALUES, MPI_DOUBLE, MPI_SUM, world);

@@ -31,7 +31,10 @@
 #include "error.h"
 #include "fix_magi_mirror.h"
 #include "force.h"
+#include "group.h"
+#include "memory.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "output.h"
 #include "pair_magi.h"
 #include "timer.h"
@@ -45,17 +48,28 @@ using namespace FixConst;
 
 static constexpr double BIG = 1.0e300;
 
+// activity include: hops of one neighbor cutoff (2 h_max + skin) from the
+// active set that group G covers. A pair the next steps can need lies
+// within two hops of an active atom (the updated set is one kernel support
+// wide, its partners one more); so an active set that stays within the
+// first REACH_HOPS - 2 hops of the one G was built around is covered.
+static constexpr int REACH_HOPS = 3;
+static constexpr double UNREACHED = REACH_HOPS + 1;
+enum { COMM_ACTIVE_FLAG, COMM_LEVEL };
+
 /* ----------------------------------------------------------------------
    fix ID group magi/leapfrog [cfl omega] [signal report|viscous] [scheme centred|report]
                               [wallheat g1 g2 [eps e] | off] [tstop T] [dtmin dt] [dtmax dt]
-                              [activity on [vref vx vy vz] [threshold eps] | off] [account yes|no]
+                              [activity on [vref vx vy vz] [threshold eps] [include G] | off]
+                              [account yes|no]
 ------------------------------------------------------------------------- */
 
 FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), cfl(0.3), viscous_signal(0), centred(1), wallheat(0), g1(0.5), g2(1.0), eps_heat(0.1),
     tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0), rates_valid(0), activity(0),
-    vref{0.0, 0.0, 0.0}, threshold(0.0), account(1), nupdate(0), nupdate_skipped(0), pair(nullptr),
-    mirror(nullptr), avec(nullptr)
+    vref{0.0, 0.0, 0.0}, threshold(0.0), account(1), nupdate(0), nupdate_skipped(0),
+    include_group(-1), include_bit(0), level(nullptr), comm_stage(COMM_ACTIVE_FLAG),
+    nrebuild_forced(0), outgrown(0), pair(nullptr), mirror(nullptr), avec(nullptr)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -144,6 +158,15 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
           if (!(threshold >= 0.0 && threshold < 1.0))
             error->all(FLERR, "fix magi/leapfrog: activity threshold = {} must be in [0, 1)", arg[iarg + 1]);
           iarg += 2;
+        } else if (strcmp(arg[iarg], "include") == 0) {
+          if (iarg + 2 > narg) error->all(FLERR, "fix magi/leapfrog: activity include needs a group ID");
+          include_group = group->find(arg[iarg + 1]);
+          if (include_group < 0)
+            error->all(FLERR, "fix magi/leapfrog: activity include group {} does not exist", arg[iarg + 1]);
+          if (include_group == 0)
+            error->all(FLERR, "fix magi/leapfrog: activity include needs its own group, not all");
+          include_bit = group->bitmask[include_group];
+          iarg += 2;
         } else
           break;
       }
@@ -160,13 +183,32 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
   }
   if (dtmax > 0.0 && dtmin > dtmax)
     error->all(FLERR, "fix magi/leapfrog: dtmin = {} exceeds dtmax = {}", dtmin, dtmax);
+  if (!activity) include_group = -1, include_bit = 0;
+  if (include_bit) {
+    // the fix asks for a reneighboring when the active set outgrows G, and
+    // keeps each atom's hop level through migrations
+    force_reneighbor = 1;
+    next_reneighbor = -1;
+    comm_forward = 1;
+    grow_arrays(atom->nmax);
+    atom->add_callback(Atom::GROW);
+    for (int i = 0; i < atom->nmax; i++) level[i] = 0.0;
+  }
+}
+
+FixMagiLeapfrog::~FixMagiLeapfrog()
+{
+  if (level) {
+    atom->delete_callback(id, Atom::GROW);
+    memory->destroy(level);
+  }
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixMagiLeapfrog::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_EXCHANGE;
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_EXCHANGE | PRE_NEIGHBOR;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -190,6 +232,25 @@ void FixMagiLeapfrog::init()
                    "of an atom at rest changes when its neighbors move before it is activated");
   if (activity && groupbit != 1)
     error->all(FLERR, "fix magi/leapfrog activity on needs the fix to act on group all");
+  if (include_bit) {
+    const char *gname = group->names[include_group];
+    if (!atom->firstgroupname || strcmp(atom->firstgroupname, gname) != 0)
+      error->all(FLERR,
+                 "fix magi/leapfrog: activity include {} needs 'atom_modify first {}' before the "
+                 "box is defined",
+                 gname, gname);
+    if (neighbor->includegroup != include_group)
+      error->all(FLERR, "fix magi/leapfrog: activity include {} needs 'neigh_modify include {}'",
+                 gname, gname);
+    if (pair->density_mode() == PairMagi::SUMMATION)
+      error->all(FLERR,
+                 "fix magi/leapfrog: activity include needs a continuity density (summation sums "
+                 "over every atom's neighbors)");
+  } else if (neighbor->includegroup)
+    error->all(FLERR,
+               "fix magi/leapfrog: neigh_modify include {} leaves atoms without neighbors; with "
+               "pair magi use it through 'activity on include {}'",
+               group->names[neighbor->includegroup], group->names[neighbor->includegroup]);
   const auto mirrors = modify->get_fix_by_style("^magi/mirror$");
   mirror = mirrors.empty() ? nullptr : dynamic_cast<FixMagiMirror *>(mirrors.front());
 }
@@ -204,15 +265,28 @@ void FixMagiLeapfrog::init()
 
 void FixMagiLeapfrog::setup_pre_exchange()
 {
+  // continuing: on the state the last step ended with (the offsets add the
+  // predicted one); fresh: on the EOS of the initial state
+  if (rates_valid) classify_activity();
   apply_offsets(1.0);
-  classify_activity();
+  if (!rates_valid) classify_activity();
+  // ghosts are not yet (or no longer) current here: G holds every atom
+  // for the setup force, and G proper is built at the first step
+  if (include_bit) {
+    select_include_group(true);
+    next_reneighbor = update->ntimestep + 1;
+  }
 }
 
 /* ----------------------------------------------------------------------
-   activity at the start of a run: an atom is inactive if it is at rest in
-   the exact sense that makes its rates zero next to other such atoms:
-   velocity vref, zero deviatoric stress, zero pressure. Everything else is
-   active. With activity off every atom is active.
+   activity at the start of a run. Fresh (no run before, no restart file):
+   an atom is inactive if it is at rest in the exact sense that makes its
+   rates zero next to other such atoms: velocity vref, zero deviatoric
+   stress, zero pressure. Continuing (a second run, a restart file): the
+   flags carry over, so the run continues as if uninterrupted; an inactive
+   atom is activated only if its state left rest by more than the
+   threshold's scales since (a velocity or set command between runs).
+   With activity off every atom is active.
 ------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::classify_activity()
@@ -220,10 +294,15 @@ void FixMagiLeapfrog::classify_activity()
   const int nlocal = atom->nlocal;
   int *active = avec->active;
   double **v = atom->v, **s = avec->s;
+  const bool continuing = rates_valid != 0;
   bigint pressed = 0;
   for (int i = 0; i < nlocal; i++) {
     if (!activity) {
       active[i] = 1;
+      continue;
+    }
+    if (continuing) {
+      if (!active[i] && departed(i)) active[i] = 1;
       continue;
     }
     bool rest = v[i][0] == vref[0] && v[i][1] == vref[1] && v[i][2] == vref[2];
@@ -266,10 +345,44 @@ bool FixMagiLeapfrog::significant(int i, double dt) const
   return false;
 }
 
+/* ----------------------------------------------------------------------
+   has inactive atom i's state left rest by more than the threshold's
+   scales? |v - vref| against eps c, |P| and |S| against eps rho c^2.
+   With eps = 0: any departure. Every step activates such atoms, so an
+   atom inactive at the end of a step has not departed, and a continuation
+   that finds it departed knows its state was changed between the runs.
+------------------------------------------------------------------------- */
+
+bool FixMagiLeapfrog::departed(int i) const
+{
+  const double *v = atom->v[i], *s = avec->s[i];
+  const double c = avec->cs[i], eps = threshold;
+  const double dv2 = (v[0] - vref[0]) * (v[0] - vref[0]) + (v[1] - vref[1]) * (v[1] - vref[1]) +
+      (v[2] - vref[2]) * (v[2] - vref[2]);
+  if (dv2 > eps * eps * c * c) return true;
+  const double sc = eps * avec->rho[i] * c * c;
+  if (std::fabs(avec->p[i]) > sc) return true;
+  double ss = 0.0;
+  for (int k = 0; k < 6; k++) ss += s[k] * s[k];
+  return ss > sc * sc;
+}
+
+/* ----------------------------------------------------------------------
+   atom i becomes active in this step's final_integrate. Flag 2: active
+   from the next step on (initial_integrate makes it 1), so that the setup
+   force of a restart written now sees the updated set this force saw.
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::activate(int i)
+{
+  avec->active[i] = 2;
+  if (include_bit && level[i] > REACH_HOPS - 2) outgrown = 1;
+}
+
 bigint FixMagiLeapfrog::count_active() const
 {
   bigint n = 0, all = 0;
-  for (int i = 0; i < atom->nlocal; i++) n += avec->active[i];
+  for (int i = 0; i < atom->nlocal; i++) n += avec->active[i] != 0;
   MPI_Allreduce(&n, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   return all;
 }
@@ -296,11 +409,13 @@ void FixMagiLeapfrog::apply_offsets(double sign)
 void FixMagiLeapfrog::setup(int /*vflag*/)
 {
   apply_offsets(-1.0);
+  const bool fresh = !rates_valid;
   // a fresh start has no divergence yet: take it from the setup force
-  if (!rates_valid && wallheat) update_divergence();
+  if (fresh && wallheat) update_divergence();
   rates_valid = 1;
   stopped = 0;
   nupdate = nupdate_skipped = 0;
+  nrebuild_forced = 0;
   if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
     if (comm->me == 0)
       utils::logmesg(lmp, "fix magi/leapfrog: simulated time {} already at tstop {}\n",
@@ -312,8 +427,9 @@ void FixMagiLeapfrog::setup(int /*vflag*/)
   set_dt(cfl_step());
   // atoms that the setup force changed (next to active ones) are active
   // before the first step moves them: the next force must update their
-  // neighbors (every atom that differs from rest is active at every force)
-  if (activity) {
+  // neighbors (every atom that differs from rest is active at every force).
+  // Continuing, the flags carried over were decided on these same rates.
+  if (activity && fresh) {
     const double *updated = pair->updated();
     for (int i = 0; i < atom->nlocal; i++)
       if (updated[i] != 0.0 && !avec->active[i] && significant(i, update->dt)) avec->active[i] = 1;
@@ -337,9 +453,11 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   // the updated set of the last force evaluation (no exchange since)
   const double *updated = activity ? pair->updated() : nullptr;
 
+  int *active = avec->active;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     nupdate++;
+    if (active[i] == 2) active[i] = 1;
     if (activity && updated[i] == 0.0) {
       // not updated: its rates are taken as zero (exactly zero with
       // threshold 0), so the update below reduces to a drift, and the
@@ -427,7 +545,11 @@ void FixMagiLeapfrog::final_integrate()
       if (updated[i] == 0.0) {
         // the pair did not compute it; another fix may have pushed it
         // (gravity, an applied force): then it becomes active here
-        if (!significant(i, dt)) {
+        const bool pushed = significant(i, dt);
+        // outside G (activity include) nothing clears the force
+        if (include_bit && !(mask[i] & include_bit) && !pushed)
+          for (int k = 0; k < 3; k++) f[i][k] = 0.0;
+        if (!pushed) {
           // finish the step with zero rates (for an atom that drifted in
           // initial_integrate this changes nothing)
           for (int k = 0; k < 3; k++) {
@@ -449,16 +571,19 @@ void FixMagiLeapfrog::final_integrate()
           }
           continue;
         }
-        active[i] = 1;
+        activate(i);
       } else if (!active[i] && significant(i, dt))
-        active[i] = 1;
+        activate(i);
     }
     for (int k = 0; k < 3; k++) {
       const double vnew = vhalf[i][k] + dth * f[i][k] * im;
       if (keep) voff[i][k] = v[i][k] - vnew;
       v[i][k] = vnew;
     }
-    if (!centred) continue;
+    if (!centred) {
+      if (activity && !active[i] && departed(i)) activate(i);
+      continue;
+    }
     if (advance_rho) {
       const double rnew = rhoh[i] + dth * drho[i];
       if (keep) rhooff[i] = rho[i] - rnew;
@@ -479,9 +604,13 @@ void FixMagiLeapfrog::final_integrate()
         for (int k = 0; k < 6; k++) soff[i][k] = pred[k] - s[i][k];
     }
     pair->update_eos(i);
+    // an updated atom below the rate threshold whose state has drifted
+    // from rest by more than the threshold's scales is active too
+    if (activity && !active[i] && departed(i)) activate(i);
   }
   // the divergence feeds only the wall heating of the next step
   if (wallheat) update_divergence();
+  if (include_bit) check_include_reach();
 }
 
 void FixMagiLeapfrog::update_divergence()
@@ -500,6 +629,9 @@ void FixMagiLeapfrog::update_divergence()
 
 void FixMagiLeapfrog::end_of_step()
 {
+  // book the elapsed time every step, not only when dt changes: a restart
+  // file written now stores the clock LAMMPS restarts from
+  update->update_time();
   if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
     if (comm->me == 0)
       utils::logmesg(lmp, "fix magi/leapfrog: reached tstop {} at step {}\n", tstop,
@@ -599,6 +731,8 @@ void FixMagiLeapfrog::set_dt(double dt)
 
 void FixMagiLeapfrog::pre_exchange()
 {
+  // while the ghosts are still those of the last borders
+  if (include_bit) select_include_group(false);
   int fixed[3];
   for (int d = 0; d < 3; d++)
     fixed[d] = !domain->periodicity[d] && domain->boundary[d][0] != 2 && domain->boundary[d][1] != 2;
@@ -633,6 +767,143 @@ void FixMagiLeapfrog::pre_exchange()
                    alldel, update->ntimestep, nlost);
 }
 
+/* ----------------------------------------------------------------------
+   activity include: before atoms are exchanged (LAMMPS then puts G's atoms
+   first and lists neighbors only among them), G becomes the atoms within
+   REACH_HOPS hops of the active set, a hop being one neighbor cutoff
+   (2 h_max + skin) between two atoms. Levels spread one hop at a time, each
+   followed by a forward communication, so ghosts carry their owners'
+   levels and the set does not depend on the decomposition. all: every atom
+   in G (the setup force, before ghosts are current).
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::select_include_group(bool all)
+{
+  const int nlocal = atom->nlocal;
+  int *mask = atom->mask;
+  if (all) {
+    for (int i = 0; i < nlocal; i++) {
+      mask[i] |= include_bit;
+      level[i] = 0.0;
+    }
+    return;
+  }
+  // ghosts: positions of this step (the last communication is a step old),
+  // and the active flags of this step's final_integrate
+  comm->forward_comm();
+  comm_stage = COMM_ACTIVE_FLAG;
+  comm->forward_comm(this);
+
+  double **x = atom->x;
+  const int nall = nlocal + atom->nghost;
+  const double reach = neighbor->cutneighmax;
+  const double skin = neighbor->skin;
+  for (int i = 0; i < nall; i++)
+    level[i] = (avec->active[i] || pair->near_moving_plane(x[i], skin)) ? 0.0 : UNREACHED;
+  if ((int) flag.size() < nall) flag.resize(atom->nmax);
+  grid.build(x, nall, reach);
+  for (int k = 1; k <= REACH_HOPS; k++) {
+    for (int j = 0; j < nall; j++) flag[j] = level[j] == k - 1;
+    grid.mark(flag.data());
+    for (int i = 0; i < nlocal; i++)
+      if (level[i] == UNREACHED && grid.any_within(x[i], reach)) level[i] = k;
+    if (k < REACH_HOPS) {
+      comm_stage = COMM_LEVEL;
+      comm->forward_comm(this);
+    }
+  }
+  double **vgrad = avec->vgrad;
+  for (int i = 0; i < nlocal; i++) {
+    if (level[i] <= REACH_HOPS) {
+      mask[i] |= include_bit;
+      continue;
+    }
+    // outside G nothing clears or adds to the rates: start them at zero
+    // (the force too, in pre_neighbor: the exchange does not move it)
+    mask[i] &= ~include_bit;
+    avec->drho[i] = avec->de[i] = 0.0;
+    for (int k = 0; k < 9; k++) vgrad[i][k] = 0.0;
+  }
+}
+
+/* ----------------------------------------------------------------------
+   activity include, after the exchange put G's atoms first: the atoms
+   behind them hold forces of the slots they were swapped into; LAMMPS
+   clears only G's, so clear the rest (they stay zero: no pair adds to them)
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::pre_neighbor()
+{
+  if (!include_bit) return;
+  double **f = atom->f;
+  for (int i = atom->nfirst; i < atom->nlocal; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
+}
+
+/* ----------------------------------------------------------------------
+   activity include, after each step's activations: if an atom became
+   active outside the core of G (more than REACH_HOPS - 2 hops from the set
+   G was built around), the next force could need pairs G lacks: reneighbor
+   before it.
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::check_include_reach()
+{
+  int out = outgrown, any = 0;
+  outgrown = 0;
+  MPI_Allreduce(&out, &any, 1, MPI_INT, MPI_MAX, world);
+  if (!any) return;
+  next_reneighbor = update->ntimestep + 1;
+  nrebuild_forced++;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::grow_arrays(int nmax)
+{
+  memory->grow(level, nmax, "magi/leapfrog:level");
+}
+
+void FixMagiLeapfrog::copy_arrays(int i, int j, int /*delflag*/)
+{
+  level[j] = level[i];
+}
+
+int FixMagiLeapfrog::pack_exchange(int i, double *buf)
+{
+  buf[0] = level[i];
+  return 1;
+}
+
+int FixMagiLeapfrog::unpack_exchange(int nlocal, double *buf)
+{
+  level[nlocal] = buf[0];
+  return 1;
+}
+
+int FixMagiLeapfrog::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  for (int k = 0; k < n; k++)
+    buf[k] = comm_stage == COMM_LEVEL ? level[list[k]] : static_cast<double>(avec->active[list[k]]);
+  return n;
+}
+
+void FixMagiLeapfrog::unpack_forward_comm(int n, int first, double *buf)
+{
+  for (int k = 0; k < n; k++) {
+    if (comm_stage == COMM_LEVEL)
+      level[first + k] = buf[k];
+    else
+      avec->active[first + k] = static_cast<int>(buf[k]);
+  }
+}
+
+double FixMagiLeapfrog::memory_usage()
+{
+  if (!level) return 0.0;
+  return static_cast<double>(atom->nmax) * (sizeof(double) + sizeof(char)) +
+      static_cast<double>(grid.cells()) * 2 * sizeof(int);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::post_run()
@@ -649,8 +920,11 @@ void FixMagiLeapfrog::post_run()
 
 void FixMagiLeapfrog::print_account()
 {
-  bigint loc[4] = {pair->pairs_computed(), pair->pairs_skipped(), nupdate, nupdate_skipped}, all[4];
-  MPI_Allreduce(loc, all, 4, MPI_LMP_BIGINT, MPI_SUM, world);
+  bigint ning = 0;
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & include_bit) ning++;
+  bigint loc[5] = {pair->pairs_computed(), pair->pairs_skipped(), nupdate, nupdate_skipped, ning}, all[5];
+  MPI_Allreduce(loc, all, 5, MPI_LMP_BIGINT, MPI_SUM, world);
   const bigint nact = count_active();
   if (comm->me != 0) return;
   auto pct = [](double a, double b) { return b > 0.0 ? 100.0 * a / b : 0.0; };
@@ -660,6 +934,10 @@ void FixMagiLeapfrog::print_account()
   out += activity ? fmt::format("  activity: on, vref ({} {} {}), threshold {}{}\n", vref[0], vref[1],
                                 vref[2], threshold, threshold > 0.0 ? " (not exact)" : " (exact)")
                   : std::string("  activity: off\n");
+  if (include_bit)
+    out += fmt::format("  neighbor lists: group {} only, {} of {} atoms now; {} reneighborings "
+                       "requested when the active set outgrew it\n",
+                       group->names[include_group], all[4], atom->natoms, nrebuild_forced);
   const double npairs = static_cast<double>(all[0] + all[1]);
   out += fmt::format("  pair interactions (neighbor-list pairs): {} computed, {} skipped ({:.1f} %)\n", all[0], all[1],
                      pct(all[1], npairs));

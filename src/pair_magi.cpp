@@ -19,6 +19,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "group.h"
 #include "memory.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -539,7 +540,9 @@ void PairMagi::dilate_activity()
   const int *active = avec->active;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   if ((int) actmark.size() < nall) actmark.resize(atom->nmax);
-  for (int i = 0; i < nall; i++) actmark[i] = active[i];
+  // active == 2: activated by the last step, active from the next one (the
+  // setup force of a continuation sees the set the last force saw)
+  for (int i = 0; i < nall; i++) actmark[i] = active[i] == 1 ? 1.0 : 0.0;
 
   int moving = 0;
   for (size_t k = 0; k < planes.size(); k++)
@@ -547,7 +550,7 @@ void PairMagi::dilate_activity()
   if (moving) {
     const double reach = mirror_reach();
     for (int i = 0; i < nlocal; i++)
-      if (!active[i] && (plane_mask(x[i], reach) & moving)) actmark[i] = 1.0;
+      if (active[i] != 1 && (plane_mask(x[i], reach) & moving)) actmark[i] = 1.0;
   }
 
   const int inum = list->inum;
@@ -559,7 +562,7 @@ void PairMagi::dilate_activity()
     const int jnum = numneigh[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (active[i] == active[j]) continue;    // nothing to spread
+      if ((active[i] == 1) == (active[j] == 1)) continue;    // nothing to spread
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double hij = 0.5 * (h[i] + h[j]);
       if (dx * dx + dy * dy + dz * dz >= 4.0 * hij * hij) continue;
@@ -575,6 +578,14 @@ void PairMagi::dilate_activity()
   comm_stage = COMM_ACTIVE;
   comm->forward_comm(this);
   comm_stage = COMM_STATE;
+}
+
+bool PairMagi::near_moving_plane(const double *x, double margin) const
+{
+  int moving = 0;
+  for (size_t k = 0; k < planes.size(); k++)
+    if (vref[planes[k].axis] != 0.0) moving |= 1 << k;
+  return moving && (plane_mask(x, mirror_reach() + margin) & moving);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -641,7 +652,12 @@ void PairMagi::eval()
     memory->create(accum, nmax_work, A_SIZE, "pair:accum");
   }
   const int nacc = NEWTON ? nall : nlocal;
+  // neigh_modify include G (fix magi/leapfrog activity include): atoms
+  // outside G are in no neighbor list; their records are never read
+  const int *mask = atom->mask;
+  const int incbit = neighbor->includegroup ? group->bitmask[neighbor->includegroup] : 0;
   for (int i = 0; i < nall; i++) {
+    if (incbit && !(mask[i] & incbit)) continue;
     double *w = work[i];
     const double ir = 1.0 / rho[i];
     for (int k = 0; k < 3; k++) {
@@ -662,8 +678,10 @@ void PairMagi::eval()
       for (int k = 0; k < 6; k++) w[R_T + k] = s[i][k] * ir * ir;
   }
   const int nacc_cols = STRENGTH ? A_L + 9 : A_L;
-  for (int i = 0; i < nacc; i++)
+  for (int i = 0; i < nacc; i++) {
+    if (incbit && !(mask[i] & incbit)) continue;
     for (int k = 0; k < nacc_cols; k++) accum[i][k] = 0.0;
+  }
 
   // One interaction a <-> b of two records: adds to ca (on a) and cb (on b).
   auto interact = [&](const double *a, const double *b, double rsq, double hij, double *ca,
@@ -828,6 +846,7 @@ void PairMagi::eval()
   npair_skipped += nskip;
 
   for (int i = 0; i < nacc; i++) {
+    if (incbit && !(mask[i] & incbit)) continue;
     const double *a = accum[i];
     for (int k = 0; k < 3; k++) f[i][k] += a[A_F + k];
     drho[i] += a[A_DRHO];

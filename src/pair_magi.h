@@ -70,6 +70,10 @@ class PairMagi : public Pair {
   // the updated set of the last force evaluation (1: active or within 2h
   // of an active atom), locals and ghosts; valid until atoms are exchanged
   const double *updated() const { return actmark.data(); }
+  // does an atom at x lie within reach (plus margin) of a mirror plane whose
+  // image moves against it (vref normal to the plane)? Such atoms are in
+  // the updated set although at rest.
+  bool near_moving_plane(const double *x, double margin) const;
   // Pressure and sound speed of atom i from its EOS (sound speed includes the
   // elastic part for solids: c^2 = c_eos^2 + 4G/(3 rho)).
   void update_eos(int i)

@@ -197,3 +197,91 @@ def test_exact_for_a_gas_under_mpi(tmp_path):
         out[act] = np.loadtxt(d / "dump.final", skiprows=9)
     assert np.array_equal(out["activity off"], out["activity on"])
     assert np.any(out["activity on"][:, 4:7] != 0.0)
+
+
+# ------------------------------------------------------------ activity include G
+
+def with_include(script: str, group="near") -> str:
+    """The three commands of `activity ... include G`."""
+    script = script.replace("atom_modify map array", f"atom_modify map array first {group}", 1)
+    script = re.sub(r"(create_box .*\n)", rf"\1group {group} empty\n", script, count=1)
+    return re.sub(r"(fix step all magi/leapfrog .*\n)", rf"\1neigh_modify include {group}\n", script, count=1)
+
+
+def run_include(tmp_path, act, n, np_=1):
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    script = with_include(SCENE.format(L=6.0, L1=7.0, vz=-5.55, act=act + " include near")) + FINAL.format(n=n)
+    run_lmp(script, tmp_path, np_=np_)
+    return np.loadtxt(tmp_path / "dump.final", skiprows=9), (tmp_path / "log.lammps").read_text()
+
+
+def include_account(log):
+    m = re.findall(r"neighbor lists: group near only, (\d+) of (\d+) atoms now; (\d+) reneighborings", log)[-1]
+    return [int(v) for v in m]
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_include_lists_only_the_reach_of_the_active_set(tmp_path, np_):
+    """With `include G` the fix keeps G to the atoms within three neighbor
+    cutoffs of the active set, and LAMMPS lists neighbors only among them:
+    the same run as without include (the pair sums run in another order:
+    round-off), with a G that starts as a part of the plate and grows, and
+    reneighborings asked for when the active set outgrows G."""
+    scale = None
+    for n in (2, 8):
+        ref, _ = run_scene(tmp_path / f"ref{n}", "activity on", n=n, np_=np_)
+        inc, log = run_include(tmp_path / f"inc{n}", "activity on", n, np_=np_)
+        scale = np.abs(ref).max(axis=0)
+        assert np.max(np.abs(inc - ref) / scale) < 1e-12, np.max(np.abs(inc - ref) / scale)
+        ning, natoms, forced = include_account(log)
+        pairs = account(log)
+        if n == 2:
+            assert ning < 0.75 * natoms, (ning, natoms)
+            # fewer pairs listed than the whole plate has
+            ref_pairs = account(_)
+            assert pairs[0] + pairs[1] < 0.85 * (ref_pairs[0] + ref_pairs[1]), (pairs, ref_pairs)
+        else:
+            assert forced >= 1, log[-2000:]
+
+
+def test_include_with_threshold_equals_threshold_without(tmp_path):
+    ref, _ = run_scene(tmp_path / "ref", "activity on threshold 1e-6", n=8)
+    inc, _ = run_include(tmp_path / "inc", "activity on threshold 1e-6", 8)
+    assert np.max(np.abs(inc - ref) / np.abs(ref).max(axis=0)) < 1e-12
+
+
+BAD_INCLUDE = [
+    ("atom_modify map array first near", "group near empty", "activity on include nothere", "",
+     r"activity include group nothere does not exist"),
+    ("atom_modify map array first near", "group near empty", "activity on include all", "",
+     r"activity include needs its own group, not all"),
+    ("atom_modify map array", "group near empty", "activity on include near", "",
+     r"activity include near needs 'atom_modify first near'"),
+    ("atom_modify map array first near", "group near empty", "activity on include near", "",
+     r"activity include near needs 'neigh_modify include near'"),
+    ("atom_modify map array first near", "group near empty", "activity on", "neigh_modify include near",
+     r"neigh_modify include near leaves atoms without neighbors"),
+    ("atom_modify map array first near", "group near empty", "activity on include near",
+     "neigh_modify include near\npair_style magi density summation\npair_coeff 1 1 eos ideal-gas 1.4",
+     r"activity include needs a continuity density"),
+]
+
+
+@pytest.mark.parametrize("modify,group,act,extra,message", BAD_INCLUDE, ids=[b[4][:40] for b in BAD_INCLUDE])
+def test_bad_include_input(modify, group, act, extra, message):
+    err = lammps_error(f"""
+        units lj
+        atom_style magi
+        {modify}
+        region box block 0 2 0 2 0 2
+        create_box 1 box
+        {group}
+        create_atoms 1 single 1 1 1
+        magi/set group all mass 1 rho 1 e 1 h 0.5
+        pair_style magi
+        pair_coeff 1 1 eos ideal-gas 1.4
+        fix step all magi/leapfrog {act}
+        {extra}
+        run 1
+    """)
+    assert re.search(message, err), err

@@ -80,7 +80,17 @@ SCENES = {
     "hvi": {"script": HVI, "vars": {}, "vref": "0 0 0", "v0": 5.55},
     "taylor": {"script": None, "vars": {"T": "2e-6"}, "vref": "0 0 -221.0", "v0": 221.0},
 }
-VARIANTS = [("off", None), ("on", 0.0), ("on threshold 1e-6", 1e-6), ("on threshold 1e-4", 1e-4)]
+VARIANTS = ["off", "on", "on threshold 1e-6", "on threshold 1e-4", "on include", "on threshold 1e-6 include",
+            "on threshold 1e-4 include"]
+
+
+def with_include(text: str) -> str:
+    """The three commands of `activity ... include G`: G's atoms first in
+    each rank's list, G created empty (the fix fills it), neighbor lists
+    for G only."""
+    text = text.replace("atom_modify map array", "atom_modify map array first near", 1)
+    text = re.sub(r"(create_box .*\n)", r"\1group near empty\n", text, count=1)
+    return re.sub(r"(fix step all magi/leapfrog .*\n)", r"\1neigh_modify include near\n", text, count=1)
 
 
 def run(scene: str, variant: str, outdir: Path) -> dict:
@@ -95,8 +105,11 @@ def run(scene: str, variant: str, outdir: Path) -> dict:
             "run 100000000\nwrite_dump all custom dump.final id x y z vx vy vz c_q[1] "
             "modify sort id format float %.17g\n")
     script = "in.scene"
+    if variant.endswith("include"):
+        text = with_include(text)
     (outdir / script).write_text(text)
     act = variant if variant == "off" else variant.replace("on", f"on vref {spec['vref']}", 1)
+    act = act.replace("include", "include near")
     cmd = [str(env.lmp_executable()), "-in", script, "-log", "log.lammps", "-nocite", "-screen", "none",
            "-var", "act", act]
     for k, v in spec["vars"].items():
@@ -111,11 +124,12 @@ def run(scene: str, variant: str, outdir: Path) -> dict:
     # (times CPU use, so that a run slowed by other jobs compares: core-seconds)
     cpu = float(re.findall(r"([\d.]+)% CPU use", log)[0]) / 100.0
     sect = {k: cpu * float(v) for k, v in re.findall(r"^(Pair|Neigh)\s+\|\s+\S+\s+\|\s+(\S+)", log, re.M)[:2]}
+    builds = int(re.findall(r"Neighbor list builds = (\d+)", log)[-1])
     x = np.loadtxt(outdir / "dump.final", skiprows=9)
     return {"scene": scene, "variant": variant, "cpu_s": cli.cpu_seconds(outdir / "log.lammps"),
             "pairs_computed": p[0], "pairs_skipped": p[1], "updates_done": u[0], "updates_skipped": u[1],
             "steps": steps, "natoms": len(x), "state": x, "pair_s": sect.get("Pair"),
-            "neigh_s": sect.get("Neigh")}
+            "neigh_s": sect.get("Neigh"), "builds": builds}
 
 
 def main():
@@ -127,9 +141,9 @@ def main():
     for scene in args.scenes:
         base = None
         print(f"\n{scene}:")
-        print(f"  {'activity':22s} {'core-s':>8s} {'pairs kept':>10s} {'updates kept':>12s} {'cost/off':>9s} "
-              f"{'pair/off':>9s} {'neigh s':>8s} {'max dv/v0':>10s} {'max drho/rho':>12s}")
-        for variant, _ in VARIANTS:
+        print(f"  {'activity':28s} {'core-s':>8s} {'pairs kept':>10s} {'updates kept':>12s} {'cost/off':>9s} "
+              f"{'pair/off':>9s} {'neigh s':>8s} {'builds':>6s} {'max dv/v0':>10s} {'max drho/rho':>12s}")
+        for variant in VARIANTS:
             r = run(scene, variant, args.out / scene / variant.replace(" ", "_"))
             if base is None:
                 base = r
@@ -139,8 +153,8 @@ def main():
             drho = np.max(np.abs(r["state"][:, 7] - base["state"][:, 7]) / base["state"][:, 7])
             ratio = r["cpu_s"] / base["cpu_s"]
             pratio = r["pair_s"] / base["pair_s"]
-            print(f"  {variant:22s} {r['cpu_s']:8.2f} {kept_p:10.3f} {kept_u:12.3f} {ratio:9.3f} {pratio:9.3f} "
-                  f"{r['neigh_s']:8.2f} {dv:10.2e} {drho:12.2e}", flush=True)
+            print(f"  {variant:28s} {r['cpu_s']:8.2f} {kept_p:10.3f} {kept_u:12.3f} {ratio:9.3f} {pratio:9.3f} "
+                  f"{r['neigh_s']:8.2f} {r['builds']:6d} {dv:10.2e} {drho:12.2e}", flush=True)
             results.append({k: v for k, v in r.items() if k != "state"} |
                            {"pairs_kept": kept_p, "updates_kept": kept_u, "cost_over_off": ratio,
                             "pair_time_over_off": pratio,

@@ -1,0 +1,92 @@
+/* MAGI-SPH unit (no LAMMPS dependency): see cell_grid.h. */
+#include "cell_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace magi {
+
+int CellGrid::cell_of(const double *p) const
+{
+  int c[3];
+  for (int k = 0; k < 3; k++)
+    c[k] = std::min(nc[k] - 1, std::max(0, static_cast<int>((p[k] - lo[k]) * inv_edge)));
+  return (c[2] * nc[1] + c[1]) * nc[0] + c[0];
+}
+
+void CellGrid::build(const double *const *x, int n, double r)
+{
+  x_ = x;
+  double hi[3];
+  for (int k = 0; k < 3; k++) {
+    lo[k] = n ? x[0][k] : 0.0;
+    hi[k] = lo[k];
+  }
+  for (int i = 1; i < n; i++)
+    for (int k = 0; k < 3; k++) {
+      lo[k] = std::min(lo[k], x[i][k]);
+      hi[k] = std::max(hi[k], x[i][k]);
+    }
+  // no more cells than about 2 per point: a few atoms flung far away must
+  // not make the grid huge (their cells merge, queries stay correct)
+  double edge = r > 0.0 ? r : 1.0;
+  const double cap = 2.0 * n + 8.0;
+  for (;;) {
+    double count = 1.0;
+    for (int k = 0; k < 3; k++) count *= std::floor((hi[k] - lo[k]) / edge) + 1.0;
+    if (count <= cap) break;
+    edge *= 1.5;
+  }
+  inv_edge = 1.0 / edge;
+  for (int k = 0; k < 3; k++) nc[k] = static_cast<int>(std::floor((hi[k] - lo[k]) * inv_edge)) + 1;
+  const int ncell = nc[0] * nc[1] * nc[2];
+
+  // counting sort of the points by cell
+  start.assign(ncell + 1, 0);
+  std::vector<int> cell(n);
+  for (int i = 0; i < n; i++) {
+    cell[i] = cell_of(x[i]);
+    start[cell[i] + 1]++;
+  }
+  for (int c = 0; c < ncell; c++) start[c + 1] += start[c];
+  index.resize(n);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int i = 0; i < n; i++) index[fill[cell[i]]++] = i;
+  fstart.assign(ncell + 1, 0);
+  findex.clear();
+}
+
+void CellGrid::mark(const char *flag)
+{
+  const int ncell = cells();
+  fstart.assign(ncell + 1, 0);
+  findex.clear();
+  for (int c = 0; c < ncell; c++) {
+    for (int m = start[c]; m < start[c + 1]; m++)
+      if (flag[index[m]]) findex.push_back(index[m]);
+    fstart[c + 1] = static_cast<int>(findex.size());
+  }
+}
+
+bool CellGrid::any_within(const double *xi, double r) const
+{
+  const double r2 = r * r;
+  int ci[3];
+  for (int k = 0; k < 3; k++)
+    ci[k] = std::min(nc[k] - 1, std::max(0, static_cast<int>((xi[k] - lo[k]) * inv_edge)));
+  // a point outside the box of the points is clamped to a face cell: the
+  // 3x3x3 block around it still holds every point within r <= edge
+  for (int cz = std::max(0, ci[2] - 1); cz <= std::min(nc[2] - 1, ci[2] + 1); cz++)
+    for (int cy = std::max(0, ci[1] - 1); cy <= std::min(nc[1] - 1, ci[1] + 1); cy++)
+      for (int cx = std::max(0, ci[0] - 1); cx <= std::min(nc[0] - 1, ci[0] + 1); cx++) {
+        const int c = (cz * nc[1] + cy) * nc[0] + cx;
+        for (int m = fstart[c]; m < fstart[c + 1]; m++) {
+          const double *xj = x_[findex[m]];
+          const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+          if (dx * dx + dy * dy + dz * dz < r2) return true;
+        }
+      }
+  return false;
+}
+
+}    // namespace magi
