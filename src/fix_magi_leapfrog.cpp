@@ -611,6 +611,72 @@ void FixMagiLeapfrog::final_integrate()
   // the divergence feeds only the wall heating of the next step
   if (wallheat) update_divergence();
   if (include_bit) check_include_reach();
+  check_state();
+}
+
+/* ----------------------------------------------------------------------
+   after every step: a particle whose state is unphysical (non-positive or
+   non-finite density, non-finite energy, pressure, sound speed, velocity or
+   position) stops the run with an error that names it, the quantity and
+   the likely cause, instead of spreading garbage through its neighbors
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::check_state()
+{
+  const int nlocal = atom->nlocal;
+  double **x = atom->x, **v = atom->v;
+  const double *rho = avec->rho, *e = avec->e, *p = avec->p, *cs = avec->cs;
+  // the particle to name: the root of the trouble first (a bad density,
+  // then a bad EOS state, then a non-finite velocity its neighbors caught)
+  int bad = -1, worst = 0;
+  for (int i = 0; i < nlocal && worst < 3; i++) {
+    int sev = 0;
+    if (!(rho[i] > 0.0) || !std::isfinite(rho[i]))
+      sev = 3;
+    else if (!pair->admissible(i) || !std::isfinite(e[i] + p[i]) || !(cs[i] >= 0.0) ||
+             !std::isfinite(cs[i]))
+      sev = 2;
+    else if (!std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2]))
+      sev = 1;
+    if (sev > worst) worst = sev, bad = i;
+  }
+  struct {
+    int sev, rank;
+  } local = {worst, comm->me}, global;
+  MPI_Allreduce(&local, &global, 1, MPI_2INT, MPI_MAXLOC, world);
+  if (global.sev == 0) return;
+  const int first = global.rank;
+  if (comm->me == first) {
+    const int i = bad;
+    std::string what, cause;
+    if (!(rho[i] > 0.0) || !std::isfinite(rho[i])) {
+      what = fmt::format("density {:.6g}", rho[i]);
+      cause = "its density rate overshot in one step: compressed through its neighbors (lower "
+              "cfl, use signal viscous, raise the viscosity) or a solid expanded far beyond "
+              "its EOS's range (its sound speed, and the step, collapse)";
+    } else if (!pair->admissible(i)) {
+      what = fmt::format("energy {:.6g}", e[i]);
+      cause = "a gas with negative internal energy (pressure work in a strong expansion beyond "
+              "what the viscosity and time step resolve; lower cfl)";
+    } else if (!std::isfinite(e[i])) {
+      what = fmt::format("energy {:.6g}", e[i]);
+      cause = "a non-finite energy rate (a neighbor's state blew up, or particles on top of "
+              "each other)";
+    } else if (!std::isfinite(p[i]) || !(cs[i] >= 0.0) || !std::isfinite(cs[i])) {
+      what = fmt::format("pressure {:.6g}, sound speed {:.6g}", p[i], cs[i]);
+      cause = "its equation of state gives no finite pressure or sound speed at this density and "
+              "energy (check the material's constants, or it expanded far beyond the EOS's range)";
+    } else {
+      what = fmt::format("velocity ({:.6g} {:.6g} {:.6g})", v[i][0], v[i][1], v[i][2]);
+      cause = "a non-finite force: a neighbor's state blew up";
+    }
+    error->one(FLERR,
+               "fix magi/leapfrog: atom {} (type {}) at step {} has {} (rho {:.6g}, e {:.6g}, "
+               "h {:.6g}): {}",
+               atom->tag[i], atom->type[i], update->ntimestep, what, rho[i], e[i], avec->h[i], cause);
+  }
+  MPI_Barrier(world);
+  error->all(FLERR, "fix magi/leapfrog: unphysical particle state at step {}", update->ntimestep);
 }
 
 void FixMagiLeapfrog::update_divergence()

@@ -90,6 +90,7 @@ class FixMagiLeapfrog : public Fix {
   bool significant(int i, double dt) const;
   bool departed(int i) const;
   void activate(int i);
+  void check_state();
 };
 
 }    // namespace LAMMPS_NS

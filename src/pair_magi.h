@@ -117,6 +117,8 @@ class PairMagi : public Pair {
     else if (m)
       m->plastic_return(s, epsp);
   }
+  // does atom i's EOS describe its state (a gas: e >= 0)?
+  bool admissible(int i) const { return eos[atom->type[i]]->admissible(avec->rho[i], avec->e[i]); }
   bool has_strength(int type) const { return strength[type] != nullptr; }
   bool any_strength() const { return nstrength > 0; }
   DensityMode density_mode() const { return density; }

@@ -19,6 +19,8 @@ class Eos {
   virtual void evaluate(double rho, double e, double &p, double &c) const = 0;
   // Reference density (where a solid is unstressed); 0 if the EOS has none.
   virtual double reference_density() const { return 0.0; }
+  // Is (rho, e) a state the EOS describes? A gas needs e >= 0.
+  virtual bool admissible(double /*rho*/, double /*e*/) const { return true; }
   virtual std::string describe() const = 0;
 };
 
@@ -33,6 +35,7 @@ class IdealGasEos final : public Eos {
     // integrator's state checks report the particle.
     c = p > 0.0 ? std::sqrt(gamma * p / rho) : 0.0;
   }
+  bool admissible(double /*rho*/, double e) const override { return e >= 0.0; }
   std::string describe() const override;
   double gamma;
 };

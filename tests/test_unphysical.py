@@ -1,0 +1,60 @@
+"""A run that cannot go on stops with a LAMMPS error naming the particle,
+the quantity and the likely cause (fix magi/leapfrog checks every atom's
+state after every step), serially and under MPI; it never writes garbage
+silently or hangs."""
+
+from __future__ import annotations
+
+import re
+
+import pytest
+
+from conftest import run_lmp
+import test_activity as scenes
+
+GAS = """
+units lj
+dimension 3
+boundary p p p
+atom_style magi
+atom_modify map array
+lattice sc 1.0 origin 0.5 0.5 0.5
+region box block 0 6 0 6 0 6 units box
+create_box 1 box
+create_atoms 1 box
+magi/set group all mass 1.0 rho 1.0 e 1.0 h 1.2
+group one id 100
+magi/set group one e -0.5
+pair_style magi
+pair_coeff 1 1 eos ideal-gas 1.4
+fix step all magi/leapfrog cfl 0.3
+run 5
+"""
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_negative_energy_gas_names_the_atom(tmp_path, np_):
+    """A gas particle with negative internal energy has no sound speed."""
+    proc = run_lmp(GAS, tmp_path, np_=np_, check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    m = re.search(r"fix magi/leapfrog: atom (\d+) \(type 1\) at step (\d+) has (.*)", out)
+    assert m, out[-3000:]
+    assert "negative internal energy" in m.group(3) or "density" in m.group(3), m.group(0)
+    assert int(m.group(2)) <= 1
+
+
+def test_thin_plate_impact_blow_up_is_named(tmp_path):
+    """The activity tests' scene (a copper block at 5.55 km/s on a 0.75 mm
+    aluminium plate, h = 2 dx, no fracture model) run past its 4 steps: the
+    plate's rear surface goes into tension and blows up at step 27 (the
+    SPH tensile instability under Mie-Gruneisen tension; docs/stability.md).
+    The run stops with an error naming the atom, not a NaN later."""
+    script = scenes.SCENE.format(L=6.0, L1=7.0, vz=-5.55, act="activity off") + "run 40\n"
+    proc = run_lmp(script, tmp_path, check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    m = re.search(r"fix magi/leapfrog: atom (\d+) \(type (\d)\) at step (\d+) has (\w+)", out)
+    assert m, out[-3000:]
+    assert 20 <= int(m.group(3)) <= 40
+    assert "Non-numeric atom coords" not in out
