@@ -40,6 +40,8 @@
 #include "timer.h"
 #include "update.h"
 
+#include "physics/viscosity.h"
+
 #include <cmath>
 #include <cstring>
 
@@ -48,11 +50,12 @@ using namespace FixConst;
 
 static constexpr double BIG = 1.0e300;
 
-// activity include: hops of one neighbor cutoff (2 h_max + skin) from the
-// active set that group G covers. A pair the next steps can need lies
-// within two hops of an active atom (the updated set is one kernel support
-// wide, its partners one more); so an active set that stays within the
-// first REACH_HOPS - 2 hops of the one G was built around is covered.
+// activity include: group G covers three hops from the active set, the
+// first of half a neighbor cutoff R = 2 h_max + skin, then two of R. A pair
+// the next steps can need lies within two hops of R of an active atom (the
+// updated set is one kernel support wide, its partners one more); so an
+// active set that stays within the first hop (REACH_HOPS - 2) of the one G
+// was built around is covered, and beyond it the fix asks for a rebuild.
 static constexpr int REACH_HOPS = 3;
 static constexpr double UNREACHED = REACH_HOPS + 1;
 enum { COMM_ACTIVE_FLAG, COMM_LEVEL };
@@ -736,8 +739,14 @@ double FixMagiLeapfrog::cfl_step()
       const double divv = -avec->drho[i] / avec->rho[i];
       denom += a12 * avec->cs[i] + b12 * avec->h[i] * (divv < 0.0 ? -divv : 0.0);
     }
-    if (!(denom > 0.0)) continue;
-    const double dt = cfl * avec->h[i] / denom;
+    double dt = denom > 0.0 ? cfl * avec->h[i] / denom : BIG;
+    // wall heating is an explicit diffusion: its step limit h^2/xi (xi
+    // grows with h^2 |div v| in compression, and at the centre of an
+    // implosion exceeds c h: the CFL step alone let e overshoot below 0)
+    if (wallheat) {
+      const double xi = magi::heat_diffusivity(avec->h[i], avec->cs[i], avec->divv[i], g1, g2);
+      if (xi > 0.0) dt = std::min(dt, cfl * avec->h[i] * avec->h[i] / xi);
+    }
     if (dt < local.value) {
       local.value = dt;
       imin = i;
@@ -836,8 +845,8 @@ void FixMagiLeapfrog::pre_exchange()
 /* ----------------------------------------------------------------------
    activity include: before atoms are exchanged (LAMMPS then puts G's atoms
    first and lists neighbors only among them), G becomes the atoms within
-   REACH_HOPS hops of the active set, a hop being one neighbor cutoff
-   (2 h_max + skin) between two atoms. Levels spread one hop at a time, each
+   REACH_HOPS hops of the active set, a hop being a distance between two
+   atoms: half a neighbor cutoff (2 h_max + skin) first, then a cutoff. Levels spread one hop at a time, each
    followed by a forward communication, so ghosts carry their owners'
    levels and the set does not depend on the decomposition. all: every atom
    in G (the setup force, before ghosts are current).
@@ -863,16 +872,20 @@ void FixMagiLeapfrog::select_include_group(bool all)
   double **x = atom->x;
   const int nall = nlocal + atom->nghost;
   const double reach = neighbor->cutneighmax;
+  // the first hop is the room the active set may grow into before the next
+  // rebuild (a fast projectile rebuilds every few steps anyway); the other
+  // two reach the partners of the updated set
+  const double first_hop = 0.5 * reach;
   const double skin = neighbor->skin;
   for (int i = 0; i < nall; i++)
     level[i] = (avec->active[i] || pair->near_moving_plane(x[i], skin)) ? 0.0 : UNREACHED;
   if ((int) flag.size() < nall) flag.resize(atom->nmax);
   grid.build(x, nall, reach);
   for (int k = 1; k <= REACH_HOPS; k++) {
-    for (int j = 0; j < nall; j++) flag[j] = level[j] == k - 1;
+    for (int j = 0; j < nall; j++) flag[j] = level[j] <= k - 1;
     grid.mark(flag.data());
     for (int i = 0; i < nlocal; i++)
-      if (level[i] == UNREACHED && grid.any_within(x[i], reach)) level[i] = k;
+      if (level[i] == UNREACHED && grid.any_within(x[i], k == 1 ? first_hop : reach)) level[i] = k;
     if (k < REACH_HOPS) {
       comm_stage = COMM_LEVEL;
       comm->forward_comm(this);

@@ -510,10 +510,13 @@ def cold_implosion_energy_error(signal):
     return abs(e1 / e0 - 1.0)
 
 
-def test_viscous_signal_speed_keeps_a_cold_implosion_stable():
-    """With c = 0 the report's CFL step is h/|v|, too long for the viscosity
-    and the heat conduction of the converging flow: energy grows by 7.6 %
-    (measured); with the viscous signal speed it stays within 3e-5."""
+def test_conduction_step_limit_keeps_a_cold_implosion_stable():
+    """With c = 0 the report's CFL step is h/|v|, too long for the heat
+    conduction of the converging flow (g2 h^2 |div v| is an explicit
+    diffusion): energy grew by 7.6 % and e went below 0 at the centre. The
+    fix limits the step to cfl h^2/xi as well: with the report's signal
+    speed and with the viscous one the energy stays within 1e-3 (5.7e-5
+    and 3e-5 measured)."""
     report, viscous = cold_implosion_energy_error("report"), cold_implosion_energy_error("viscous")
-    assert report > 1e-2
+    assert report < 1e-3
     assert viscous < 1e-3

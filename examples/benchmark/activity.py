@@ -147,7 +147,9 @@ def main():
             r = run(scene, variant, args.out / scene / variant.replace(" ", "_"))
             if base is None:
                 base = r
-            kept_p = r["pairs_computed"] / (r["pairs_computed"] + r["pairs_skipped"])
+            # against the pairs of the run without activity (with include
+            # the lists hold fewer pairs)
+            kept_p = r["pairs_computed"] / (base["pairs_computed"] + base["pairs_skipped"])
             kept_u = r["updates_done"] / (r["updates_done"] + r["updates_skipped"])
             dv = np.max(np.abs(r["state"][:, 4:7] - base["state"][:, 4:7])) / SCENES[scene]["v0"]
             drho = np.max(np.abs(r["state"][:, 7] - base["state"][:, 7]) / base["state"][:, 7])

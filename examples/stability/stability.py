@@ -108,6 +108,12 @@ GAS = {"rho": 1.0, "e": 2.5, "eos": "ideal-gas 1.4", "pair": ""}          # p = 
 SOLID = {"rho": 1.1, "e": 0.0, "eos": "linear rho0 1.0 c0 1.0 strength elastic-plastic shear 0.5 yield 0.05",
          "pair": ""}
 
+# the free elastic bar of the tension scenes (each sets hfac = h/dx)
+TENSION = {
+    "build": "bar", "nx": 48, "ny": 8, "v": 0.2, "G": 0.5, "T": 60.0, "dtmin": 1e-3, "run_through": True,
+    "energy_bound": 1e-3, "momentum": (0, 1, 2), "analyse": "clumps", "every": 10,
+}
+
 SCENES = {
     # Mach > 100: a cold gas (p = 1e-6 of the left state) hit by a pressure
     # ratio of 1e6 (a strong blast tube; the shock Mach number in the right
@@ -169,34 +175,14 @@ SCENES = {
     # tensile instability (no momentum is exchanged with anything: all three
     # components conserved). Runs on after an invariant breaks, to show
     # where the instability leads.
-    "tension": {
-        "build": "bar", "nx": 48, "ny": 8, "hfac": 1.2, "v": 0.2, "G": 0.5, "T": 60.0, "dtmin": 1e-3,
-        "run_through": True,
-        "energy_bound": 1e-3, "momentum": (0, 1, 2), "analyse": "clumps", "every": 10,
-    },
+    "tension": dict(TENSION, hfac=1.2),
     # the same bar at h = dx (the Noh examples' one particle per h)
-    "tension_h1": {
-        "build": "bar", "nx": 48, "ny": 8, "hfac": 1.0, "v": 0.2, "G": 0.5, "T": 60.0, "dtmin": 1e-3,
-        "run_through": True,
-        "energy_bound": 1e-3, "momentum": (0, 1, 2), "analyse": "clumps", "every": 10,
-    },
+    "tension_h1": dict(TENSION, hfac=1.0),
     # h = 1.2 dx with twice the viscosity (alpha 1, beta 2)
-    "tension_visc": {
-        "build": "bar", "nx": 48, "ny": 8, "hfac": 1.2, "v": 0.2, "G": 0.5, "T": 60.0, "dtmin": 1e-3,
-        "pair": "viscosity 1.0 2.0 0.1", "run_through": True,
-        "energy_bound": 1e-3, "momentum": (0, 1, 2), "analyse": "clumps", "every": 10,
-    },
+    "tension_visc": dict(TENSION, hfac=1.2, pair="viscosity 1.0 2.0 0.1"),
     # what the user can do: more neighbours per h, h = 1.5 dx and 2 dx
-    "tension_h15": {
-        "build": "bar", "nx": 48, "ny": 8, "hfac": 1.5, "v": 0.2, "G": 0.5, "T": 60.0, "dtmin": 1e-3,
-        "run_through": True,
-        "energy_bound": 1e-3, "momentum": (0, 1, 2), "analyse": "clumps", "every": 10,
-    },
-    "tension_h2": {
-        "build": "bar", "nx": 48, "ny": 8, "hfac": 2.0, "v": 0.2, "G": 0.5, "T": 60.0, "dtmin": 1e-3,
-        "run_through": True,
-        "energy_bound": 1e-3, "momentum": (0, 1, 2), "analyse": "clumps", "every": 10,
-    },
+    "tension_h15": dict(TENSION, hfac=1.5),
+    "tension_h2": dict(TENSION, hfac=2.0),
     # two particles at the same position: one extra atom on a lattice site of
     # a periodic gas block at rest (p = 1); the pair has no force between
     # them (grad W = 0 at r = 0) and the same acceleration, so it stays one
