@@ -36,9 +36,9 @@ def test_noh2d_plateau(tmp_path):
     """The report's 2-D case to t = 60 at twice its resolution (dx = h =
     0.5; the disk cut to R = 90, whose free surface ends 10 = 20 h outside
     the shock, the same plateau as R = 113; 25,445 particles, 2 ranks): the plateau within 5 %
-    of 16 (measured 15.41, -3.7 %; at the report's h = 1 it is -7.4 %,
-    docs/validation.md), the shock within two smoothing lengths of t/3, the
-    post-shock energy within 2 % of 1/2 (measured 0.502)."""
+    of 16, the issue's target (R 113 gives 15.64, -2.2 %; at the report's
+    h = 1 it is -3.4 %, docs/validation.md), the shock within two smoothing
+    lengths of t/3, the post-shock energy within 2 % of 1/2."""
     info = cli.run("noh2d", tmp_path, 2, {"R": "90", "T": "60", "dx": "0.5"}, quiet=True)
     assert info["natoms"] == 25445
     m = cli.analyze("noh2d", tmp_path)
