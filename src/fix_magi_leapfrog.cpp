@@ -50,20 +50,11 @@ using namespace FixConst;
 
 static constexpr double BIG = 1.0e300;
 
-// activity include: group G covers three hops from the active set, the
-// first of half a neighbor cutoff R = 2 h_max + skin, then two of R. A pair
-// the next steps can need lies within two hops of R of an active atom (the
-// updated set is one kernel support wide, its partners one more); so an
-// active set that stays within the first hop (REACH_HOPS - 2) of the one G
-// was built around is covered, and beyond it the fix asks for a rebuild.
-static constexpr int REACH_HOPS = 3;
-static constexpr double UNREACHED = REACH_HOPS + 1;
-enum { COMM_ACTIVE_FLAG, COMM_LEVEL };
 
 /* ----------------------------------------------------------------------
    fix ID group magi/leapfrog [cfl omega] [signal report|viscous] [scheme centred|report]
                               [wallheat g1 g2 [eps e] | off] [tstop T] [dtmin dt] [dtmax dt]
-                              [activity on [vref vx vy vz] [threshold eps] [include G] | off]
+                              [activity on [vref vx vy vz] [threshold eps] [neighbors near|all] | off]
                               [account yes|no]
 ------------------------------------------------------------------------- */
 
@@ -71,8 +62,7 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), cfl(0.3), viscous_signal(0), centred(1), wallheat(0), g1(0.5), g2(1.0), eps_heat(0.1),
     tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0), rates_valid(0), activity(0),
     vref{0.0, 0.0, 0.0}, threshold(0.0), account(1), nupdate(0), nupdate_skipped(0),
-    include_group(-1), include_bit(0), level(nullptr), comm_stage(COMM_ACTIVE_FLAG),
-    nrebuild_forced(0), outgrown(0), pair(nullptr), mirror(nullptr), avec(nullptr)
+    near(0), near_builds0(0), pair(nullptr), mirror(nullptr), avec(nullptr)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -161,14 +151,14 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
           if (!(threshold >= 0.0 && threshold < 1.0))
             error->all(FLERR, "fix magi/leapfrog: activity threshold = {} must be in [0, 1)", arg[iarg + 1]);
           iarg += 2;
-        } else if (strcmp(arg[iarg], "include") == 0) {
-          if (iarg + 2 > narg) error->all(FLERR, "fix magi/leapfrog: activity include needs a group ID");
-          include_group = group->find(arg[iarg + 1]);
-          if (include_group < 0)
-            error->all(FLERR, "fix magi/leapfrog: activity include group {} does not exist", arg[iarg + 1]);
-          if (include_group == 0)
-            error->all(FLERR, "fix magi/leapfrog: activity include needs its own group, not all");
-          include_bit = group->bitmask[include_group];
+        } else if (strcmp(arg[iarg], "neighbors") == 0) {
+          if (iarg + 2 > narg) error->all(FLERR, "fix magi/leapfrog: activity neighbors needs near or all");
+          if (strcmp(arg[iarg + 1], "near") == 0)
+            near = 1;
+          else if (strcmp(arg[iarg + 1], "all") == 0)
+            near = 0;
+          else
+            error->all(FLERR, "fix magi/leapfrog: activity neighbors {} must be near or all", arg[iarg + 1]);
           iarg += 2;
         } else
           break;
@@ -186,32 +176,14 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
   }
   if (dtmax > 0.0 && dtmin > dtmax)
     error->all(FLERR, "fix magi/leapfrog: dtmin = {} exceeds dtmax = {}", dtmin, dtmax);
-  if (!activity) include_group = -1, include_bit = 0;
-  if (include_bit) {
-    // the fix asks for a reneighboring when the active set outgrows G, and
-    // keeps each atom's hop level through migrations
-    force_reneighbor = 1;
-    next_reneighbor = -1;
-    comm_forward = 1;
-    grow_arrays(atom->nmax);
-    atom->add_callback(Atom::GROW);
-    for (int i = 0; i < atom->nmax; i++) level[i] = 0.0;
-  }
-}
-
-FixMagiLeapfrog::~FixMagiLeapfrog()
-{
-  if (level) {
-    atom->delete_callback(id, Atom::GROW);
-    memory->destroy(level);
-  }
+  if (!activity) near = 0;
 }
 
 /* ---------------------------------------------------------------------- */
 
 int FixMagiLeapfrog::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_EXCHANGE | PRE_NEIGHBOR;
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_EXCHANGE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -235,25 +207,11 @@ void FixMagiLeapfrog::init()
                    "of an atom at rest changes when its neighbors move before it is activated");
   if (activity && groupbit != 1)
     error->all(FLERR, "fix magi/leapfrog activity on needs the fix to act on group all");
-  if (include_bit) {
-    const char *gname = group->names[include_group];
-    if (!atom->firstgroupname || strcmp(atom->firstgroupname, gname) != 0)
-      error->all(FLERR,
-                 "fix magi/leapfrog: activity include {} needs 'atom_modify first {}' before the "
-                 "box is defined",
-                 gname, gname);
-    if (neighbor->includegroup != include_group)
-      error->all(FLERR, "fix magi/leapfrog: activity include {} needs 'neigh_modify include {}'",
-                 gname, gname);
-    if (pair->density_mode() == PairMagi::SUMMATION)
-      error->all(FLERR,
-                 "fix magi/leapfrog: activity include needs a continuity density (summation sums "
-                 "over every atom's neighbors)");
-  } else if (neighbor->includegroup)
+  if (neighbor->includegroup)
     error->all(FLERR,
-               "fix magi/leapfrog: neigh_modify include {} leaves atoms without neighbors; with "
-               "pair magi use it through 'activity on include {}'",
-               group->names[neighbor->includegroup], group->names[neighbor->includegroup]);
+               "fix magi/leapfrog: neigh_modify include {} leaves atoms without neighbors; for "
+               "neighbor lists near the active set use 'activity on neighbors near'",
+               group->names[neighbor->includegroup]);
   const auto mirrors = modify->get_fix_by_style("^magi/mirror$");
   mirror = mirrors.empty() ? nullptr : dynamic_cast<FixMagiMirror *>(mirrors.front());
 }
@@ -273,12 +231,6 @@ void FixMagiLeapfrog::setup_pre_exchange()
   if (rates_valid) classify_activity();
   apply_offsets(1.0);
   if (!rates_valid) classify_activity();
-  // ghosts are not yet (or no longer) current here: G holds every atom
-  // for the setup force, and G proper is built at the first step
-  if (include_bit) {
-    select_include_group(true);
-    next_reneighbor = update->ntimestep + 1;
-  }
 }
 
 /* ----------------------------------------------------------------------
@@ -379,7 +331,8 @@ bool FixMagiLeapfrog::departed(int i) const
 void FixMagiLeapfrog::activate(int i)
 {
   avec->active[i] = 2;
-  if (include_bit && level[i] > REACH_HOPS - 2) outgrown = 1;
+  // beyond the first hop of the near list: the next force needs a new one
+  if (near && pair->near_level(i) > 1.0) pair->request_near_rebuild();
 }
 
 bigint FixMagiLeapfrog::count_active() const
@@ -418,7 +371,7 @@ void FixMagiLeapfrog::setup(int /*vflag*/)
   rates_valid = 1;
   stopped = 0;
   nupdate = nupdate_skipped = 0;
-  nrebuild_forced = 0;
+  near_builds0 = pair->near_builds();
   if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
     if (comm->me == 0)
       utils::logmesg(lmp, "fix magi/leapfrog: simulated time {} already at tstop {}\n",
@@ -548,11 +501,7 @@ void FixMagiLeapfrog::final_integrate()
       if (updated[i] == 0.0) {
         // the pair did not compute it; another fix may have pushed it
         // (gravity, an applied force): then it becomes active here
-        const bool pushed = significant(i, dt);
-        // outside G (activity include) nothing clears the force
-        if (include_bit && !(mask[i] & include_bit) && !pushed)
-          for (int k = 0; k < 3; k++) f[i][k] = 0.0;
-        if (!pushed) {
+        if (!significant(i, dt)) {
           // finish the step with zero rates (for an atom that drifted in
           // initial_integrate this changes nothing)
           for (int k = 0; k < 3; k++) {
@@ -613,7 +562,6 @@ void FixMagiLeapfrog::final_integrate()
   }
   // the divergence feeds only the wall heating of the next step
   if (wallheat) update_divergence();
-  if (include_bit) check_include_reach();
   check_state();
 }
 
@@ -806,8 +754,6 @@ void FixMagiLeapfrog::set_dt(double dt)
 
 void FixMagiLeapfrog::pre_exchange()
 {
-  // while the ghosts are still those of the last borders
-  if (include_bit) select_include_group(false);
   int fixed[3];
   for (int d = 0; d < 3; d++)
     fixed[d] = !domain->periodicity[d] && domain->boundary[d][0] != 2 && domain->boundary[d][1] != 2;
@@ -842,147 +788,6 @@ void FixMagiLeapfrog::pre_exchange()
                    alldel, update->ntimestep, nlost);
 }
 
-/* ----------------------------------------------------------------------
-   activity include: before atoms are exchanged (LAMMPS then puts G's atoms
-   first and lists neighbors only among them), G becomes the atoms within
-   REACH_HOPS hops of the active set, a hop being a distance between two
-   atoms: half a neighbor cutoff (2 h_max + skin) first, then a cutoff. Levels spread one hop at a time, each
-   followed by a forward communication, so ghosts carry their owners'
-   levels and the set does not depend on the decomposition. all: every atom
-   in G (the setup force, before ghosts are current).
-------------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::select_include_group(bool all)
-{
-  const int nlocal = atom->nlocal;
-  int *mask = atom->mask;
-  if (all) {
-    for (int i = 0; i < nlocal; i++) {
-      mask[i] |= include_bit;
-      level[i] = 0.0;
-    }
-    return;
-  }
-  // ghosts: positions of this step (the last communication is a step old),
-  // and the active flags of this step's final_integrate
-  comm->forward_comm();
-  comm_stage = COMM_ACTIVE_FLAG;
-  comm->forward_comm(this);
-
-  double **x = atom->x;
-  const int nall = nlocal + atom->nghost;
-  const double reach = neighbor->cutneighmax;
-  // the first hop is the room the active set may grow into before the next
-  // rebuild (a fast projectile rebuilds every few steps anyway); the other
-  // two reach the partners of the updated set
-  const double first_hop = 0.5 * reach;
-  const double skin = neighbor->skin;
-  for (int i = 0; i < nall; i++)
-    level[i] = (avec->active[i] || pair->near_moving_plane(x[i], skin)) ? 0.0 : UNREACHED;
-  if ((int) flag.size() < nall) flag.resize(atom->nmax);
-  grid.build(x, nall, reach);
-  for (int k = 1; k <= REACH_HOPS; k++) {
-    for (int j = 0; j < nall; j++) flag[j] = level[j] <= k - 1;
-    grid.mark(flag.data());
-    for (int i = 0; i < nlocal; i++)
-      if (level[i] == UNREACHED && grid.any_within(x[i], k == 1 ? first_hop : reach)) level[i] = k;
-    if (k < REACH_HOPS) {
-      comm_stage = COMM_LEVEL;
-      comm->forward_comm(this);
-    }
-  }
-  double **vgrad = avec->vgrad;
-  for (int i = 0; i < nlocal; i++) {
-    if (level[i] <= REACH_HOPS) {
-      mask[i] |= include_bit;
-      continue;
-    }
-    // outside G nothing clears or adds to the rates: start them at zero
-    // (the force too, in pre_neighbor: the exchange does not move it)
-    mask[i] &= ~include_bit;
-    avec->drho[i] = avec->de[i] = 0.0;
-    for (int k = 0; k < 9; k++) vgrad[i][k] = 0.0;
-  }
-}
-
-/* ----------------------------------------------------------------------
-   activity include, after the exchange put G's atoms first: the atoms
-   behind them hold forces of the slots they were swapped into; LAMMPS
-   clears only G's, so clear the rest (they stay zero: no pair adds to them)
-------------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::pre_neighbor()
-{
-  if (!include_bit) return;
-  double **f = atom->f;
-  for (int i = atom->nfirst; i < atom->nlocal; i++) f[i][0] = f[i][1] = f[i][2] = 0.0;
-}
-
-/* ----------------------------------------------------------------------
-   activity include, after each step's activations: if an atom became
-   active outside the core of G (more than REACH_HOPS - 2 hops from the set
-   G was built around), the next force could need pairs G lacks: reneighbor
-   before it.
-------------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::check_include_reach()
-{
-  int out = outgrown, any = 0;
-  outgrown = 0;
-  MPI_Allreduce(&out, &any, 1, MPI_INT, MPI_MAX, world);
-  if (!any) return;
-  next_reneighbor = update->ntimestep + 1;
-  nrebuild_forced++;
-}
-
-/* ---------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::grow_arrays(int nmax)
-{
-  memory->grow(level, nmax, "magi/leapfrog:level");
-}
-
-void FixMagiLeapfrog::copy_arrays(int i, int j, int /*delflag*/)
-{
-  level[j] = level[i];
-}
-
-int FixMagiLeapfrog::pack_exchange(int i, double *buf)
-{
-  buf[0] = level[i];
-  return 1;
-}
-
-int FixMagiLeapfrog::unpack_exchange(int nlocal, double *buf)
-{
-  level[nlocal] = buf[0];
-  return 1;
-}
-
-int FixMagiLeapfrog::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
-{
-  for (int k = 0; k < n; k++)
-    buf[k] = comm_stage == COMM_LEVEL ? level[list[k]] : static_cast<double>(avec->active[list[k]]);
-  return n;
-}
-
-void FixMagiLeapfrog::unpack_forward_comm(int n, int first, double *buf)
-{
-  for (int k = 0; k < n; k++) {
-    if (comm_stage == COMM_LEVEL)
-      level[first + k] = buf[k];
-    else
-      avec->active[first + k] = static_cast<int>(buf[k]);
-  }
-}
-
-double FixMagiLeapfrog::memory_usage()
-{
-  if (!level) return 0.0;
-  return static_cast<double>(atom->nmax) * (sizeof(double) + sizeof(char)) +
-      static_cast<double>(grid.cells()) * 2 * sizeof(int);
-}
-
 /* ---------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::post_run()
@@ -999,10 +804,9 @@ void FixMagiLeapfrog::post_run()
 
 void FixMagiLeapfrog::print_account()
 {
-  bigint ning = 0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (atom->mask[i] & include_bit) ning++;
-  bigint loc[5] = {pair->pairs_computed(), pair->pairs_skipped(), nupdate, nupdate_skipped, ning}, all[5];
+  bigint loc[5] = {pair->pairs_computed(), pair->pairs_skipped(), nupdate, nupdate_skipped,
+                   static_cast<bigint>(near ? pair->near_atoms() : 0)},
+         all[5];
   MPI_Allreduce(loc, all, 5, MPI_LMP_BIGINT, MPI_SUM, world);
   const bigint nact = count_active();
   if (comm->me != 0) return;
@@ -1013,10 +817,9 @@ void FixMagiLeapfrog::print_account()
   out += activity ? fmt::format("  activity: on, vref ({} {} {}), threshold {}{}\n", vref[0], vref[1],
                                 vref[2], threshold, threshold > 0.0 ? " (not exact)" : " (exact)")
                   : std::string("  activity: off\n");
-  if (include_bit)
-    out += fmt::format("  neighbor lists: group {} only, {} of {} atoms now; {} reneighborings "
-                       "requested when the active set outgrew it\n",
-                       group->names[include_group], all[4], atom->natoms, nrebuild_forced);
+  if (near)
+    out += fmt::format("  neighbor lists: near the active set, {} of {} atoms listed now; {} builds\n",
+                       all[4], atom->natoms, pair->near_builds() - near_builds0);
   const double npairs = static_cast<double>(all[0] + all[1]);
   out += fmt::format("  pair interactions (neighbor-list pairs): {} computed, {} skipped ({:.1f} %)\n", all[0], all[1],
                      pct(all[1], npairs));

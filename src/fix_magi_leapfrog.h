@@ -10,16 +10,12 @@
 #define LMP_FIX_MAGI_LEAPFROG_H
 
 #include "fix.h"
-#include "physics/cell_grid.h"
-
-#include <vector>
 
 namespace LAMMPS_NS {
 
 class FixMagiLeapfrog : public Fix {
  public:
   FixMagiLeapfrog(class LAMMPS *, int, char **);
-  ~FixMagiLeapfrog() override;
 
   int setmask() override;
   void init() override;
@@ -29,21 +25,13 @@ class FixMagiLeapfrog : public Fix {
   void final_integrate() override;
   void end_of_step() override;
   void pre_exchange() override;
-  void pre_neighbor() override;
-  void setup_pre_neighbor() override { pre_neighbor(); }
   void post_run() override;
   void write_restart(FILE *) override;
   void restart(char *) override;
   double compute_vector(int) override;
 
-  // the reach levels of activity include travel with their atoms
-  void grow_arrays(int) override;
-  void copy_arrays(int, int, int) override;
-  int pack_exchange(int, double *) override;
-  int unpack_exchange(int, double *) override;
-  int pack_forward_comm(int, int *, double *, int, int *) override;
-  void unpack_forward_comm(int, int, double *) override;
-  double memory_usage() override;
+  // activity neighbors near: pair magi builds its own lists
+  int wants_near_lists() const { return activity && near; }
 
  private:
   double cfl;                  // omega of the CFL limit
@@ -62,18 +50,8 @@ class FixMagiLeapfrog : public Fix {
   int account;                 // 1: print the scene's cost account after each run
   bigint nupdate, nupdate_skipped;    // atom updates in this run, and those skipped
 
-  // activity include G: the fix keeps group G (atom_modify first G,
-  // neigh_modify include G) to the atoms whose pairs the next steps can
-  // need, so LAMMPS builds neighbor lists only for them
-  int include_group, include_bit;
-  double *level;               // per atom: kernel-support hops from the active set
-  std::vector<char> flag;      // scratch: atoms of the previous hop
-  magi::CellGrid grid;
-  int comm_stage;              // what pack_forward_comm sends
-  bigint nrebuild_forced;      // reneighborings requested because the active set outgrew G
-  int outgrown;                // this step activated an atom outside G's core
-  void select_include_group(bool all);
-  void check_include_reach();
+  int near;                    // activity neighbors near: lists near the active set only
+  bigint near_builds0;         // the pair's near-list builds at this run's setup
 
   class PairMagi *pair;
   class FixMagiMirror *mirror;

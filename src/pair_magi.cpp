@@ -21,6 +21,8 @@
 #include "force.h"
 #include "group.h"
 #include "memory.h"
+#include "modify.h"
+#include "fix_magi_leapfrog.h"
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "update.h"
@@ -70,6 +72,8 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp)
   activity = 0;
   vref[0] = vref[1] = vref[2] = 0.0;
   npair_computed = npair_skipped = 0;
+  near_lists = near_rebuild = 0;
+  nnear_builds = 0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -406,7 +410,21 @@ void PairMagi::init_style()
   comm_forward = forward_size();
   comm_reverse = reverse_size();
 
-  neighbor->add_request(this);
+  // activity neighbors near: the pair builds its own list (LAMMPS would
+  // list every atom, at rest or not)
+  near_lists = 0;
+  for (const auto &f : modify->get_fix_by_style("^magi/leapfrog$"))
+    near_lists = static_cast<FixMagiLeapfrog *>(f)->wants_near_lists();
+  if (near_lists) {
+    if (density == SUMMATION)
+      error->all(FLERR,
+                 "fix magi/leapfrog activity neighbors near needs a continuity density (summation "
+                 "sums over every atom's neighbors)");
+    if (!force->newton_pair)
+      error->all(FLERR, "fix magi/leapfrog activity neighbors near needs newton on");
+    near_rebuild = 0;
+  } else
+    neighbor->add_request(this);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -514,6 +532,18 @@ void PairMagi::compute(int eflag, int vflag)
     comm->forward_comm(this);
   }
 
+  if (near_lists) {
+    // LAMMPS rebuilt its ghosts this step (new indices): rebuild at its
+    // cutoff; the active set outgrew the list on some rank: rebuild with
+    // room for the motion since LAMMPS's build (up to skin per atom)
+    int want = near_rebuild, any = 0;
+    MPI_Allreduce(&want, &any, 1, MPI_INT, MPI_MAX, world);
+    if (neighbor->lastcall == update->ntimestep)
+      build_near_lists(neighbor->cutneighmax);
+    else if (any)
+      build_near_lists(neighbor->cutneighmax + neighbor->skin);
+    near_rebuild = 0;
+  }
   if (activity) dilate_activity();
   eval_dispatch();
 
@@ -553,9 +583,10 @@ void PairMagi::dilate_activity()
       if (active[i] != 1 && (plane_mask(x[i], reach) & moving)) actmark[i] = 1.0;
   }
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const HalfList hl = half_list();
+  const int inum = hl.inum;
+  const int *ilist = hl.ilist, *numneigh = hl.numneigh;
+  int *const *firstneigh = hl.firstneigh;
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
@@ -579,6 +610,84 @@ void PairMagi::dilate_activity()
   comm->forward_comm(this);
   comm_stage = COMM_STATE;
 }
+
+PairMagi::HalfList PairMagi::half_list() const
+{
+  if (near_lists)
+    return {static_cast<int>(near_ilist.size()), near_ilist.data(), near_numneigh.data(),
+            near_firstneigh.data()};
+  return {list->inum, list->ilist, list->numneigh, list->firstneigh};
+}
+
+/* ----------------------------------------------------------------------
+   activity neighbors near: the half list of the pairs that have an atom
+   within two hops of the active set (a hop is a distance between two
+   atoms: half a LAMMPS neighbor cutoff R = 2 h_max + skin first, the list
+   cutoff rlist after). The updated set (within 2h of an active atom) is
+   inside while the active set stays within the first hop; every partner of
+   an updated atom is found by the search, wherever it is. Levels spread
+   hop by hop with a forward communication after each, so ghosts carry
+   their owners' levels. A pair of two listed atoms is kept once (owned: j
+   > i; ghost: by coordinates, as LAMMPS's newton lists do); a pair with an
+   unlisted partner is kept by the listed atom's owner only.
+------------------------------------------------------------------------- */
+
+void PairMagi::build_near_lists(double rlist)
+{
+  double **x = atom->x;
+  const int *active = avec->active;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const double hop1 = 0.5 * neighbor->cutneighmax;
+  constexpr double UNREACHED = 3.0;
+  if ((int) near_levels.size() < atom->nmax) {
+    near_levels.resize(atom->nmax);
+    near_flag.resize(atom->nmax);
+  }
+  double *level = near_levels.data();
+  for (int i = 0; i < nall; i++)
+    level[i] = (active[i] || near_moving_plane(x[i], neighbor->skin)) ? 0.0 : UNREACHED;
+  near_grid.build(x, nall, rlist, 2);
+  for (int k = 1; k <= 2; k++) {
+    for (int j = 0; j < nall; j++) near_flag[j] = level[j] <= k - 1;
+    near_grid.mark(near_flag.data());
+    const double r = k == 1 ? hop1 : rlist;
+    for (int i = 0; i < nlocal; i++)
+      if (level[i] == UNREACHED && near_grid.any_within(x[i], r)) level[i] = k;
+    comm_stage = COMM_LEVEL;
+    comm->forward_comm(this);
+  }
+  comm_stage = COMM_STATE;
+
+  // ilist, and numneigh and firstneigh indexed by atom, as LAMMPS's are
+  near_ilist.clear();
+  near_numneigh.assign(nlocal, 0);
+  near_pairs.clear();
+  for (int i = 0; i < nlocal; i++) {
+    if (level[i] > 2.0) continue;
+    const double *xi = x[i];
+    const size_t first = near_pairs.size();
+    // owned pairs of two listed atoms once (j > i), before the distance
+    auto skip = [&](int j) { return j < nlocal ? (j <= i && level[j] <= 2.0) : false; };
+    near_grid.for_each_within(xi, rlist, skip, [&](int j) {
+      if (j >= nlocal && level[j] <= 2.0 &&
+          (x[j][2] < xi[2] ||
+           (x[j][2] == xi[2] && (x[j][1] < xi[1] || (x[j][1] == xi[1] && x[j][0] < xi[0])))))
+        return;
+      near_pairs.push_back(j);
+    });
+    near_ilist.push_back(i);
+    near_numneigh[i] = static_cast<int>(near_pairs.size() - first);
+  }
+  near_firstneigh.assign(nlocal, nullptr);
+  size_t offset = 0;
+  for (const int i : near_ilist) {
+    near_firstneigh[i] = near_pairs.data() + offset;
+    offset += near_numneigh[i];
+  }
+  nnear_builds++;
+}
+
+/* ---------------------------------------------------------------------- */
 
 bool PairMagi::near_moving_plane(const double *x, double margin) const
 {
@@ -652,12 +761,7 @@ void PairMagi::eval()
     memory->create(accum, nmax_work, A_SIZE, "pair:accum");
   }
   const int nacc = NEWTON ? nall : nlocal;
-  // neigh_modify include G (fix magi/leapfrog activity include): atoms
-  // outside G are in no neighbor list; their records are never read
-  const int *mask = atom->mask;
-  const int incbit = neighbor->includegroup ? group->bitmask[neighbor->includegroup] : 0;
   for (int i = 0; i < nall; i++) {
-    if (incbit && !(mask[i] & incbit)) continue;
     double *w = work[i];
     const double ir = 1.0 / rho[i];
     for (int k = 0; k < 3; k++) {
@@ -678,10 +782,8 @@ void PairMagi::eval()
       for (int k = 0; k < 6; k++) w[R_T + k] = s[i][k] * ir * ir;
   }
   const int nacc_cols = STRENGTH ? A_L + 9 : A_L;
-  for (int i = 0; i < nacc; i++) {
-    if (incbit && !(mask[i] & incbit)) continue;
+  for (int i = 0; i < nacc; i++)
     for (int k = 0; k < nacc_cols; k++) accum[i][k] = 0.0;
-  }
 
   // One interaction a <-> b of two records: adds to ca (on a) and cb (on b).
   auto interact = [&](const double *a, const double *b, double rsq, double hij, double *ca,
@@ -788,9 +890,10 @@ void PairMagi::eval()
         for (int b = 0; b < 3; b++) to[A_L + 3 * a + b] += sg[a] * sg[b] * c[A_L + 3 * a + b];
   };
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
+  const HalfList hl = half_list();
+  const int inum = hl.inum;
+  const int *ilist = hl.ilist, *numneigh = hl.numneigh;
+  int *const *firstneigh = hl.firstneigh;
   double img[R_SIZE], cimg[A_SIZE], discard[A_SIZE];
 
   for (int ii = 0; ii < inum; ii++) {
@@ -846,7 +949,6 @@ void PairMagi::eval()
   npair_skipped += nskip;
 
   for (int i = 0; i < nacc; i++) {
-    if (incbit && !(mask[i] & incbit)) continue;
     const double *a = accum[i];
     for (int k = 0; k < 3; k++) f[i][k] += a[A_F + k];
     drho[i] += a[A_DRHO];
@@ -921,6 +1023,10 @@ int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
     for (int k = 0; k < n; k++) buf[m++] = actmark[list[k]];
     return m;
   }
+  if (comm_stage == COMM_LEVEL) {
+    for (int k = 0; k < n; k++) buf[m++] = near_levels[list[k]];
+    return m;
+  }
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     buf[m++] = avec->rho[j];
@@ -940,6 +1046,10 @@ void PairMagi::unpack_forward_comm(int n, int first, double *buf)
   int m = 0;
   if (comm_stage == COMM_ACTIVE) {
     for (int i = first; i < first + n; i++) actmark[i] = buf[m++];
+    return;
+  }
+  if (comm_stage == COMM_LEVEL) {
+    for (int i = first; i < first + n; i++) near_levels[i] = buf[m++];
     return;
   }
   for (int i = first; i < first + n; i++) {

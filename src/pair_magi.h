@@ -12,6 +12,7 @@
 #include "atom.h"
 #include "atom_vec_magi.h"
 #include "pair.h"
+#include "physics/cell_grid.h"
 
 #include "physics/eos.h"
 #include "physics/kernel.h"
@@ -74,6 +75,16 @@ class PairMagi : public Pair {
   // image moves against it (vref normal to the plane)? Such atoms are in
   // the updated set although at rest.
   bool near_moving_plane(const double *x, double margin) const;
+  // activity neighbors near (fix magi/leapfrog): the pair keeps its own half
+  // list of the pairs with an atom near the active set instead of LAMMPS's.
+  // near_level(i): hops from the active set at the last build (0 active,
+  // 1 within half a neighbor cutoff, 2 within a list cutoff more, 3 beyond),
+  // valid until atoms are exchanged. An atom that becomes active beyond
+  // level 1 needs a rebuild before the next force.
+  double near_level(int i) const { return near_levels[i]; }
+  void request_near_rebuild() { near_rebuild = 1; }
+  bigint near_builds() const { return nnear_builds; }
+  int near_atoms() const { return static_cast<int>(near_ilist.size()); }
   // Pressure and sound speed of atom i from its EOS (sound speed includes the
   // elastic part for solids: c^2 = c_eos^2 + 4G/(3 rho)).
   void update_eos(int i)
@@ -151,6 +162,23 @@ class PairMagi : public Pair {
   bigint npair_computed, npair_skipped;
   std::vector<double> actmark;    // the updated set (1) of the last force, locals and ghosts
 
+  // neighbors near the active set (see near_level)
+  int near_lists, near_rebuild;
+  bigint nnear_builds;
+  std::vector<double> near_levels;
+  std::vector<char> near_flag;
+  std::vector<int> near_ilist, near_numneigh, near_pairs;
+  std::vector<int *> near_firstneigh;
+  magi::CellGrid near_grid;
+  void build_near_lists(double rlist);
+  // the half list the sums run over: LAMMPS's, or the near list
+  struct HalfList {
+    int inum;
+    const int *ilist, *numneigh;
+    int *const *firstneigh;
+  };
+  HalfList half_list() const;
+
   AtomVecMagi *avec;
   // per-atom records of the pair sums: what they read (R_*) and what they
   // accumulate (A_*), one contiguous row per atom, padded to whole cache
@@ -164,7 +192,7 @@ class PairMagi : public Pair {
   double **work, **accum;
   int nmax_work;
   int comm_stage;                 // what pack/unpack (forward/reverse) moves
-  enum { COMM_STATE, COMM_RHO, COMM_ACTIVE };
+  enum { COMM_STATE, COMM_RHO, COMM_ACTIVE, COMM_LEVEL };
 
   void allocate();
   void default_settings();

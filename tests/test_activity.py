@@ -199,83 +199,70 @@ def test_exact_for_a_gas_under_mpi(tmp_path):
     assert np.any(out["activity on"][:, 4:7] != 0.0)
 
 
-# ------------------------------------------------------------ activity include G
+# ------------------------------------------------ activity neighbors near
 
-def with_include(script: str, group="near") -> str:
-    """The three commands of `activity ... include G`."""
-    script = script.replace("atom_modify map array", f"atom_modify map array first {group}", 1)
-    script = re.sub(r"(create_box .*\n)", rf"\1group {group} empty\n", script, count=1)
-    return re.sub(r"(fix step all magi/leapfrog .*\n)", rf"\1neigh_modify include {group}\n", script, count=1)
-
-
-def run_include(tmp_path, act, n, np_=1):
+def run_near(tmp_path, act, n, np_=1):
     tmp_path.mkdir(parents=True, exist_ok=True)
-    script = with_include(SCENE.format(L=6.0, L1=7.0, vz=-5.55, act=act + " include near")) + FINAL.format(n=n)
+    script = SCENE.format(L=6.0, L1=7.0, vz=-5.55, act=act + " neighbors near") + FINAL.format(n=n)
     run_lmp(script, tmp_path, np_=np_)
     return np.loadtxt(tmp_path / "dump.final", skiprows=9), (tmp_path / "log.lammps").read_text()
 
 
-def include_account(log):
-    m = re.findall(r"neighbor lists: group near only, (\d+) of (\d+) atoms now; (\d+) reneighborings", log)[-1]
+def near_account(log):
+    m = re.findall(r"neighbor lists: near the active set, (\d+) of (\d+) atoms listed now; (\d+) builds", log)[-1]
     return [int(v) for v in m]
 
 
 @pytest.mark.parametrize("np_", [1, 2])
-def test_include_lists_only_the_reach_of_the_active_set(tmp_path, np_):
-    """With `include G` the fix keeps G to the atoms within three neighbor
-    cutoffs of the active set, and LAMMPS lists neighbors only among them:
-    the same run as without include (the pair sums run in another order:
-    round-off), with a G that starts as a part of the plate and grows, and
-    reneighborings asked for when the active set outgrows G."""
-    scale = None
+def test_near_lists_only_the_reach_of_the_active_set(tmp_path, np_):
+    """With `neighbors near` the pair lists only the pairs with an atom
+    within two hops of the active set (half a neighbor cutoff, then a
+    cutoff), instead of LAMMPS's lists of every atom: the same run as with
+    LAMMPS's lists (the sums run in another order: round-off), with fewer
+    pairs listed, a listed set that grows with the active one, and lists
+    rebuilt between LAMMPS's reneighborings when the active set outgrows
+    them."""
     for n in (2, 8):
-        ref, _ = run_scene(tmp_path / f"ref{n}", "activity on", n=n, np_=np_)
-        inc, log = run_include(tmp_path / f"inc{n}", "activity on", n, np_=np_)
+        ref, ref_log = run_scene(tmp_path / f"ref{n}", "activity on", n=n, np_=np_)
+        near, log = run_near(tmp_path / f"near{n}", "activity on", n, np_=np_)
         scale = np.abs(ref).max(axis=0)
-        assert np.max(np.abs(inc - ref) / scale) < 1e-12, np.max(np.abs(inc - ref) / scale)
-        ning, natoms, forced = include_account(log)
-        pairs = account(log)
+        assert np.max(np.abs(near - ref) / scale) < 1e-12, np.max(np.abs(near - ref) / scale)
+        listed, natoms, builds = near_account(log)
+        pairs, ref_pairs = account(log), account(ref_log)
         if n == 2:
-            assert ning < 0.75 * natoms, (ning, natoms)
-            # fewer pairs listed than the whole plate has
-            ref_pairs = account(_)
+            assert listed < 0.75 * natoms, (listed, natoms)
             assert pairs[0] + pairs[1] < 0.85 * (ref_pairs[0] + ref_pairs[1]), (pairs, ref_pairs)
         else:
-            assert forced >= 1, log[-2000:]
+            lammps_builds = int(re.findall(r"Neighbor list builds = (\d+)", log)[-1])
+            assert builds > lammps_builds, (builds, lammps_builds)
 
 
-def test_include_with_threshold_equals_threshold_without(tmp_path):
+def test_near_with_threshold_equals_threshold_without(tmp_path):
     ref, _ = run_scene(tmp_path / "ref", "activity on threshold 1e-6", n=8)
-    inc, _ = run_include(tmp_path / "inc", "activity on threshold 1e-6", 8)
-    assert np.max(np.abs(inc - ref) / np.abs(ref).max(axis=0)) < 1e-12
+    near, _ = run_near(tmp_path / "near", "activity on threshold 1e-6", 8)
+    assert np.max(np.abs(near - ref) / np.abs(ref).max(axis=0)) < 1e-12
 
 
-BAD_INCLUDE = [
-    ("atom_modify map array first near", "group near empty", "activity on include nothere", "",
-     r"activity include group nothere does not exist"),
-    ("atom_modify map array first near", "group near empty", "activity on include all", "",
-     r"activity include needs its own group, not all"),
-    ("atom_modify map array", "group near empty", "activity on include near", "",
-     r"activity include near needs 'atom_modify first near'"),
-    ("atom_modify map array first near", "group near empty", "activity on include near", "",
-     r"activity include near needs 'neigh_modify include near'"),
-    ("atom_modify map array first near", "group near empty", "activity on", "neigh_modify include near",
+BAD_NEAR = [
+    ("activity on neighbors", "", r"activity neighbors needs near or all"),
+    ("activity on neighbors maybe", "", r"activity neighbors maybe must be near or all"),
+    ("activity on neighbors near", "pair_style magi density summation\npair_coeff 1 1 eos ideal-gas 1.4",
+     r"activity neighbors near needs a continuity density"),
+    ("activity on neighbors near", "newton off on", r"activity neighbors near needs newton on"),
+    ("activity on", "group near empty\nneigh_modify include near",
      r"neigh_modify include near leaves atoms without neighbors"),
-    ("atom_modify map array first near", "group near empty", "activity on include near",
-     "neigh_modify include near\npair_style magi density summation\npair_coeff 1 1 eos ideal-gas 1.4",
-     r"activity include needs a continuity density"),
 ]
 
 
-@pytest.mark.parametrize("modify,group,act,extra,message", BAD_INCLUDE, ids=[b[4][:40] for b in BAD_INCLUDE])
-def test_bad_include_input(modify, group, act, extra, message):
+@pytest.mark.parametrize("act,extra,message", BAD_NEAR, ids=[b[2][:40] for b in BAD_NEAR])
+def test_bad_near_input(act, extra, message):
+    modify = "atom_modify map array first near" if "include" in extra else "atom_modify map array"
     err = lammps_error(f"""
         units lj
         atom_style magi
         {modify}
         region box block 0 2 0 2 0 2
         create_box 1 box
-        {group}
         create_atoms 1 single 1 1 1
         magi/set group all mass 1 rho 1 e 1 h 0.5
         pair_style magi

@@ -1,7 +1,8 @@
 """Activity flags: what they save and what they cost in accuracy.
 
-Two scenes, each run with activity off, on (threshold 0, exact) and on with
-thresholds, one rank, same process settings:
+Two scenes, each run with activity off, on (threshold 0, exact) on with
+thresholds, and the same three with the pair's neighbor lists near the
+active set (neighbors near); one rank, same process settings:
 
 hvi    : the report's copper disk at 5.55 km/s on an aluminium bumper, but
          with a bumper of radius 30 mm (5.4 disk radii) so that most of it
@@ -80,17 +81,8 @@ SCENES = {
     "hvi": {"script": HVI, "vars": {}, "vref": "0 0 0", "v0": 5.55},
     "taylor": {"script": None, "vars": {"T": "2e-6"}, "vref": "0 0 -221.0", "v0": 221.0},
 }
-VARIANTS = ["off", "on", "on threshold 1e-6", "on threshold 1e-4", "on include", "on threshold 1e-6 include",
-            "on threshold 1e-4 include"]
-
-
-def with_include(text: str) -> str:
-    """The three commands of `activity ... include G`: G's atoms first in
-    each rank's list, G created empty (the fix fills it), neighbor lists
-    for G only."""
-    text = text.replace("atom_modify map array", "atom_modify map array first near", 1)
-    text = re.sub(r"(create_box .*\n)", r"\1group near empty\n", text, count=1)
-    return re.sub(r"(fix step all magi/leapfrog .*\n)", r"\1neigh_modify include near\n", text, count=1)
+VARIANTS = ["off", "on", "on threshold 1e-6", "on threshold 1e-4", "on neighbors near",
+            "on threshold 1e-6 neighbors near", "on threshold 1e-4 neighbors near"]
 
 
 def run(scene: str, variant: str, outdir: Path) -> dict:
@@ -105,11 +97,8 @@ def run(scene: str, variant: str, outdir: Path) -> dict:
             "run 100000000\nwrite_dump all custom dump.final id x y z vx vy vz c_q[1] "
             "modify sort id format float %.17g\n")
     script = "in.scene"
-    if variant.endswith("include"):
-        text = with_include(text)
     (outdir / script).write_text(text)
     act = variant if variant == "off" else variant.replace("on", f"on vref {spec['vref']}", 1)
-    act = act.replace("include", "include near")
     cmd = [str(env.lmp_executable()), "-in", script, "-log", "log.lammps", "-nocite", "-screen", "none",
            "-var", "act", act]
     for k, v in spec["vars"].items():

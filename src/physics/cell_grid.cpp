@@ -6,17 +6,10 @@
 
 namespace magi {
 
-int CellGrid::cell_of(const double *p) const
-{
-  int c[3];
-  for (int k = 0; k < 3; k++)
-    c[k] = std::min(nc[k] - 1, std::max(0, static_cast<int>((p[k] - lo[k]) * inv_edge)));
-  return (c[2] * nc[1] + c[1]) * nc[0] + c[0];
-}
-
-void CellGrid::build(const double *const *x, int n, double r)
+void CellGrid::build(const double *const *x, int n, double r, int sub)
 {
   x_ = x;
+  sub_ = sub > 1 ? sub : 1;
   double hi[3];
   for (int k = 0; k < 3; k++) {
     lo[k] = n ? x[0][k] : 0.0;
@@ -29,7 +22,7 @@ void CellGrid::build(const double *const *x, int n, double r)
     }
   // no more cells than about 2 per point: a few atoms flung far away must
   // not make the grid huge (their cells merge, queries stay correct)
-  double edge = r > 0.0 ? r : 1.0;
+  double edge = r > 0.0 ? r / sub_ : 1.0;
   const double cap = 2.0 * n + 8.0;
   for (;;) {
     double count = 1.0;
@@ -45,7 +38,7 @@ void CellGrid::build(const double *const *x, int n, double r)
   start.assign(ncell + 1, 0);
   std::vector<int> cell(n);
   for (int i = 0; i < n; i++) {
-    cell[i] = cell_of(x[i]);
+    cell[i] = (clamp_cell(x[i][2], 2) * nc[1] + clamp_cell(x[i][1], 1)) * nc[0] + clamp_cell(x[i][0], 0);
     start[cell[i] + 1]++;
   }
   for (int c = 0; c < ncell; c++) start[c + 1] += start[c];
@@ -72,20 +65,18 @@ bool CellGrid::any_within(const double *xi, double r) const
 {
   const double r2 = r * r;
   int ci[3];
-  for (int k = 0; k < 3; k++)
-    ci[k] = std::min(nc[k] - 1, std::max(0, static_cast<int>((xi[k] - lo[k]) * inv_edge)));
+  for (int k = 0; k < 3; k++) ci[k] = clamp_cell(xi[k], k);
   // a point outside the box of the points is clamped to a face cell: the
-  // 3x3x3 block around it still holds every point within r <= edge
-  for (int cz = std::max(0, ci[2] - 1); cz <= std::min(nc[2] - 1, ci[2] + 1); cz++)
-    for (int cy = std::max(0, ci[1] - 1); cy <= std::min(nc[1] - 1, ci[1] + 1); cy++)
-      for (int cx = std::max(0, ci[0] - 1); cx <= std::min(nc[0] - 1, ci[0] + 1); cx++) {
-        const int c = (cz * nc[1] + cy) * nc[0] + cx;
-        for (int m = fstart[c]; m < fstart[c + 1]; m++) {
-          const double *xj = x_[findex[m]];
-          const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
-          if (dx * dx + dy * dy + dz * dz < r2) return true;
-        }
+  // block of cells around it still holds every point within r
+  for (int cz = lower(ci[2]); cz <= upper(ci[2], 2); cz++)
+    for (int cy = lower(ci[1]); cy <= upper(ci[1], 1); cy++) {
+      const int row = (cz * nc[1] + cy) * nc[0];
+      for (int m = fstart[row + lower(ci[0])]; m < fstart[row + upper(ci[0], 0) + 1]; m++) {
+        const double *xj = x_[findex[m]];
+        const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+        if (dx * dx + dy * dy + dz * dz < r2) return true;
       }
+    }
   return false;
 }
 

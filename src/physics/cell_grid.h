@@ -1,7 +1,7 @@
 /* MAGI-SPH unit (no LAMMPS dependency): points binned into cubic cells, to
    ask "is there a point with property X within distance r of this point?"
-   cheaply when few points have X. Used by fix magi/leapfrog's activity to
-   find the atoms a few kernel supports away from the active set. */
+   cheaply when few points have X, and to list the points within r of a
+   point. Used by pair magi's neighbor lists near the active set. */
 #ifndef MAGI_PHYSICS_CELL_GRID_H
 #define MAGI_PHYSICS_CELL_GRID_H
 
@@ -11,18 +11,46 @@ namespace magi {
 
 class CellGrid {
  public:
-  // Bin points x[0..n) (x[i] points to 3 coordinates) into cells of edge
-  // >= r over their bounding box. The cell count is capped (the edge grows
-  // when the points are spread far apart), so memory stays O(n).
-  void build(const double *const *x, int n, double r);
+  // Bin points x[0..n) (x[i] points to 3 coordinates) into cubic cells of
+  // edge >= r / sub over their bounding box; a query of radius <= r visits
+  // the cells within sub of its own (sub = 2: 125 cells of (r/2)^3, 58 % of
+  // the volume of 27 cells of r^3). The cell count is capped (the edge
+  // grows when the points are spread far apart), so memory stays O(n).
+  void build(const double *const *x, int n, double r, int sub = 1);
 
   // Select the points with flag[j] != 0, listed per cell: queries visit only
-  // them, and a point far from every flagged point costs 27 empty cells.
+  // them, and a point far from every flagged point costs only empty cells.
   void mark(const char *flag);
 
   // Is there a flagged point (of the last mark()) within distance r (< r, as
-  // the kernel support) of the point xi? r must not exceed build()'s edge.
+  // the kernel support) of the point xi? r must not exceed build()'s r.
   bool any_within(const double *xi, double r) const;
+
+  // Call f(j) for every point j within distance r (< r) of xi for which
+  // skip(j) is false (asked first: it saves the distance); r must not
+  // exceed build()'s r.
+  template <class Skip, class F> void for_each_within(const double *xi, double r, Skip skip, F f) const
+  {
+    const double r2 = r * r;
+    int ci[3];
+    for (int k = 0; k < 3; k++) ci[k] = clamp_cell(xi[k], k);
+    for (int cz = lower(ci[2]); cz <= upper(ci[2], 2); cz++)
+      for (int cy = lower(ci[1]); cy <= upper(ci[1], 1); cy++) {
+        const int row = (cz * nc[1] + cy) * nc[0];
+        // the cells of one row are contiguous in the sorted index
+        for (int m = start[row + lower(ci[0])]; m < start[row + upper(ci[0], 0) + 1]; m++) {
+          const int j = index[m];
+          if (skip(j)) continue;
+          const double *xj = x_[j];
+          const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+          if (dx * dx + dy * dy + dz * dz < r2) f(j);
+        }
+      }
+  }
+  template <class F> void for_each_within(const double *xi, double r, F f) const
+  {
+    for_each_within(xi, r, [](int) { return false; }, f);
+  }
 
   int cells() const { return static_cast<int>(start.size()) - 1; }
   double edge() const { return 1.0 / inv_edge; }
@@ -32,11 +60,18 @@ class CellGrid {
   double lo[3] = {0.0, 0.0, 0.0};
   double inv_edge = 1.0;
   int nc[3] = {1, 1, 1};
-  std::vector<int> start;      // points of cell c: index[start[c] .. start[c+1])
+  int sub_ = 1;
+  std::vector<int> start;    // points of cell c: index[start[c] .. start[c+1])
   std::vector<int> index;
-  std::vector<int> fstart;     // flagged points of cell c: findex[fstart[c] .. fstart[c+1])
+  std::vector<int> fstart;    // flagged points of cell c: findex[fstart[c] .. fstart[c+1])
   std::vector<int> findex;
-  int cell_of(const double *p) const;
+  int clamp_cell(double xk, int k) const
+  {
+    const int c = static_cast<int>((xk - lo[k]) * inv_edge);
+    return c < 0 ? 0 : (c > nc[k] - 1 ? nc[k] - 1 : c);
+  }
+  int lower(int c) const { return c > sub_ ? c - sub_ : 0; }
+  int upper(int c, int k) const { return c < nc[k] - 1 - sub_ ? c + sub_ : nc[k] - 1; }
 };
 
 }    // namespace magi

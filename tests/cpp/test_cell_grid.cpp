@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <vector>
 
@@ -84,4 +85,33 @@ TEST(CellGrid, FarOutlierKeepsTheGridSmallAndCorrect)
   g.mark(c.flag.data());
   for (int i = 0; i < 300; i++)
     EXPECT_EQ(g.any_within(c.ptr[i], 0.5), brute(c, c.ptr[i], 0.5));
+}
+
+TEST(CellGrid, ForEachWithinVisitsExactlyThePointsWithinR)
+{
+  Cloud c = random_cloud(800, 6.0, 0.5, 13);
+  for (int sub : {1, 2, 3}) {
+  magi::CellGrid g;
+  g.build(c.ptr.data(), 800, 1.1, sub);
+  g.mark(c.flag.data());
+  for (int i = 0; i < 800; i += 7) {
+    EXPECT_EQ(g.any_within(c.ptr[i], 1.1), brute(c, c.ptr[i], 1.1)) << "sub " << sub;
+    for (double r : {1.1, 0.6}) {
+      std::vector<int> got;
+      g.for_each_within(c.ptr[i], r, [&](int j) { got.push_back(j); });
+      std::vector<int> want;
+      for (int j = 0; j < 800; j++) {
+        const double dx = c.ptr[i][0] - c.ptr[j][0], dy = c.ptr[i][1] - c.ptr[j][1],
+                     dz = c.ptr[i][2] - c.ptr[j][2];
+        if (dx * dx + dy * dy + dz * dz < r * r) want.push_back(j);
+      }
+      std::sort(got.begin(), got.end());
+      EXPECT_EQ(got, want) << "point " << i << " r " << r << " sub " << sub;
+    }
+    // skip is asked before the distance: the odd points are never visited
+    std::vector<int> odd;
+    g.for_each_within(c.ptr[i], 1.1, [](int j) { return j % 2 == 1; }, [&](int j) { odd.push_back(j); });
+    for (int j : odd) EXPECT_EQ(j % 2, 0);
+  }
+  }
 }
