@@ -1182,5 +1182,11 @@ std::string PairMagi::describe_terms() const
 
 double PairMagi::memory_usage()
 {
-  return Pair::memory_usage() + static_cast<double>(nmax_work) * (R_SIZE + A_SIZE) * sizeof(double);
+  double bytes = Pair::memory_usage() + static_cast<double>(nmax_work) * (R_SIZE + A_SIZE) * sizeof(double);
+  // the near lists (activity neighbors near)
+  bytes += static_cast<double>(near_pairs.capacity() + near_ilist.capacity() + near_numneigh.capacity()) *
+      sizeof(int);
+  bytes += static_cast<double>(near_firstneigh.capacity()) * sizeof(int *);
+  bytes += static_cast<double>(near_levels.capacity()) * (sizeof(double) + sizeof(char));
+  return bytes;
 }
