@@ -661,13 +661,16 @@ void PairMagi::build_near_lists(double rlist)
   // ilist, and numneigh and firstneigh indexed by atom, as LAMMPS's are
   near_ilist.clear();
   near_numneigh.assign(nlocal, 0);
+  // the last list's size is a good guess for this one (no regrowth)
+  const size_t guess = near_pairs.size() + near_pairs.size() / 8;
   near_pairs.clear();
+  near_pairs.reserve(guess);
   for (int i = 0; i < nlocal; i++) {
     if (level[i] > 2.0) continue;
     const double *xi = x[i];
     const size_t first = near_pairs.size();
     // owned pairs of two listed atoms once (j > i), before the distance
-    auto skip = [&](int j) { return j < nlocal ? (j <= i && level[j] <= 2.0) : false; };
+    auto skip = [&](int j) { return j < nlocal && j <= i && level[j] <= 2.0; };
     near_grid.for_each_within(xi, rlist, skip, [&](int j) {
       if (j >= nlocal && level[j] <= 2.0 &&
           (x[j][2] < xi[2] ||

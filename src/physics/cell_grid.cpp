@@ -8,7 +8,6 @@ namespace magi {
 
 void CellGrid::build(const double *const *x, int n, double r, int sub)
 {
-  x_ = x;
   sub_ = sub > 1 ? sub : 1;
   double hi[3];
   for (int k = 0; k < 3; k++) {
@@ -45,8 +44,12 @@ void CellGrid::build(const double *const *x, int n, double r, int sub)
   index.resize(n);
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (int i = 0; i < n; i++) index[fill[cell[i]]++] = i;
+  cxyz.resize(3 * static_cast<size_t>(n));
+  for (int m = 0; m < n; m++)
+    for (int k = 0; k < 3; k++) cxyz[3 * m + k] = x[index[m]][k];
   fstart.assign(ncell + 1, 0);
   findex.clear();
+  fxyz.clear();
 }
 
 void CellGrid::mark(const char *flag)
@@ -54,9 +57,13 @@ void CellGrid::mark(const char *flag)
   const int ncell = cells();
   fstart.assign(ncell + 1, 0);
   findex.clear();
+  fxyz.clear();
   for (int c = 0; c < ncell; c++) {
     for (int m = start[c]; m < start[c + 1]; m++)
-      if (flag[index[m]]) findex.push_back(index[m]);
+      if (flag[index[m]]) {
+        findex.push_back(index[m]);
+        fxyz.insert(fxyz.end(), cxyz.begin() + 3 * m, cxyz.begin() + 3 * m + 3);
+      }
     fstart[c + 1] = static_cast<int>(findex.size());
   }
 }
@@ -72,8 +79,7 @@ bool CellGrid::any_within(const double *xi, double r) const
     for (int cy = lower(ci[1]); cy <= upper(ci[1], 1); cy++) {
       const int row = (cz * nc[1] + cy) * nc[0];
       for (int m = fstart[row + lower(ci[0])]; m < fstart[row + upper(ci[0], 0) + 1]; m++) {
-        const double *xj = x_[findex[m]];
-        const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+        const double dx = xi[0] - fxyz[3 * m], dy = xi[1] - fxyz[3 * m + 1], dz = xi[2] - fxyz[3 * m + 2];
         if (dx * dx + dy * dy + dz * dz < r2) return true;
       }
     }

@@ -38,11 +38,12 @@ class CellGrid {
       for (int cy = lower(ci[1]); cy <= upper(ci[1], 1); cy++) {
         const int row = (cz * nc[1] + cy) * nc[0];
         // the cells of one row are contiguous in the sorted index
-        for (int m = start[row + lower(ci[0])]; m < start[row + upper(ci[0], 0) + 1]; m++) {
+        const int mend = start[row + upper(ci[0], 0) + 1];
+        for (int m = start[row + lower(ci[0])]; m < mend; m++) {
           const int j = index[m];
           if (skip(j)) continue;
-          const double *xj = x_[j];
-          const double dx = xi[0] - xj[0], dy = xi[1] - xj[1], dz = xi[2] - xj[2];
+          // coordinates in cell order: the scan reads memory in sequence
+          const double dx = xi[0] - cxyz[3 * m], dy = xi[1] - cxyz[3 * m + 1], dz = xi[2] - cxyz[3 * m + 2];
           if (dx * dx + dy * dy + dz * dz < r2) f(j);
         }
       }
@@ -56,13 +57,14 @@ class CellGrid {
   double edge() const { return 1.0 / inv_edge; }
 
  private:
-  const double *const *x_ = nullptr;
   double lo[3] = {0.0, 0.0, 0.0};
   double inv_edge = 1.0;
   int nc[3] = {1, 1, 1};
   int sub_ = 1;
   std::vector<int> start;    // points of cell c: index[start[c] .. start[c+1])
   std::vector<int> index;
+  std::vector<double> cxyz;    // their coordinates, in the same order
+  std::vector<double> fxyz;    // the flagged points' coordinates, in findex's order
   std::vector<int> fstart;    // flagged points of cell c: findex[fstart[c] .. fstart[c+1])
   std::vector<int> findex;
   int clamp_cell(double xk, int k) const

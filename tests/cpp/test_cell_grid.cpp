@@ -110,7 +110,8 @@ TEST(CellGrid, ForEachWithinVisitsExactlyThePointsWithinR)
     }
     // skip is asked before the distance: the odd points are never visited
     std::vector<int> odd;
-    g.for_each_within(c.ptr[i], 1.1, [](int j) { return j % 2 == 1; }, [&](int j) { odd.push_back(j); });
+    g.for_each_within(
+        c.ptr[i], 1.1, [](int j) { return j % 2 == 1; }, [&](int j) { odd.push_back(j); });
     for (int j : odd) EXPECT_EQ(j % 2, 0);
   }
   }
