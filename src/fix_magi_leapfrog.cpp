@@ -32,7 +32,6 @@
 #include "fix_magi_mirror.h"
 #include "force.h"
 #include "group.h"
-#include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "output.h"
@@ -49,7 +48,6 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 static constexpr double BIG = 1.0e300;
-
 
 /* ----------------------------------------------------------------------
    fix ID group magi/leapfrog [cfl omega] [signal report|viscous] [scheme centred|report]

@@ -71,19 +71,13 @@ void CellGrid::mark(const char *flag)
 bool CellGrid::any_within(const double *xi, double r) const
 {
   const double r2 = r * r;
-  int ci[3];
-  for (int k = 0; k < 3; k++) ci[k] = clamp_cell(xi[k], k);
-  // a point outside the box of the points is clamped to a face cell: the
-  // block of cells around it still holds every point within r
-  for (int cz = lower(ci[2]); cz <= upper(ci[2], 2); cz++)
-    for (int cy = lower(ci[1]); cy <= upper(ci[1], 1); cy++) {
-      const int row = (cz * nc[1] + cy) * nc[0];
-      for (int m = fstart[row + lower(ci[0])]; m < fstart[row + upper(ci[0], 0) + 1]; m++) {
-        const double dx = xi[0] - fxyz[3 * m], dy = xi[1] - fxyz[3 * m + 1], dz = xi[2] - fxyz[3 * m + 2];
-        if (dx * dx + dy * dy + dz * dz < r2) return true;
-      }
+  return rows_around(xi, [&](int c0, int c1) {
+    for (int m = fstart[c0]; m < fstart[c1 + 1]; m++) {
+      const double dx = xi[0] - fxyz[3 * m], dy = xi[1] - fxyz[3 * m + 1], dz = xi[2] - fxyz[3 * m + 2];
+      if (dx * dx + dy * dy + dz * dz < r2) return true;
     }
-  return false;
+    return false;
+  });
 }
 
 }    // namespace magi

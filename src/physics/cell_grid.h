@@ -32,21 +32,18 @@ class CellGrid {
   template <class Skip, class F> void for_each_within(const double *xi, double r, Skip skip, F f) const
   {
     const double r2 = r * r;
-    int ci[3];
-    for (int k = 0; k < 3; k++) ci[k] = clamp_cell(xi[k], k);
-    for (int cz = lower(ci[2]); cz <= upper(ci[2], 2); cz++)
-      for (int cy = lower(ci[1]); cy <= upper(ci[1], 1); cy++) {
-        const int row = (cz * nc[1] + cy) * nc[0];
-        // the cells of one row are contiguous in the sorted index
-        const int mend = start[row + upper(ci[0], 0) + 1];
-        for (int m = start[row + lower(ci[0])]; m < mend; m++) {
-          const int j = index[m];
-          if (skip(j)) continue;
-          // coordinates in cell order: the scan reads memory in sequence
-          const double dx = xi[0] - cxyz[3 * m], dy = xi[1] - cxyz[3 * m + 1], dz = xi[2] - cxyz[3 * m + 2];
-          if (dx * dx + dy * dy + dz * dz < r2) f(j);
-        }
+    rows_around(xi, [&](int c0, int c1) {
+      // the bound once: f may write memory the compiler cannot rule out
+      const int mend = start[c1 + 1];
+      for (int m = start[c0]; m < mend; m++) {
+        const int j = index[m];
+        if (skip(j)) continue;
+        // coordinates in cell order: the scan reads memory in sequence
+        const double dx = xi[0] - cxyz[3 * m], dy = xi[1] - cxyz[3 * m + 1], dz = xi[2] - cxyz[3 * m + 2];
+        if (dx * dx + dy * dy + dz * dz < r2) f(j);
       }
+      return false;
+    });
   }
   template <class F> void for_each_within(const double *xi, double r, F f) const
   {
@@ -71,6 +68,21 @@ class CellGrid {
   {
     const int c = static_cast<int>((xk - lo[k]) * inv_edge);
     return c < 0 ? 0 : (c > nc[k] - 1 ? nc[k] - 1 : c);
+  }
+  // Call visit(c0, c1) for each row of cells c0..c1 (contiguous in the
+  // sorted order) within sub cells of xi's cell; stop when visit says true.
+  // A point outside the box of the points is clamped to a face cell: the
+  // block around it still holds every point within r.
+  template <class V> bool rows_around(const double *xi, V visit) const
+  {
+    int ci[3];
+    for (int k = 0; k < 3; k++) ci[k] = clamp_cell(xi[k], k);
+    for (int cz = lower(ci[2]); cz <= upper(ci[2], 2); cz++)
+      for (int cy = lower(ci[1]); cy <= upper(ci[1], 1); cy++) {
+        const int row = (cz * nc[1] + cy) * nc[0];
+        if (visit(row + lower(ci[0]), row + upper(ci[0], 0))) return true;
+      }
+    return false;
   }
   int lower(int c) const { return c > sub_ ? c - sub_ : 0; }
   int upper(int c, int k) const { return c < nc[k] - 1 - sub_ ? c + sub_ : nc[k] - 1; }
