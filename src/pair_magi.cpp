@@ -582,6 +582,10 @@ void PairMagi::dilate_activity()
       if (active[i] != 1 && (plane_mask(x[i], reach) & moving)) actmark[i] = 1.0;
   }
 
+  // active == 1 as bytes: the pass reads one per pair, from a compact array
+  if ((int) act_one.size() < nall) act_one.resize(atom->nmax);
+  char *one = act_one.data();
+  for (int i = 0; i < nall; i++) one[i] = active[i] == 1;
   const HalfList hl = half_list();
   const int inum = hl.inum;
   const int *ilist = hl.ilist, *numneigh = hl.numneigh;
@@ -590,9 +594,10 @@ void PairMagi::dilate_activity()
     const int i = ilist[ii];
     const int *jlist = firstneigh[i];
     const int jnum = numneigh[i];
+    const char onei = one[i];
     for (int jj = 0; jj < jnum; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if ((active[i] == 1) == (active[j] == 1)) continue;    // nothing to spread
+      if (one[j] == onei) continue;    // nothing to spread
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double hij = 0.5 * (h[i] + h[j]);
       if (dx * dx + dy * dy + dz * dz >= 4.0 * hij * hij) continue;
@@ -657,21 +662,35 @@ void PairMagi::build_near_lists(double rlist)
   }
   comm_stage = COMM_STATE;
 
-  // ilist, and numneigh and firstneigh indexed by atom, as LAMMPS's are
+  // ilist (in the grid's cell order: neighbouring rows of the list are
+  // neighbours in space), and numneigh and firstneigh indexed by atom, as
+  // LAMMPS's are. A pair of two listed owned atoms is kept by the one
+  // earlier in cell order: the grid scans the slots behind i for the other
+  // partners only (unlisted atoms and ghosts).
+  enum : char { UNLISTED = 0, OWNED = 1, GHOST = 2 };
+  near_kind.resize(nall);
+  for (int m = 0; m < nall; m++) {
+    const int j = near_grid.point(m);
+    near_kind[m] = level[j] > 2.0 ? UNLISTED : (j < nlocal ? OWNED : GHOST);
+    near_flag[j] = near_kind[m] != OWNED;
+  }
+  near_grid.mark(near_flag.data());
+  const char *kind = near_kind.data();
   near_ilist.clear();
   near_numneigh.assign(nlocal, 0);
   // the last list's size is a good guess for this one (no regrowth)
   const size_t guess = near_pairs.size() + near_pairs.size() / 8;
   near_pairs.clear();
   near_pairs.reserve(guess);
-  for (int i = 0; i < nlocal; i++) {
-    if (level[i] > 2.0) continue;
+  for (int mi = 0; mi < nall; mi++) {
+    if (kind[mi] != OWNED) continue;
+    const int i = near_grid.point(mi);
     const double *xi = x[i];
     const size_t first = near_pairs.size();
-    // owned pairs of two listed atoms once (j > i), before the distance
-    auto skip = [&](int j) { return j < nlocal && j <= i && level[j] <= 2.0; };
-    near_grid.for_each_within(xi, rlist, skip, [&](int j) {
-      if (j >= nlocal && level[j] <= 2.0 &&
+    near_grid.for_each_slot_within_after(xi, mi, rlist, [&](int m) {
+      const int j = near_grid.point(m);
+      // a listed ghost: one of the two ranks keeps the pair, by coordinates
+      if (kind[m] == GHOST &&
           (x[j][2] < xi[2] ||
            (x[j][2] == xi[2] && (x[j][1] < xi[1] || (x[j][1] == xi[1] && x[j][0] < xi[0])))))
         return;
@@ -686,6 +705,14 @@ void PairMagi::build_near_lists(double rlist)
     near_firstneigh[i] = near_pairs.data() + offset;
     offset += near_numneigh[i];
   }
+  // the atoms the sums can touch (listed or a partner): the force
+  // evaluation prepares and accumulates records for these only
+  for (int j = 0; j < nall; j++) near_flag[j] = 0;
+  for (const int i : near_ilist) near_flag[i] = 1;
+  for (const int j : near_pairs) near_flag[j] = 1;
+  near_touched.clear();
+  for (int j = 0; j < nall; j++)
+    if (near_flag[j]) near_touched.push_back(j);
   nnear_builds++;
 }
 
@@ -763,7 +790,12 @@ void PairMagi::eval()
     memory->create(accum, nmax_work, A_SIZE, "pair:accum");
   }
   const int nacc = NEWTON ? nall : nlocal;
-  for (int i = 0; i < nall; i++) {
+  // with near lists only the atoms they hold are read or written (the rest
+  // of the records is stale and never looked at); else every atom
+  const int ntouch = near_lists ? static_cast<int>(near_touched.size()) : nall;
+  const int *touch = near_lists ? near_touched.data() : nullptr;
+  for (int t = 0; t < ntouch; t++) {
+    const int i = touch ? touch[t] : t;
     double *w = work[i];
     const double ir = 1.0 / rho[i];
     for (int k = 0; k < 3; k++) {
@@ -784,8 +816,11 @@ void PairMagi::eval()
       for (int k = 0; k < 6; k++) w[R_T + k] = s[i][k] * ir * ir;
   }
   const int nacc_cols = STRENGTH ? A_L + 9 : A_L;
-  for (int i = 0; i < nacc; i++)
+  for (int t = 0; t < ntouch; t++) {
+    const int i = touch ? touch[t] : t;
+    if (i >= nacc) break;    // ascending: the ghosts come last
     for (int k = 0; k < nacc_cols; k++) accum[i][k] = 0.0;
+  }
 
   // One interaction a <-> b of two records: adds to ca (on a) and cb (on b).
   auto interact = [&](const double *a, const double *b, double rsq, double hij, double *ca,
@@ -950,7 +985,9 @@ void PairMagi::eval()
   npair_computed += ncomp;
   npair_skipped += nskip;
 
-  for (int i = 0; i < nacc; i++) {
+  for (int t = 0; t < ntouch; t++) {
+    const int i = touch ? touch[t] : t;
+    if (i >= nacc) break;
     const double *a = accum[i];
     for (int k = 0; k < 3; k++) f[i][k] += a[A_F + k];
     drho[i] += a[A_DRHO];

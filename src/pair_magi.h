@@ -166,8 +166,8 @@ class PairMagi : public Pair {
   int near_lists, near_rebuild;
   bigint nnear_builds;
   std::vector<double> near_levels;
-  std::vector<char> near_flag;
-  std::vector<int> near_ilist, near_numneigh, near_pairs;
+  std::vector<char> near_flag, near_kind, act_one;
+  std::vector<int> near_ilist, near_numneigh, near_pairs, near_touched;
   std::vector<int *> near_firstneigh;
   magi::CellGrid near_grid;
   void build_near_lists(double rlist);

@@ -44,36 +44,71 @@ void CellGrid::build(const double *const *x, int n, double r, int sub)
   index.resize(n);
   std::vector<int> fill(start.begin(), start.end() - 1);
   for (int i = 0; i < n; i++) index[fill[cell[i]]++] = i;
-  cxyz.resize(3 * static_cast<size_t>(n));
-  for (int m = 0; m < n; m++)
-    for (int k = 0; k < 3; k++) cxyz[3 * m + k] = x[index[m]][k];
+  slots.resize(n);
+  cx.resize(n);
+  cy.resize(n);
+  cz.resize(n);
+  for (int m = 0; m < n; m++) {
+    const double *xm = x[index[m]];
+    slots[index[m]] = m;
+    cx[m] = xm[0];
+    cy[m] = xm[1];
+    cz[m] = xm[2];
+  }
   fstart.assign(ncell + 1, 0);
-  findex.clear();
+  fslot.clear();
   fxyz.clear();
+  nflag = 0;
+  fnear.assign(ncell, 0);
 }
 
 void CellGrid::mark(const char *flag)
 {
   const int ncell = cells();
   fstart.assign(ncell + 1, 0);
-  findex.clear();
-  fxyz.clear();
+  fslot.clear();
   for (int c = 0; c < ncell; c++) {
     for (int m = start[c]; m < start[c + 1]; m++)
-      if (flag[index[m]]) {
-        findex.push_back(index[m]);
-        fxyz.insert(fxyz.end(), cxyz.begin() + 3 * m, cxyz.begin() + 3 * m + 3);
-      }
-    fstart[c + 1] = static_cast<int>(findex.size());
+      if (flag[index[m]]) fslot.push_back(m);
+    fstart[c + 1] = static_cast<int>(fslot.size());
+  }
+  nflag = static_cast<int>(fslot.size());
+  // fnear[c]: a flagged point in the block of cells a query from c visits
+  // (within sub_ cells on each axis), by three one-axis dilations; a query
+  // far from every flagged point then costs one lookup
+  fnear.assign(ncell, 0);
+  for (int c = 0; c < ncell; c++) fnear[c] = fstart[c + 1] > fstart[c];
+  std::vector<char> tmp(ncell);
+  const int stride[3] = {1, nc[0], nc[0] * nc[1]};
+  for (int k = 0; k < 3; k++) {
+    int c = 0;
+    for (int cz = 0; cz < nc[2]; cz++)
+      for (int cy = 0; cy < nc[1]; cy++)
+        for (int cx0 = 0; cx0 < nc[0]; cx0++, c++) {
+          const int ck = k == 0 ? cx0 : (k == 1 ? cy : cz);
+          char any = 0;
+          for (int d = lower(ck); d <= upper(ck, k) && !any; d++) any = fnear[c + (d - ck) * stride[k]];
+          tmp[c] = any;
+        }
+    fnear.swap(tmp);
+  }
+  fxyz.resize(3 * static_cast<size_t>(nflag));
+  for (int k = 0; k < nflag; k++) {
+    fxyz[k] = cx[fslot[k]];
+    fxyz[nflag + k] = cy[fslot[k]];
+    fxyz[2 * nflag + k] = cz[fslot[k]];
   }
 }
 
 bool CellGrid::any_within(const double *xi, double r) const
 {
+  const int c = (clamp_cell(xi[2], 2) * nc[1] + clamp_cell(xi[1], 1)) * nc[0] + clamp_cell(xi[0], 0);
+  if (!fnear[c]) return false;
   const double r2 = r * r;
   return rows_around(xi, [&](int c0, int c1) {
+    const double *fx = fxyz.data(), *fy = fx + nflag, *fz = fy + nflag;
     for (int m = fstart[c0]; m < fstart[c1 + 1]; m++) {
-      const double dx = xi[0] - fxyz[3 * m], dy = xi[1] - fxyz[3 * m + 1], dz = xi[2] - fxyz[3 * m + 2];
+      const double dx = xi[0] - fx[m], dy = xi[1] - fy[m], dz = xi[2] - fz[m];
       if (dx * dx + dy * dy + dz * dz < r2) return true;
     }
     return false;

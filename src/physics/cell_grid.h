@@ -26,23 +26,54 @@ class CellGrid {
   // the kernel support) of the point xi? r must not exceed build()'s r.
   bool any_within(const double *xi, double r) const;
 
-  // Call f(j) for every point j within distance r (< r) of xi for which
-  // skip(j) is false (asked first: it saves the distance); r must not
-  // exceed build()'s r.
-  template <class Skip, class F> void for_each_within(const double *xi, double r, Skip skip, F f) const
+  // Points are kept in cell order; a slot m (0 <= m < n) is a position in
+  // that order: point(m) is the point there, slot(i) where point i is.
+  // Neighbouring slots are neighbouring in space, so a loop over slots
+  // reads memory in sequence and a slot order decides "each pair once"
+  // without touching per-point arrays.
+  int point(int m) const { return index[m]; }
+  int slot(int i) const { return slots[i]; }
+
+  // Call f(m) for every slot m whose point is within distance r (< r) of
+  // xi; r must not exceed build()'s r.
+  template <class F> void for_each_slot_within(const double *xi, double r, F f) const
   {
     const double r2 = r * r;
     rows_around(xi, [&](int c0, int c1) {
-      // the bound once: f may write memory the compiler cannot rule out
-      const int mend = start[c1 + 1];
-      for (int m = start[c0]; m < mend; m++) {
-        const int j = index[m];
-        if (skip(j)) continue;
-        // coordinates in cell order: the scan reads memory in sequence
-        const double dx = xi[0] - cxyz[3 * m], dy = xi[1] - cxyz[3 * m + 1], dz = xi[2] - cxyz[3 * m + 2];
-        if (dx * dx + dy * dy + dz * dz < r2) f(j);
-      }
+      scan(xi, r2, cx.data(), cy.data(), cz.data(), nullptr, start[c0], start[c1 + 1], f);
       return false;
+    });
+  }
+
+  // The same, but of the slots up to mi only the flagged ones (of the last
+  // mark()): with mi the slot of xi's own point and the points that must be
+  // found from both sides flagged, every other pair is found once, from its
+  // earlier slot, and the rows behind mi cost only their flagged points.
+  template <class F> void for_each_slot_within_after(const double *xi, int mi, double r, F f) const
+  {
+    const double r2 = r * r;
+    const double *fx = fxyz.data(), *fy = fx + nflag, *fz = fy + nflag;
+    rows_around(xi, [&](int c0, int c1) {
+      const int s0 = start[c0], s1 = start[c1 + 1];
+      if (s0 <= mi) {
+        // flagged slots up to mi (fslot ascends), then every slot after
+        const int f0 = fstart[c0], f1 = fstart[c1 + 1];
+        int fend = f0;
+        while (fend < f1 && fslot[fend] <= mi) fend++;
+        scan(xi, r2, fx, fy, fz, fslot.data(), f0, fend, f);
+      }
+      scan(xi, r2, cx.data(), cy.data(), cz.data(), nullptr, s0 > mi ? s0 : mi + 1, s1, f);
+      return false;
+    });
+  }
+
+  // Call f(j) for every point j within distance r (< r) of xi for which
+  // skip(j) is false; r must not exceed build()'s r.
+  template <class Skip, class F> void for_each_within(const double *xi, double r, Skip skip, F f) const
+  {
+    for_each_slot_within(xi, r, [&](int m) {
+      const int j = index[m];
+      if (!skip(j)) f(j);
     });
   }
   template <class F> void for_each_within(const double *xi, double r, F f) const
@@ -59,11 +90,42 @@ class CellGrid {
   int nc[3] = {1, 1, 1};
   int sub_ = 1;
   std::vector<int> start;    // points of cell c: index[start[c] .. start[c+1])
-  std::vector<int> index;
-  std::vector<double> cxyz;    // their coordinates, in the same order
-  std::vector<double> fxyz;    // the flagged points' coordinates, in findex's order
-  std::vector<int> fstart;    // flagged points of cell c: findex[fstart[c] .. fstart[c+1])
-  std::vector<int> findex;
+  std::vector<int> index;    // point of each slot
+  std::vector<int> slots;    // slot of each point
+  std::vector<double> cx, cy, cz;    // coordinates by slot
+  static constexpr int BLOCK = 64;
+  // the flagged slots, cell by cell (ascending): fslot[fstart[c] .. fstart[c+1]),
+  // and their coordinates: x in fxyz[0 .. nflag), y after, z after that
+  std::vector<int> fstart, fslot;
+  std::vector<double> fxyz;
+  int nflag = 0;
+  std::vector<char> fnear;    // a flagged point within a query's block of cells
+
+  // f(m) for the slots m of entries k in [k0, k1) within r of xi (r2 = r^2),
+  // with entry k at slot k (map null) or map[k] and its coordinates at
+  // px[k], py[k], pz[k]. The distances of a block are computed without
+  // branches (the compiler vectorises them) and only the hits go on: a hit
+  // rate of about 1/4, in runs, defeats branch prediction.
+  template <class F>
+  static void scan(const double *xi, double r2, const double *px, const double *py, const double *pz,
+                   const int *map, int k0, int k1, F &f)
+  {
+    double d2[BLOCK];
+    int hits[BLOCK];
+    for (int b0 = k0; b0 < k1; b0 += BLOCK) {
+      const int nb = k1 - b0 < BLOCK ? k1 - b0 : BLOCK;
+      for (int t = 0; t < nb; t++) {
+        const double dx = xi[0] - px[b0 + t], dy = xi[1] - py[b0 + t], dz = xi[2] - pz[b0 + t];
+        d2[t] = dx * dx + dy * dy + dz * dz;
+      }
+      int nh = 0;
+      for (int t = 0; t < nb; t++) {
+        hits[nh] = b0 + t;
+        nh += d2[t] < r2;
+      }
+      for (int q = 0; q < nh; q++) f(map ? map[hits[q]] : hits[q]);
+    }
+  }
   int clamp_cell(double xk, int k) const
   {
     const int c = static_cast<int>((xk - lo[k]) * inv_edge);

@@ -43,10 +43,11 @@ bool brute(const Cloud &c, const double *xi, double r)
 
 TEST(CellGrid, AnyWithinMatchesBruteForce)
 {
+  for (int sub : {1, 2, 3})
   for (double pflag : {0.0, 0.01, 0.2, 1.0}) {
     Cloud c = random_cloud(2000, 10.0, pflag, 7);
     magi::CellGrid g;
-    g.build(c.ptr.data(), 2000, 0.9);
+    g.build(c.ptr.data(), 2000, 0.9, sub);
     g.mark(c.flag.data());
     int hits = 0;
     for (int i = 0; i < 2000; i++) {
@@ -108,11 +109,51 @@ TEST(CellGrid, ForEachWithinVisitsExactlyThePointsWithinR)
       std::sort(got.begin(), got.end());
       EXPECT_EQ(got, want) << "point " << i << " r " << r << " sub " << sub;
     }
-    // skip is asked before the distance: the odd points are never visited
+    // skipped points are never handed on
     std::vector<int> odd;
     g.for_each_within(
         c.ptr[i], 1.1, [](int j) { return j % 2 == 1; }, [&](int j) { odd.push_back(j); });
     for (int j : odd) EXPECT_EQ(j % 2, 0);
+    // slots: a permutation, and the slot scan finds the same points
+    std::vector<int> by_slot, by_point;
+    g.for_each_slot_within(c.ptr[i], 1.1, [&](int m) { by_slot.push_back(g.point(m)); });
+    g.for_each_within(c.ptr[i], 1.1, [&](int j) { by_point.push_back(j); });
+    EXPECT_EQ(by_slot, by_point);
   }
+  std::vector<int> seen(800, 0);
+  for (int j = 0; j < 800; j++) {
+    EXPECT_EQ(g.point(g.slot(j)), j);
+    seen[g.slot(j)]++;
+  }
+  EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 800);
+  }
+}
+
+TEST(CellGrid, SlotsAfterFindEachPairOnceAndFlaggedPartnersAlways)
+{
+  // what pair magi's near lists rely on: from each unflagged point, the
+  // unflagged partners with a later slot and every flagged partner
+  Cloud c = random_cloud(1500, 8.0, 0.3, 21);
+  for (int sub : {1, 2}) {
+    magi::CellGrid g;
+    g.build(c.ptr.data(), 1500, 1.0, sub);
+    g.mark(c.flag.data());
+    for (double r : {1.0, 0.7}) {
+      for (int i = 0; i < 1500; i++) {
+        if (c.flag[i]) continue;
+        const int mi = g.slot(i);
+        std::vector<int> got;
+        g.for_each_slot_within_after(c.ptr[i], mi, r, [&](int m) { got.push_back(g.point(m)); });
+        std::vector<int> want;
+        for (int j = 0; j < 1500; j++) {
+          const double dx = c.ptr[i][0] - c.ptr[j][0], dy = c.ptr[i][1] - c.ptr[j][1],
+                       dz = c.ptr[i][2] - c.ptr[j][2];
+          if (j == i || dx * dx + dy * dy + dz * dz >= r * r) continue;
+          if (c.flag[j] || g.slot(j) > mi) want.push_back(j);
+        }
+        std::sort(got.begin(), got.end());
+        EXPECT_EQ(got, want) << "point " << i << " r " << r << " sub " << sub;
+      }
+    }
   }
 }
