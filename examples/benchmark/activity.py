@@ -19,6 +19,11 @@ and the largest difference from the run with activity off (velocity
 relative to the impact speed, density relative).
 
     python examples/benchmark/activity.py [--scenes hvi taylor] [--out runs/activity]
+    python examples/benchmark/activity.py --plot [--out runs/activity]
+
+--plot draws docs/figures/activity_cost.png from the recorded runs: the
+cost of each run against the fraction of the pair work it kept, with the
+proportional line and the issue's 20 % band.
 """
 
 from __future__ import annotations
@@ -121,11 +126,52 @@ def run(scene: str, variant: str, outdir: Path) -> dict:
             "neigh_s": sect.get("Neigh"), "builds": builds}
 
 
+def plot(results: list[dict], path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6.4, 5.0))
+    f = np.linspace(0.0, 1.0, 2)
+    ax.fill_between(f, f, 1.2 * f, color="0.9", label="proportional to 1.2x (target)")
+    ax.plot(f, f, color="0.4", lw=1)
+    marks = {"hvi": "o", "taylor": "s"}
+    names = {"hvi": "HVI, wide bumper", "taylor": "Taylor, 2 us"}
+    for scene in marks:
+        for near, color in ((False, "tab:blue"), (True, "tab:red")):
+            rows = [r for r in results if r["scene"] == scene and r["variant"] != "off"
+                    and ("neighbors near" in r["variant"]) == near]
+            if not rows:
+                continue
+            lists = "neighbors near" if near else "LAMMPS's lists"
+            ax.scatter([r["pairs_kept"] for r in rows], [r["cost_over_off"] for r in rows], marker=marks[scene],
+                       color=color, label=f"{names[scene]}, {lists}", zorder=3)
+            for r in rows:
+                thr = re.search(r"threshold (\S+)", r["variant"])
+                ax.annotate(thr.group(1) if thr else "exact", (r["pairs_kept"], r["cost_over_off"]),
+                            textcoords="offset points", xytext=(5, -9), fontsize=7)
+    ax.set_xlim(0.0, 1.02)
+    ax.set_ylim(0.0, 1.05)
+    ax.set_xlabel("pairs kept (fraction of the run without activity)")
+    ax.set_ylabel("core-seconds / run without activity")
+    ax.set_title("activity flags: cost against the work kept (1 rank)")
+    ax.legend(fontsize=7, loc="upper left")
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    print(f"figure: {path}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scenes", nargs="*", default=list(SCENES))
     ap.add_argument("--out", type=Path, default=Path("runs/activity"))
+    ap.add_argument("--plot", action="store_true", help="draw docs/figures/activity_cost.png from the recorded runs")
     args = ap.parse_args()
+    if args.plot:
+        plot(json.loads((args.out / "activity.json").read_text()), REPO / "docs" / "figures" / "activity_cost.png")
+        return
     results = []
     for scene in args.scenes:
         base = None
