@@ -39,8 +39,12 @@ file(GLOB MAGI_STYLE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(magiplugin MODULE ${MAGI_STYLE_SOURCES})
 target_link_libraries(magiplugin PRIVATE lammps magiphysics)
 # no errno from sqrt: lets the compiler use the sqrt instruction inline
-# (results unchanged; nothing here reads errno)
-target_compile_options(magiplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -funroll-loops)
+# (results unchanged; nothing here reads errno). No semantic interposition:
+# nothing outside replaces the plugin's functions, so calls between them
+# need not go through the PLT and small ones inline (the pair loop's mirror
+# test; about 3 % of an HVI step)
+target_compile_options(magiplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -funroll-loops
+  -fno-semantic-interposition)
 # nodelete: LAMMPS unloads plugins on 'clear' before it deletes the atom style
 # object, whose code lives here; the library must stay mapped.
 set_target_properties(magiplugin PROPERTIES PREFIX "" SUFFIX ".so"
