@@ -18,7 +18,8 @@ the cost to the cost with activity off against the fraction of work kept,
 and the largest difference from the run with activity off (velocity
 relative to the impact speed, density relative).
 
-    python examples/benchmark/activity.py [--scenes hvi taylor] [--out runs/activity]
+    python examples/benchmark/activity.py [--scenes hvi taylor] [--np N] [--balance N] [--variants ...]
+                                          [--out runs/activity]
     python examples/benchmark/activity.py --plot [--out runs/activity]
 
 --plot draws docs/figures/activity_cost.png from the recorded runs: the
@@ -73,6 +74,14 @@ fix step all magi/leapfrog cfl 0.3 tstop ${T} activity ${act}
 # the lists every step (a cost activity cannot skip)
 neighbor $(0.75*v_dx) bin
 neigh_modify every 1 delay 0 check yes
+# on several ranks the active material (the corner around the disk) sits on
+# few of them: bal > 0 shifts the cuts every bal steps to even out the
+# active atoms (weight 1.1) against those at rest (0.1); with activity off
+# every atom is active and this balances the atom counts
+variable bal index 0
+compute act all property/atom active
+variable w atom 0.1+(c_act>0)
+if "${bal} > 0" then "fix bal all balance ${bal} 1.05 shift xy 10 1.05 weight var w"
 compute g all magi/global
 thermo_style custom step time dt c_g[3] f_step[4]
 thermo_modify norm no
@@ -90,7 +99,7 @@ VARIANTS = ["off", "on", "on threshold 1e-6", "on threshold 1e-4", "on neighbors
             "on threshold 1e-6 neighbors near", "on threshold 1e-4 neighbors near"]
 
 
-def run(scene: str, variant: str, outdir: Path) -> dict:
+def run(scene: str, variant: str, outdir: Path, nprocs: int = 1, balance: int = 0) -> dict:
     spec = SCENES[scene]
     outdir.mkdir(parents=True, exist_ok=True)
     if spec["script"]:
@@ -108,6 +117,10 @@ def run(scene: str, variant: str, outdir: Path) -> dict:
            "-var", "act", act]
     for k, v in spec["vars"].items():
         cmd += ["-var", k, v]
+    if balance:
+        cmd += ["-var", "bal", str(balance)]
+    if nprocs > 1:
+        cmd = ["mpirun", "-np", str(nprocs), "--oversubscribe", "--bind-to", "none"] + cmd
     env.ensure_plugin_path()
     subprocess.run(cmd, cwd=outdir, check=True, env=dict(os.environ))
     log = (outdir / "log.lammps").read_text()
@@ -167,8 +180,15 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scenes", nargs="*", default=list(SCENES))
     ap.add_argument("--out", type=Path, default=Path("runs/activity"))
+    ap.add_argument("--np", type=int, default=1, help="MPI ranks of every run (core-seconds count them all)")
+    ap.add_argument("--balance", type=int, default=0,
+                    help="hvi: shift the domain cuts every N steps by active atoms (fix balance; 0: never)")
+    ap.add_argument("--variants", nargs="*", default=VARIANTS,
+                    help="activity values to run (the first is the reference; default: all)")
     ap.add_argument("--plot", action="store_true", help="draw docs/figures/activity_cost.png from the recorded runs")
     args = ap.parse_args()
+    if args.variants[0] != "off":
+        ap.error("--variants: the first must be off (the reference of the ratios)")
     if args.plot:
         plot(json.loads((args.out / "activity.json").read_text()), REPO / "docs" / "figures" / "activity_cost.png")
         return
@@ -178,8 +198,8 @@ def main():
         print(f"\n{scene}:")
         print(f"  {'activity':28s} {'core-s':>8s} {'pairs kept':>10s} {'updates kept':>12s} {'cost/off':>9s} "
               f"{'pair/off':>9s} {'neigh s':>8s} {'builds':>6s} {'max dv/v0':>10s} {'max drho/rho':>12s}")
-        for variant in VARIANTS:
-            r = run(scene, variant, args.out / scene / variant.replace(" ", "_"))
+        for variant in args.variants:
+            r = run(scene, variant, args.out / scene / variant.replace(" ", "_"), args.np, args.balance)
             if base is None:
                 base = r
             # against the pairs of the run without activity (with include
