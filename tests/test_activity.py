@@ -237,6 +237,26 @@ def test_near_lists_only_the_reach_of_the_active_set(tmp_path, np_):
             assert builds > lammps_builds, (builds, lammps_builds)
 
 
+def test_near_lists_follow_a_rebalanced_decomposition(tmp_path):
+    """fix balance shifting the cuts every 2 steps by the activity flags (as
+    docs/fix_magi_leapfrog.md suggests for several ranks) moves atoms between
+    the ranks and rebuilds LAMMPS's lists: the near lists follow, and the run
+    on 2 ranks equals the serial one to round-off."""
+    act = "activity on threshold 1e-6 neighbors near"
+    ref, _ = run_scene(tmp_path / "serial", act, n=8)
+    tail = """
+compute act all property/atom active
+variable w atom 0.1+(c_act>0)
+fix bal all balance 2 1.01 shift xy 10 1.01 weight var w
+thermo_style custom step f_bal f_bal[3]
+""" + FINAL.format(n=8)
+    par, log = run_scene(tmp_path / "np2", act, np_=2, tail=tail)
+    assert np.max(np.abs(par - ref) / np.abs(ref).max(axis=0)) < 1e-10
+    # the cuts did move: the imbalance before some rebalancing exceeded the threshold
+    rows = [ln.split() for ln in log.splitlines() if re.match(r"^\s+\d+\s+[\d.]+\s+[\d.]+\s*$", ln)]
+    assert max(float(r[2]) for r in rows) > 1.01, rows
+
+
 def test_near_with_threshold_equals_threshold_without(tmp_path):
     ref, _ = run_scene(tmp_path / "ref", "activity on threshold 1e-6", n=8)
     near, _ = run_near(tmp_path / "near", "activity on threshold 1e-6", 8)
