@@ -26,6 +26,7 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "physics/artificial_stress.h"
 #include "physics/viscosity.h"
 
 #include <cmath>
@@ -67,6 +68,7 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp)
   comm_stage = COMM_STATE;
   work = nullptr;
   accum = nullptr;
+  astress = nullptr;
   nmax_work = 0;
   activity = 0;
   vref[0] = vref[1] = vref[2] = 0.0;
@@ -81,6 +83,7 @@ PairMagi::~PairMagi()
 {
   memory->destroy(work);
   memory->destroy(accum);
+  memory->destroy(astress);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -119,11 +122,14 @@ void PairMagi::default_settings()
   beta = 1.0;
   eps_visc = 0.1;
   kernel_dim = 0;
+  astress_eps = 0.0;
+  astress_n = 4;
 }
 
 /* ----------------------------------------------------------------------
    pair_style magi [density continuity|continuity/volume|summation]
                    [viscosity alpha beta eps | viscosity off] [kernel cubic]
+                   [artificial-stress eps n | artificial-stress off]
 ------------------------------------------------------------------------- */
 
 void PairMagi::settings(int narg, char **arg)
@@ -177,13 +183,31 @@ void PairMagi::settings(int narg, char **arg)
                    "in a 2d box) or auto (the run's dimension)", d);
       kernel_dim = d == "1" ? 1 : 0;
       iarg += 2;
+    } else if (key == "artificial-stress") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi artificial-stress", error);
+      if (strcmp(arg[iarg + 1], "off") == 0) {
+        astress_eps = 0.0;
+        iarg += 2;
+      } else {
+        if (iarg + 3 > narg) error->all(FLERR, "pair_style magi artificial-stress needs eps n, or off");
+        astress_eps = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+        astress_n = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+        if (astress_eps <= 0.0 || astress_eps > 1.0)
+          error->all(FLERR, "pair_style magi artificial-stress eps = {} must be in (0, 1] (Gray et al.: 0.3)",
+                     astress_eps);
+        if (astress_n < 1 || astress_n > 12)
+          error->all(FLERR, "pair_style magi artificial-stress n = {} must be an integer in 1..12 (Gray et al.: 4)",
+                     astress_n);
+        iarg += 3;
+      }
     } else if (key == "kernel") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi kernel", error);
       if (strcmp(arg[iarg + 1], "cubic") != 0)
         error->all(FLERR, "pair_style magi: unknown kernel {}; available: cubic", arg[iarg + 1]);
       iarg += 2;
     } else {
-      error->all(FLERR, "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, dimension, kernel",
+      error->all(FLERR, "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, dimension, kernel, "
+                 "artificial-stress",
                  key);
     }
   }
@@ -732,15 +756,17 @@ void PairMagi::eval_dispatch()
 {
   const int n = force->newton_pair ? 1 : 0;
   const int m = planes.empty() ? 0 : 1;
-  const int s = nstrength ? 1 : 0;
-  // 3 x 2 x 2 x 2 x 2 x 2 instantiations: every switch is decided once per
+  // 2: the stress path with the artificial stress (also for a scene without
+  // strength: its tensile pressure clumps particles too)
+  const int s = astress_eps > 0.0 ? 2 : (nstrength ? 1 : 0);
+  // 3 x 2 x 2 x 3 x 2 x 2 instantiations: every switch is decided once per
   // call, so physics that a scene does not use costs nothing in the loop
 #define MAGI_EVAL(D, V, H, S, N, M) \
   if (density == D && viscosity == V && wallheat == H && s == S && n == N && m == M) \
     return eval<D, V, H, S, N, M>();
 #define MAGI_EVAL_NM(D, V, H, S) \
   MAGI_EVAL(D, V, H, S, 0, 0) MAGI_EVAL(D, V, H, S, 0, 1) MAGI_EVAL(D, V, H, S, 1, 0) MAGI_EVAL(D, V, H, S, 1, 1)
-#define MAGI_EVAL_S(D, V, H) MAGI_EVAL_NM(D, V, H, 0) MAGI_EVAL_NM(D, V, H, 1)
+#define MAGI_EVAL_S(D, V, H) MAGI_EVAL_NM(D, V, H, 0) MAGI_EVAL_NM(D, V, H, 1) MAGI_EVAL_NM(D, V, H, 2)
 #define MAGI_EVAL_H(D, V) MAGI_EVAL_S(D, V, 0) MAGI_EVAL_S(D, V, 1)
 #define MAGI_EVAL_V(D) MAGI_EVAL_H(D, 0) MAGI_EVAL_H(D, 1)
   MAGI_EVAL_V(CONTINUITY)
@@ -767,6 +793,7 @@ void PairMagi::eval()
   const double *divv = avec->divv;
   double *drho = avec->drho, *de = avec->de;
   double **s = avec->s, **vgrad = avec->vgrad;
+  [[maybe_unused]] const int *type = atom->type;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const magi::CubicSpline &kern = *kernel;
 
@@ -782,6 +809,11 @@ void PairMagi::eval()
   // costs two cache-line regions instead of a dozen arrays, and the
   // per-atom factors (V, P/rho^2, S/rho^2, 1/h, xi) are computed once per
   // atom instead of once per pair.
+  if (STRENGTH == 2 && atom->nmax > nmax_astress) {
+    nmax_astress = atom->nmax;
+    memory->destroy(astress);
+    memory->create(astress, nmax_astress, AS_SIZE, "pair:astress");
+  }
   if (atom->nmax > nmax_work) {
     nmax_work = atom->nmax;
     memory->destroy(work);
@@ -814,6 +846,15 @@ void PairMagi::eval()
     w[R_ACT] = act ? actmark[i] : 1.0;
     if (STRENGTH)
       for (int k = 0; k < 6; k++) w[R_T + k] = s[i][k] * ir * ir;
+    if (STRENGTH == 2) {
+      // the artificial stress R_i and the particle spacing (m/rho0)^(1/d)
+      // of its W(dp) (rho0 of the type's EOS; a gas: the current density)
+      double *as = astress[i];
+      magi::artificial_stress(s[i], p[i], rho[i], astress_eps, as);
+      const double r0 = eos[type[i]]->reference_density();
+      const double vol = rmass[i] / (r0 > 0.0 ? r0 : rho[i]);
+      as[AS_DP] = kern.dimension() == 3 ? std::cbrt(vol) : (kern.dimension() == 2 ? std::sqrt(vol) : vol);
+    }
   }
   const int nacc_cols = STRENGTH ? A_L + 9 : A_L;
   for (int t = 0; t < ntouch; t++) {
@@ -824,7 +865,7 @@ void PairMagi::eval()
 
   // One interaction a <-> b of two records: adds to ca (on a) and cb (on b).
   auto interact = [&](const double *a, const double *b, double rsq, double hij, double *ca,
-                      double *cb) {
+                      double *cb, const double *ra, const double *rb) {
     const double r = std::sqrt(rsq);
     const double inv_r = 1.0 / r;
     // equal smoothing lengths (the common case) reuse the atom's 1/h
@@ -877,6 +918,23 @@ void PairMagi::eval()
         ca[A_L + k] -= vb * dvg[k];
         cb[A_L + k] -= va * dvg[k];
       }
+      if (STRENGTH == 2) {
+        // artificial stress (Gray, Monaghan and Swift 2001, eq. 4.10): the
+        // pair's R_a + R_b weighted by f^n, f = W(r)/W(dp), repels particles
+        // that tension pulls closer than their spacing; its work, split
+        // half and half, keeps the total energy conserved
+        const double fr = kern.w(r, hij) / kern.w(0.5 * (ra[AS_DP] + rb[AS_DP]), hij);
+        double fn = fr;
+        for (int k = 1; k < astress_n; k++) fn *= fr;
+        double tr[6], trg[3];
+        for (int k = 0; k < 6; k++) tr[k] = (ra[k] + rb[k]) * fn;
+        tdot(tr, g, trg);
+        for (int k = 0; k < 3; k++) fa[k] += mm * trg[k];
+        const double was =
+            -0.5 * (tr[0] * dvg[0] + tr[1] * dvg[4] + tr[2] * dvg[8] + tr[3] * sxy + tr[4] * sxz + tr[5] * syz);
+        wa += was;
+        wb += was;
+      }
     }
     for (int k = 0; k < 3; k++) {
       ca[A_F + k] += fa[k];
@@ -914,6 +972,17 @@ void PairMagi::eval()
       }
     }
   };
+  // the artificial stress of an image: reflected as S is
+  auto reflect_astress = [&](const double *q, int P, double *out) {
+    for (int k = 0; k < AS_SIZE; k++) out[k] = q[k];
+    for (size_t k = 0; k < planes.size(); k++) {
+      if (!(P & (1 << k))) continue;
+      const int ax = planes[k].axis;
+      const int c1 = ax == 2 ? 4 : 3, c2 = ax == 0 ? 4 : 5;
+      out[c1] = -out[c1];
+      out[c2] = -out[c2];
+    }
+  };
   // add a contribution to an image onto the real particle (reflected back)
   auto add_reflected = [&](const double *c, int P, double *to) {
     int sg[3] = {1, 1, 1};
@@ -931,7 +1000,7 @@ void PairMagi::eval()
   const int inum = hl.inum;
   const int *ilist = hl.ilist, *numneigh = hl.numneigh;
   int *const *firstneigh = hl.firstneigh;
-  double img[R_SIZE], cimg[A_SIZE], discard[A_SIZE];
+  double img[R_SIZE], cimg[A_SIZE], discard[A_SIZE], asimg[AS_SIZE];
 
   for (int ii = 0; ii < inum; ii++) {
     const int i = ilist[ii];
@@ -958,16 +1027,18 @@ void PairMagi::eval()
       // the kernel's support; images are never closer than the particle itself
       if (rsq >= 4.0 * hij * hij) continue;
       double *cj = (NEWTON || j < nlocal) ? accum[j] : discard;
-      interact(wi, wj, rsq, hij, ci, cj);
+      const double *asi = STRENGTH == 2 ? astress[i] : nullptr, *asj = STRENGTH == 2 ? astress[j] : nullptr;
+      interact(wi, wj, rsq, hij, ci, cj, asi, asj);
       if (MIRROR) {
         const int common = maski & plane_mask(wj + R_X, reach);
         for (int P = common; P; P = (P - 1) & common) {
           const double d2 = image_distsq(wi + R_X, wj + R_X, P);
           if (d2 >= 4.0 * hij * hij) continue;
           reflect_record(wj, P, img);
+          if (STRENGTH == 2) reflect_astress(asj, P, asimg);
           for (int k = 0; k < A_SIZE; k++) cimg[k] = 0.0;
           // j feels i's image as i feels j's image, reflected
-          interact(wi, img, d2, hij, ci, cimg);
+          interact(wi, img, d2, hij, ci, cimg, asi, asimg);
           add_reflected(cimg, P, cj);
         }
       }
@@ -977,7 +1048,9 @@ void PairMagi::eval()
         const double d2 = image_distsq(wi + R_X, wi + R_X, P);
         if (d2 >= 4.0 * wi[R_H] * wi[R_H]) continue;
         reflect_record(wi, P, img);
-        interact(wi, img, d2, wi[R_H], ci, discard);
+        const double *asi = STRENGTH == 2 ? astress[i] : nullptr;
+        if (STRENGTH == 2) reflect_astress(asi, P, asimg);
+        interact(wi, img, d2, wi[R_H], ci, discard, asi, asimg);
       }
     double *acci = accum[i];
     for (int k = 0; k < nacc_cols; k++) acci[k] += ci[k];
@@ -1137,22 +1210,24 @@ void PairMagi::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairMagi::write_restart_settings(FILE *fp)
 {
-  const int ival[3] = {static_cast<int>(density), viscosity, kernel_dim};
-  const double dval[3] = {alpha, beta, eps_visc};
-  fwrite(ival, sizeof(int), 3, fp);
-  fwrite(dval, sizeof(double), 3, fp);
+  const int ival[4] = {static_cast<int>(density), viscosity, kernel_dim, astress_n};
+  const double dval[4] = {alpha, beta, eps_visc, astress_eps};
+  fwrite(ival, sizeof(int), 4, fp);
+  fwrite(dval, sizeof(double), 4, fp);
 }
 
 void PairMagi::read_restart_settings(FILE *fp)
 {
-  int ival[3];
-  double dval[3];
+  int ival[4];
+  double dval[4];
   if (comm->me == 0) {
-    utils::sfread(FLERR, ival, sizeof(int), 3, fp, nullptr, error);
-    utils::sfread(FLERR, dval, sizeof(double), 3, fp, nullptr, error);
+    utils::sfread(FLERR, ival, sizeof(int), 4, fp, nullptr, error);
+    utils::sfread(FLERR, dval, sizeof(double), 4, fp, nullptr, error);
   }
-  MPI_Bcast(ival, 3, MPI_INT, 0, world);
-  MPI_Bcast(dval, 3, MPI_DOUBLE, 0, world);
+  MPI_Bcast(ival, 4, MPI_INT, 0, world);
+  MPI_Bcast(dval, 4, MPI_DOUBLE, 0, world);
+  astress_n = ival[3];
+  astress_eps = dval[3];
   density = static_cast<DensityMode>(ival[0]);
   viscosity = ival[1];
   kernel_dim = ival[2];
@@ -1213,6 +1288,8 @@ std::string PairMagi::describe_terms() const
                   : std::string("  wall heating: off\n");
   out += nstrength ? fmt::format("  strength: on for {} type(s)\n", nstrength)
                    : std::string("  strength: off (no deviatoric stress work)\n");
+  out += astress_eps > 0.0 ? fmt::format("  artificial stress: eps {} n {}\n", astress_eps, astress_n)
+                           : std::string("  artificial stress: off\n");
   out += fmt::format("  mirror planes: {}\n", planes.size());
   return out;
 }
@@ -1221,7 +1298,8 @@ std::string PairMagi::describe_terms() const
 
 double PairMagi::memory_usage()
 {
-  double bytes = Pair::memory_usage() + static_cast<double>(nmax_work) * (R_SIZE + A_SIZE) * sizeof(double);
+  double bytes = Pair::memory_usage() + static_cast<double>(nmax_work) * (R_SIZE + A_SIZE) * sizeof(double) +
+      static_cast<double>(nmax_astress) * AS_SIZE * sizeof(double);
   // the near lists (activity neighbors near)
   bytes += static_cast<double>(near_pairs.capacity() + near_ilist.capacity() + near_numneigh.capacity()) *
       sizeof(int);

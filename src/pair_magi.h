@@ -143,6 +143,13 @@ class PairMagi : public Pair {
   DensityMode density;
   int viscosity;
   double alpha, beta, eps_visc;
+  // artificial stress (pair_style keyword; off: eps 0): Gray et al.'s eps
+  // and power n, and per atom (locals and ghosts) R (6) and the spacing dp
+  double astress_eps;
+  int astress_n;
+  double **astress;
+  int nmax_astress = 0;
+  enum { AS_DP = 6, AS_SIZE = 8 };
   int wallheat;
   double g1, g2, eps_heat;
   int dimension;                  // of the kernel: the run's, or 1

@@ -201,32 +201,35 @@ def blast_2d(full: bool, n=10, dx=1.0):
     return x, e, v, box
 
 
-def blast_commands(full: bool) -> str:
+def blast_commands(full: bool, pair: str = "") -> str:
     mirror = "" if full else "fix walls all magi/mirror xlo EDGE ylo EDGE"
     return f"""
-        pair_style magi
+        pair_style magi {pair}
         pair_coeff 1 1 {BLAST_MATERIAL}
         {mirror}
         fix step all magi/leapfrog cfl 0.3 wallheat 0.5 1.0
     """
 
 
-def load_blast(lmp, full):
+def load_blast(lmp, full, pair=""):
     x, e, v, box = blast_2d(full)
     b = "s s p" if full else "fs fs p"
     scenes.load(lmp, scenes.HEADER_3D.format(b=b).replace("dimension 3", "dimension 2"), x=x,
                 mass=1.0, rho=1.0, e=e, h=1.5, v=v, box=box)
-    lmp.commands_string(blast_commands(full))
+    lmp.commands_string(blast_commands(full, pair))
 
 
-def test_quarter_with_two_mirror_planes_equals_full_domain():
+@pytest.mark.parametrize("pair", ["", "artificial-stress 0.5 4"])
+def test_quarter_with_two_mirror_planes_equals_full_domain(pair):
+    # with the artificial stress too: an image carries its particle's R
+    # reflected as S is
     full = env.lammps_instance()
-    load_blast(full, True)
+    load_blast(full, True, pair)
     full.command("run 40")
     sf = scenes.state(full)
     full.close()
     quarter = env.lammps_instance()
-    load_blast(quarter, False)
+    load_blast(quarter, False, pair)
     quarter.command("run 40")
     sq = scenes.state(quarter)
     quarter.close()
@@ -242,6 +245,14 @@ def test_quarter_with_two_mirror_planes_equals_full_domain():
         scale = np.abs(sf[name]).max()
         assert np.abs(sq[name] - sf[name][m]).max() < 1e-10 * scale, name
     assert np.abs(sf["s"][:, 3]).max() > 1e-4       # shear stress was part of it
+    if pair:
+        # the artificial stress took part (the release puts the solid in tension)
+        plain = env.lammps_instance()
+        load_blast(plain, True)
+        plain.command("run 40")
+        sp = scenes.state(plain)
+        plain.close()
+        assert np.abs(sp["v"] - sf["v"]).max() > 1e-6 * np.abs(sf["v"]).max()
 
 
 def dump_script(tmp_path, nsteps, restart=None, read=None, every=None):
@@ -335,6 +346,10 @@ BAD_SOLVER_INPUT = [
     ("pair_style magi viscosity 0.5 1.0", r"viscosity needs alpha beta eps"),
     ("pair_style magi viscosity -1 1 0.1", r"alpha = -1 must be >= 0"),
     ("pair_style magi kernel gauss", r"unknown kernel gauss"),
+    ("pair_style magi artificial-stress 0.3", r"artificial-stress needs eps n, or off"),
+    ("pair_style magi artificial-stress 0 4", r"artificial-stress eps = 0 must be in \(0, 1\]"),
+    ("pair_style magi artificial-stress 0.3 0", r"artificial-stress n = 0 must be an integer in 1..12"),
+    ("pair_style magi artificial-stress 0.3 2.5", r"Expected integer parameter"),
     ("pair_style magi\npair_coeff 1 2 eos ideal-gas 1.4", r"materials are per atom type"),
     ("pair_style magi\npair_coeff * * eos ideal-gas 1.0", r"gamma = 1 must be > 1"),
     ("pair_style magi\npair_coeff * * eos ideal-gas", r"missing value for ideal-gas gamma"),

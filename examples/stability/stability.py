@@ -98,7 +98,7 @@ pair_style magi {pair}
 pair_coeff 1 1 eos linear rho0 1.0 c0 1.0 strength elastic shear {G}
 neighbor {skin} bin
 neigh_modify every 1 delay 0 check yes
-fix step all magi/leapfrog cfl 0.3 tstop {T} dtmin {dtmin} account no
+fix step all magi/leapfrog cfl {cfl} tstop {T} dtmin {dtmin} account no
 """
 
 GAS = {"rho": 1.0, "e": 2.5, "eos": "ideal-gas 1.4", "pair": ""}          # p = 1, c = 1.18
@@ -183,6 +183,13 @@ SCENES = {
     # what the user can do: more neighbours per h, h = 1.5 dx and 2 dx
     "tension_h15": dict(TENSION, hfac=1.5),
     "tension_h2": dict(TENSION, hfac=2.0),
+    # the cure at the resolution that failed: Gray, Monaghan and Swift's
+    # artificial stress (pair_style magi artificial-stress eps n). Their
+    # eps 0.3 is not enough here; eps 1 is, with half the time step
+    "tension_as03": dict(TENSION, hfac=1.2, pair="artificial-stress 0.3 4"),
+    "tension_as": dict(TENSION, hfac=1.2, pair="artificial-stress 1.0 4"),
+    "tension_as_cfl": dict(TENSION, hfac=1.2, pair="artificial-stress 1.0 4", cfl=0.15),
+    "tension_h1_as_cfl": dict(TENSION, hfac=1.0, pair="artificial-stress 1.0 4", cfl=0.15),
     # two particles at the same position: one extra atom on a lattice site of
     # a periodic gas block at rest (p = 1); the pair has no force between
     # them (grad W = 0 at r = 0) and the same acceleration, so it stays one
@@ -267,7 +274,7 @@ def build_bar(lmp, spec):
     h = spec["hfac"]
     lmp.commands_string(BAR.format(nx=spec["nx"], ny=spec["ny"], xc=0.5 * spec["nx"], h=h, v=spec["v"],
                                    G=spec["G"], pair=spec.get("pair", ""), skin=0.3 * h, T=spec["T"],
-                                   dtmin=spec["dtmin"]))
+                                   dtmin=spec["dtmin"], cfl=spec.get("cfl", 0.3)))
     lmp.commands_string(TAIL)
 
 
