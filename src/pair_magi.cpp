@@ -850,10 +850,11 @@ void PairMagi::eval()
       // the artificial stress R_i and the particle spacing (m/rho0)^(1/d)
       // of its W(dp) (rho0 of the type's EOS; a gas: the current density)
       double *as = astress[i];
-      magi::artificial_stress(s[i], p[i], rho[i], astress_eps, as);
+      as[AS_ON] = magi::artificial_stress(s[i], p[i], rho[i], astress_eps, as) ? 1.0 : 0.0;
       const double r0 = eos[type[i]]->reference_density();
       const double vol = rmass[i] / (r0 > 0.0 ? r0 : rho[i]);
       as[AS_DP] = kern.dimension() == 3 ? std::cbrt(vol) : (kern.dimension() == 2 ? std::sqrt(vol) : vol);
+      as[AS_IWDP] = 1.0 / kern.w(as[AS_DP], h[i]);
     }
   }
   const int nacc_cols = STRENGTH ? A_L + 9 : A_L;
@@ -918,12 +919,16 @@ void PairMagi::eval()
         ca[A_L + k] -= vb * dvg[k];
         cb[A_L + k] -= va * dvg[k];
       }
-      if (STRENGTH == 2) {
+      if (STRENGTH == 2 && ra[AS_ON] + rb[AS_ON] > 0.0) {
         // artificial stress (Gray, Monaghan and Swift 2001, eq. 4.10): the
         // pair's R_a + R_b weighted by f^n, f = W(r)/W(dp), repels particles
         // that tension pulls closer than their spacing; its work, split
-        // half and half, keeps the total energy conserved
-        const double fr = kern.w(r, hij) / kern.w(0.5 * (ra[AS_DP] + rb[AS_DP]), hij);
+        // half and half, keeps the total energy conserved. (A pair of two
+        // particles without tension has R = 0: skipped.)
+        const double iwd = ra[AS_DP] == rb[AS_DP] && a[R_H] == b[R_H]
+            ? ra[AS_IWDP]    // the common case: the particle's own 1/W(dp)
+            : 1.0 / kern.w(0.5 * (ra[AS_DP] + rb[AS_DP]), hij);
+        const double fr = kern.w(r, hij) * iwd;
         double fn = fr;
         for (int k = 1; k < astress_n; k++) fn *= fr;
         double tr[6], trg[3];

@@ -149,7 +149,7 @@ class PairMagi : public Pair {
   int astress_n;
   double **astress;
   int nmax_astress = 0;
-  enum { AS_DP = 6, AS_SIZE = 8 };
+  enum { AS_DP = 6, AS_IWDP, AS_ON, AS_SIZE = 10 };    // R, dp, 1/W(dp, h), R != 0
   int wallheat;
   double g1, g2, eps_heat;
   int dimension;                  // of the kernel: the run's, or 1

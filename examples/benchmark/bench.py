@@ -19,7 +19,7 @@ often. Prints katom-step/s of each and the ratio magi/stock.
 
     python bench.py --terms        the cost of each optional physics term:
                                    the solid4 rod with strength, viscosity
-                                   and wall heating switched on and off
+                                   wall heating and artificial stress switched on
 """
 
 from __future__ import annotations
@@ -111,11 +111,13 @@ timestep 1e-8
 """
 
 
-def solid_magi(support, strength=True, viscosity=True, wallheat=False):
+def solid_magi(support, strength=True, viscosity=True, wallheat=False, astress=False):
     d = support * 0.00038
     visc = "viscosity 0.5 1.0 0.1" if viscosity else "viscosity off"
     st = "strength elastic-plastic shear 81.8e9 yield 0.35e9" if strength else "strength none"
     heat = "wallheat 0.5 1.0" if wallheat else ""
+    if astress:
+        visc += " artificial-stress 1.0 4"
     return ROD.format(style="atom_style magi", skin=0.1 * d) + f"""
 magi/set group all mass {7890 * 0.00038 ** 3} rho 7890 e 0 h {d / 2}
 pair_style magi density continuity {visc}
@@ -129,6 +131,7 @@ TERMS = [
     ("+ viscosity", dict(strength=False, viscosity=True)),
     ("+ strength", dict(strength=True, viscosity=True)),
     ("+ wall heating", dict(strength=True, viscosity=True, wallheat=True)),
+    ("+ artificial stress", dict(strength=True, viscosity=True, wallheat=True, astress=True)),
 ]
 
 
