@@ -197,7 +197,7 @@ def test_time_step_floor_is_an_error_naming_the_atom(tmp_path):
     # the Python module cuts error messages at 100 characters)
     spec = dict(stability.SCENES["tension"], nx=6, ny=2, dtmin=1.0)
     script = stability.BAR.format(nx=6, ny=2, xc=3.0, h=1.2, v=0.2, G=0.5, pair="", skin=0.36, T=10.0,
-                                  dtmin=spec["dtmin"]) + "run 10\n"
+                                  dtmin=spec["dtmin"], cfl=0.3) + "run 10\n"
     proc = run_lmp(script, tmp_path, check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
