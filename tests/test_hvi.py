@@ -60,9 +60,13 @@ def test_solver_eos_is_exact_on_its_hugoniot_and_its_release():
             p, c2 = hvi.solver_eos(AL["rho0"] * (1.0 + eta), e_h, AL, gamma)
             assert p == pytest.approx(ph, rel=1e-12)
             assert c2 > 0.0
-    # expanded branch: rho0 C0^2 eta + Gamma0 rho0 e
+    # expanded branch: rho0 C0^2 eta + Gamma0 rho0 x (2 - x) e, x = rho/rho0
     p, _ = hvi.solver_eos(0.5 * AL["rho0"], 2.0, AL, 1.97)
-    assert p == pytest.approx(-0.5 * AL["rho0"] * AL["c0"] ** 2 + 1.97 * AL["rho0"] * 2.0, rel=1e-12)
+    assert p == pytest.approx(-0.5 * AL["rho0"] * AL["c0"] ** 2 + 1.97 * AL["rho0"] * 0.75 * 2.0, rel=1e-12)
+    # P and c continuous at rho0 for a hot state
+    above = hvi.solver_eos(AL["rho0"] * (1 + 1e-9), 5.0, AL, 1.97)
+    below = hvi.solver_eos(AL["rho0"] * (1 - 1e-9), 5.0, AL, 1.97)
+    assert above == pytest.approx(below, rel=1e-6)
     ref = hvi.references()
     u = ref["poly"]["u"]
     # with Gamma0 = 0 the isentrope is P = P_H(rho): the release integral
@@ -72,11 +76,11 @@ def test_solver_eos_is_exact_on_its_hugoniot_and_its_release():
     # Hugoniot agree to second order in the compression)
     assert hvi.release_velocity(0.02, AL, 1.97) == pytest.approx(0.04, rel=1e-3)
     # this impact's aluminium with Steinberg's 1.97: hotter than the cold
-    # curve, it releases faster (7.73 against 7.24 km/s); more steps do not
+    # curve, it releases faster (7.72 against 7.24 km/s); more steps do not
     # change it (RK4 in rho)
     fast = hvi.release_velocity(u, AL, 1.97)
     assert fast == pytest.approx(hvi.release_velocity(u, AL, 1.97, n=4000), rel=1e-6)
-    assert fast == pytest.approx(7.725, abs=0.002)
+    assert fast == pytest.approx(7.723, abs=0.001)
     assert hvi.references(gamma_al=1.97)["poly"]["u_free_surface_eos"] == fast
 
 
@@ -174,8 +178,8 @@ def test_planar_impact_matches_the_impedance_match(tmp_path, gcu, gal):
       model error tested above); a shock smeared over about 2h leaves the
       1 mm slab's mean 1-2 % low (-1.7 / -1.1 % measured).
     * Free-surface velocity after breakout: within 4 % of the release along
-      the isentrope of the run's own EOS (7.24 km/s at Gamma0 = 0, 7.73
-      with Steinberg's 1.97). Measured +2.0 / +2.8 % at this dx, falling to
+      the isentrope of the run's own EOS (7.24 km/s at Gamma0 = 0, 7.72
+      with Steinberg's 1.97). Measured +2.0 / +2.9 % at this dx, falling to
       -0.2 / +0.5 % at dx = 0.035: the single rear layer rings about the
       free-surface value with a period of about 0.2 us and its window mean
       converges with dx. With Steinberg's gamma the surface must also beat

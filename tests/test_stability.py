@@ -205,16 +205,27 @@ def test_time_step_floor_is_an_error_naming_the_atom(tmp_path):
 
 
 def test_unphysical_state_is_an_error_naming_the_atom():
-    # the 3-D Cu/Al impact with Steinberg's gammas (docs/validation.md):
-    # an Al particle at the disk's rim expands to 0.02 rho0 with e < 0; at
-    # step 75 its density goes negative and NaN spreads to 13 neighbours.
-    # The run must stop there with a LAMMPS error naming the atom and the
-    # quantity, before any check of the suite sees a non-finite or
-    # non-positive state.
-    r = run("hvi_gamma", run_through=False)
-    assert r["outcome"].startswith("LAMMPS error"), r["outcome"]
+    # the 3-D Cu/Al impact with Steinberg's gammas at dx 0.4 (docs/validation.md;
+    # at dx 0.5 it now completes): an Al particle expanded to 0.1 rho0 is
+    # overrun at the Cu/Al contact, heated to 1.2 GJ/kg, and at step 244
+    # (t = 3.8 us) its density goes negative. The run must stop there with
+    # a LAMMPS error naming the atom and the quantity (the suite's checks
+    # see the energy bound break first, never a non-finite state).
+    r = run("hvi_gamma04", run_through=True)
+    assert "LAMMPS error" in r["outcome"], r["outcome"]
     assert "atom" in r["outcome"] and "Non-numeric" not in r["outcome"], r["outcome"]
     assert "density" in r["outcome"] or "energy" in r["outcome"] or "velocity" in r["outcome"], r["outcome"]
+    assert r["finite"], r
+
+
+def test_steinberg_gammas_complete_at_dx_0p5():
+    # the same impact at dx 0.5 to 3 us: with the expanded branch's thermal
+    # pressure falling with density it runs (it failed at 1.44 us when the
+    # branch kept Gamma rho = Gamma0 rho0): energy within 5e-3 (1.5e-3),
+    # pz to round-off, x <-> y symmetry
+    r = run("hvi_gamma")
+    assert_invariants(r, energy=5e-3)
+    assert r["symmetry_momentum"] < 1e-8, r
 
 
 def test_taylor_run_twice_as_long_stays_at_rest():

@@ -40,7 +40,7 @@ double MieGruneisenEos::hugoniot(double eta, double *slope) const
 void MieGruneisenEos::evaluate(double rho, double e, double &p, double &c) const
 {
   const double eta = rho / rho0 - 1.0;
-  double dpdrho;
+  double dpdrho, dpde;
   if (eta > 0.0) {
     // P = P_H + Gamma0 rho0 (e - e_H), e_H = P_H eta / (2 rho0 (1 + eta)) the
     // Rankine-Hugoniot energy: exactly P_H on the Hugoniot
@@ -50,14 +50,24 @@ void MieGruneisenEos::evaluate(double rho, double e, double &p, double &c) const
     const double df = -0.5 * gamma0 / ((1.0 + eta) * (1.0 + eta));
     p = ph * f + gamma0 * rho0 * e;
     dpdrho = (dph * f + ph * df) / rho0;
+    dpde = gamma0 * rho0;
   } else {
     // expanded: the linear reference curve alone (the e_H term would grow
-    // without bound as rho -> 0)
-    p = a0 * eta + gamma0 * rho0 * e;
-    dpdrho = a0 / rho0;
+    // without bound as rho -> 0), and a thermal pressure that falls with
+    // the density: Gamma rho = Gamma0 rho0 x (2 - x), x = rho/rho0, equal
+    // to the compressed branch's Gamma0 rho0 at x = 1 with zero slope (P
+    // and c continuous there) and going as 2 Gamma0 rho e at low density,
+    // as a hot expanded metal behaves like a gas. With Gamma rho held at
+    // Gamma0 rho0 the thermal pressure of a hot particle stretched to 0.02
+    // rho0 stayed at its value at rho0 and c^2 gained P Gamma0 rho0 / rho^2:
+    // the 3-D impact with Steinberg's gammas blew up (docs/validation.md).
+    const double x = 1.0 + eta, g = gamma0 * rho0 * x * (2.0 - x);
+    p = a0 * eta + g * e;
+    dpdrho = a0 / rho0 + gamma0 * e * (2.0 - 2.0 * x);
+    dpde = g;
   }
-  // c^2 = dP/drho at fixed e + (P/rho^2) dP/de at fixed rho (= Gamma0 rho0)
-  const double c2 = dpdrho + p / (rho * rho) * gamma0 * rho0;
+  // c^2 = dP/drho at fixed e + (P/rho^2) dP/de at fixed rho
+  const double c2 = dpdrho + p / (rho * rho) * dpde;
   c = c2 > 0.0 ? std::sqrt(c2) : 0.0;
 }
 

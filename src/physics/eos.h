@@ -43,7 +43,7 @@ class IdealGasEos final : public Eos {
 // Mie-Gruneisen from a linear Hugoniot Us = C0 + S up, report eq. (32),
 // in the form that is exact on its own Hugoniot (Gamma rho = Gamma0 rho0):
 //   eta = rho/rho0 - 1 > 0:  P = P_H(eta) (1 - Gamma0 eta / (2 (1 + eta))) + Gamma0 rho0 e
-//   eta <= 0 (expanded):     P = a0 eta + Gamma0 rho0 e
+//   eta <= 0 (expanded):     P = a0 eta + Gamma0 rho0 x (2 - x) e,  x = rho/rho0
 //   P_H = a0 eta + b0 eta^2 + c0 eta^3,
 //   a0 = rho0 C0^2, b0 = a0 (1 + 2(S - 1)), c0 = a0 (2(S - 1) + 3(S - 1)^2),
 // the Hugoniot P = rho0 C0^2 eta (1 + eta)/(1 - (S - 1) eta)^2 to third
@@ -51,7 +51,8 @@ class IdealGasEos final : public Eos {
 // P_H (1 - Gamma0 eta / 2): the same to first order in eta, but it misses
 // P_H on the Hugoniot by Gamma0 eta^2/(2(1 + eta)) and, for aluminium with
 // Gamma0 = 2, peaks at 91 GPa, below the 107 GPa of the report's 5.55 km/s
-// impact (docs/theory.md). The expanded branch is Steinberg's.
+// impact (docs/theory.md). The expanded branch is Steinberg's cold curve
+// with a thermal pressure that falls with the density (see evaluate()).
 class MieGruneisenEos final : public Eos {
  public:
   MieGruneisenEos(double rho0, double c0, double s, double gamma0);

@@ -117,7 +117,32 @@ TEST(MieGruneisen, TensionIsLinear)
   const double eta = -0.02;
   iron.evaluate(iron.rho0 * (1.0 + eta), 0.0, p, c);
   EXPECT_NEAR(p, iron.rho0 * iron.c0 * iron.c0 * eta, 1e-15);
-  EXPECT_NEAR(c, iron.c0 * std::sqrt(1.0 + iron.gamma0 * p / (iron.rho0 * iron.c0 * iron.c0 * (1.0 + eta) * (1.0 + eta))), 1e-12);
+  // c^2 = c0^2 + Gamma0 x (2 - x) rho0 P / rho^2 (x = rho/rho0, e = 0)
+  const double x = 1.0 + eta;
+  EXPECT_NEAR(c, iron.c0 * std::sqrt(1.0 + iron.gamma0 * (2.0 - x) * p / (iron.rho0 * iron.c0 * iron.c0 * x)), 1e-12);
+}
+
+TEST(MieGruneisen, ExpandedThermalPressureFallsWithDensity)
+{
+  // hot and expanded: P = rho0 C0^2 eta + Gamma0 rho0 x (2 - x) e, so at a
+  // fiftieth of rho0 the thermal part is 0.04 of its value at rho0, and c
+  // stays finite and thermodynamic
+  const MieGruneisenEos al(2.70, 5.3, 1.5, 1.97);
+  const double e = 10.0;    // 10 MJ/kg in (km/s)^2
+  for (double x : {0.9, 0.5, 0.1, 0.02}) {
+    const double rho = x * al.rho0;
+    double p, c;
+    al.evaluate(rho, e, p, c);
+    EXPECT_NEAR(p, al.rho0 * al.c0 * al.c0 * (x - 1.0) + al.gamma0 * al.rho0 * x * (2.0 - x) * e,
+                1e-12 * al.rho0 * al.c0 * al.c0);
+    if (c > 0.0) EXPECT_NEAR(c * c, c2_numeric(al, rho, e), 1e-6 * c * c) << x;
+  }
+  // P and c continuous across eta = 0 for any e
+  double pa, pb, ca, cb;
+  al.evaluate(al.rho0 * (1.0 + 1e-9), 3.0, pa, ca);
+  al.evaluate(al.rho0 * (1.0 - 1e-9), 3.0, pb, cb);
+  EXPECT_NEAR(pa, pb, 1e-6);
+  EXPECT_NEAR(ca, cb, 1e-6);
 }
 
 TEST(LinearEos, Values)

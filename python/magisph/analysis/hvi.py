@@ -137,10 +137,12 @@ def solver_eos(rho: float, e: float, mat: dict, gamma: float):
     * eta = rho/rho0 - 1 > 0: P = P_H(eta) (1 - gamma eta / (2 (1 + eta)))
       + gamma rho0 e, with the cubic P_H of poly_hugoniot: P = P_H exactly
       on the Hugoniot (e = e_H = P_H eta / (2 rho0 (1 + eta)));
-    * eta <= 0 (expanded, Steinberg's branch): P = rho0 C0^2 eta + gamma rho0 e.
+    * eta <= 0 (expanded): P = rho0 C0^2 eta + gamma rho0 x (2 - x) e with
+      x = rho/rho0 (Steinberg's cold curve; the thermal pressure falls with
+      the density, P and c continuous at rho0).
 
-    c^2 = dP/drho at fixed e + (P/rho^2) dP/de at fixed rho (= gamma rho0),
-    the isentropic derivative, as the solver computes it."""
+    c^2 = dP/drho at fixed e + (P/rho^2) dP/de at fixed rho, the isentropic
+    derivative, as the solver computes it."""
     rho0, c0, s = mat["rho0"], mat["c0"], mat["s"]
     a0 = rho0 * c0 * c0
     eta = rho / rho0 - 1.0
@@ -153,10 +155,13 @@ def solver_eos(rho: float, e: float, mat: dict, gamma: float):
         df = -0.5 * gamma / (1.0 + eta) ** 2
         p = ph * f + gamma * rho0 * e
         dpdrho = (dph * f + ph * df) / rho0
+        dpde = gamma * rho0
     else:
-        p = a0 * eta + gamma * rho0 * e
-        dpdrho = a0 / rho0
-    return p, dpdrho + p / (rho * rho) * gamma * rho0
+        x = 1.0 + eta
+        dpde = gamma * rho0 * x * (2.0 - x)
+        p = a0 * eta + dpde * e
+        dpdrho = a0 / rho0 + gamma * e * (2.0 - 2.0 * x)
+    return p, dpdrho + p / (rho * rho) * dpde
 
 
 def release_velocity(u: float, mat: dict, gamma: float, n: int = 1000) -> float:
@@ -402,7 +407,7 @@ def early_errors(m: dict, refs: dict) -> dict:
     """Relative errors of the early-time gauges against the linear-Hugoniot
     impedance match (u, P) and the free-surface approximation 2u; and of
     the free surface against the release isentrope of the run's own EOS
-    (u_free_surface_eos_error: 7.24 km/s with Gamma0 = 0, 7.73 with
+    (u_free_surface_eos_error: 7.24 km/s with Gamma0 = 0, 7.72 with
     Steinberg's 1.97)."""
     lin = refs["linear"]
     return {"u_interface_error": m["u_interface"] / lin["u"] - 1.0,
