@@ -46,15 +46,23 @@ def test_negative_energy_gas_names_the_atom(tmp_path, np_):
 
 def test_thin_plate_impact_blow_up_is_named(tmp_path):
     """The activity tests' scene (a copper block at 5.55 km/s on a 0.75 mm
-    aluminium plate, h = 2 dx, no fracture model) run past its 4 steps: the
-    plate's rear surface goes into tension and blows up at step 27 (the
-    SPH tensile instability under Mie-Gruneisen tension; docs/stability.md).
-    The run stops with an error naming the atom, not a NaN later."""
+    aluminium plate, h = 2 dx) at cfl 1.0, allowed but past what the
+    leap-frog with this viscosity keeps stable: at step 11 an aluminium
+    particle's density overshoots to < 0. The run stops with an error
+    naming the atom, not a NaN later. (At cfl 0.3 the scene runs: before
+    the expanded branch's thermal pressure fell with density it blew up at
+    step 27, docs/stability.md.)"""
     script = scenes.SCENE.format(L=6.0, L1=7.0, vz=-5.55, act="activity off") + "run 40\n"
+    script = script.replace("magi/leapfrog cfl 0.3", "magi/leapfrog cfl 1.0")
     proc = run_lmp(script, tmp_path, check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
     m = re.search(r"fix magi/leapfrog: atom (\d+) \(type (\d)\) at step (\d+) has (\w+)", out)
     assert m, out[-3000:]
-    assert 20 <= int(m.group(3)) <= 40
+    assert 5 <= int(m.group(3)) <= 30
     assert "Non-numeric atom coords" not in out
+
+    # at cfl 0.3 the same 40 steps run through
+    (tmp_path / "ok").mkdir()
+    ok = run_lmp(script.replace("magi/leapfrog cfl 1.0", "magi/leapfrog cfl 0.3"), tmp_path / "ok")
+    assert ok.returncode == 0
