@@ -836,6 +836,7 @@ void PairMagi::eval()
     }
     w[R_M] = rmass[i];
     w[R_RHO] = rho[i];
+    w[R_IRHO] = ir;
     w[R_VOL] = rmass[i] * ir;
     w[R_PR2] = p[i] * ir * ir;
     w[R_C] = cs[i];
@@ -895,14 +896,27 @@ void PairMagi::eval()
 
     // momentum, eq. (20):
     // f_a = -m_a m_b [(P_a/rho_a^2 + P_b/rho_b^2 + Pi) g - (S_a/rho_a^2 + S_b/rho_b^2) g]
-    const double iso = a[R_PR2] + b[R_PR2] + visc;
+    // With eq. (19)'s density rate the weights are 1/(rho_a rho_b) instead
+    // of 1/rho^2 (qa = rho_a/rho_b turns P_a/rho_a^2 into P_a/(rho_a rho_b)):
+    // f_a = -V_a V_b (P_a + P_b) g, and de_a = (P_a/rho_a^2) drho_a per
+    // particle, so the energy equation matches the density rate at a
+    // material interface as eq. (24)'s weights do for eq. (24).
+    const double qa = DENS == CONTINUITY_VOLUME ? a[R_RHO] * b[R_IRHO] : 1.0;
+    const double qb = DENS == CONTINUITY_VOLUME ? b[R_RHO] * a[R_IRHO] : 1.0;
+    const double pa = a[R_PR2] * qa, pb = b[R_PR2] * qb;
+    const double iso = pa + pb + visc;
     const double mm = ma * mb;
     double fa[3] = {-mm * iso * g[0], -mm * iso * g[1], -mm * iso * g[2]};
-    double wa = a[R_PR2] * vdotg, wb = b[R_PR2] * vdotg;    // work terms of eq. (21)
+    double wa = pa * vdotg, wb = pb * vdotg;    // work terms of eq. (21)
     if (STRENGTH) {
       // (S_a/rho_a^2 + S_b/rho_b^2) g for the force
       double tsum[6], tg[3];
-      for (int k = 0; k < 6; k++) tsum[k] = a[R_T + k] + b[R_T + k];
+      double taq[6], tbq[6];
+      for (int k = 0; k < 6; k++) {
+        taq[k] = a[R_T + k] * qa;
+        tbq[k] = b[R_T + k] * qb;
+        tsum[k] = taq[k] + tbq[k];
+      }
       tdot(tsum, g, tg);
       for (int k = 0; k < 3; k++) fa[k] += mm * tg[k];
       // dv (x) g serves the work terms S : (dv (x) g) and the velocity
@@ -910,7 +924,7 @@ void PairMagi::eval()
       double dvg[9];
       for (int aa = 0; aa < 3; aa++)
         for (int bb = 0; bb < 3; bb++) dvg[3 * aa + bb] = dv[aa] * g[bb];
-      const double *ta = a + R_T, *tb = b + R_T;
+      const double *ta = taq, *tb = tbq;
       const double sxy = dvg[1] + dvg[3], sxz = dvg[2] + dvg[6], syz = dvg[5] + dvg[7];
       wa -= ta[0] * dvg[0] + ta[1] * dvg[4] + ta[2] * dvg[8] + ta[3] * sxy + ta[4] * sxz + ta[5] * syz;
       wb -= tb[0] * dvg[0] + tb[1] * dvg[4] + tb[2] * dvg[8] + tb[3] * sxy + tb[4] * sxz + tb[5] * syz;

@@ -194,7 +194,7 @@ class PairMagi : public Pair {
   // neighbor, S only with strength); line 3: rho and c (viscosity, only
   // for approaching pairs), 1/h (read for i only), e and xi (heat)
   enum { R_X = 0, R_H = 3, R_V = 4, R_M = 7, R_PR2 = 8, R_VOL = 9, R_T = 10, R_RHO = 16, R_C, R_IH, R_E,
-         R_XI, R_ACT, R_SIZE = 24 };
+         R_XI, R_ACT, R_IRHO, R_SIZE = 24 };
   enum { A_F = 0, A_DRHO = 3, A_DE, A_L, A_SIZE = 16 };
   double **work, **accum;
   int nmax_work;

@@ -159,8 +159,10 @@ def test_frame_metrics_of_a_synthetic_impact():
 
 # ---------------------------------------------------------------- runs
 
-@pytest.mark.parametrize("gcu, gal", [("0.0", "0.0"), ("2.02", "1.97")], ids=["gamma0", "steinberg"])
-def test_planar_impact_matches_the_impedance_match(tmp_path, gcu, gal):
+@pytest.mark.parametrize("gcu, gal, density", [("0.0", "0.0", "continuity"), ("2.02", "1.97", "continuity"),
+                                               ("2.02", "1.97", "continuity/volume")],
+                         ids=["gamma0", "steinberg", "steinberg-volume"])
+def test_planar_impact_matches_the_impedance_match(tmp_path, gcu, gal, density):
     """The case's two layers (2.87 mm Al, 3.45 mm Cu at 5.55 km/s) as a
     laterally periodic column, dx = 0.07 mm, h = 2 dx (in.hvi -var planar 1),
     with the default Gamma0 = 0 and with Steinberg's 2.02 (Cu) / 1.97 (Al).
@@ -186,9 +188,12 @@ def test_planar_impact_matches_the_impedance_match(tmp_path, gcu, gal):
       the cold release (7.24) by more than that 4 %: the thermal pressure
       of the shocked aluminium is at work (measured +9.6 %).
     * Momentum to round-off, energy to time-integration error (2e-3 of E0,
-      the step's error at the contact transient: 6.7e-4 / 7.0e-4 measured)."""
+      the step's error at the contact transient: 6.7e-4 / 7.0e-4 measured).
+    * The same with eq. (19)'s density rate and its consistent forces and
+      energy rate (density continuity/volume), which the 3-D case needs
+      with Steinberg's gammas at dx < 0.5."""
     cli.run("hvi", tmp_path, 1, {"planar": "1", "dx": "0.07", "T": "0.5", "every": "0.25",
-                                 "gcu": gcu, "gal": gal}, quiet=True)
+                                 "gcu": gcu, "gal": gal, "density": density}, quiet=True)
     m = cli.analyze("hvi", tmp_path)
     ref = m["references"]
     assert ref["gamma_al"] == float(gal)

@@ -218,6 +218,17 @@ def test_unphysical_state_is_an_error_naming_the_atom():
     assert r["finite"], r
 
 
+def test_steinberg_gammas_run_at_dx_0p4_with_the_volume_density_form():
+    # where the default density rate fails (dx 0.4, above), eq. (19) with its
+    # consistent forces and energy rate (density continuity/volume) runs
+    # past the failure to 5 us: energy within 5e-3 (measured 4e-4), pz to
+    # round-off, x <-> y symmetry
+    r = run("hvi_gamma04_volume")
+    assert_invariants(r, energy=5e-3)
+    assert r["symmetry_momentum"] < 1e-8, r
+    assert r["time"] == pytest.approx(5.0, rel=1e-6), r
+
+
 def test_steinberg_gammas_complete_at_dx_0p5():
     # the same impact at dx 0.5 to 3 us: with the expanded branch's thermal
     # pressure falling with density it runs (it failed at 1.44 us when the

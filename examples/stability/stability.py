@@ -169,6 +169,13 @@ SCENES = {
         "vars": {"dx": 0.4, "T": 5.0, "gcu": 2.02, "gal": 1.97}, "T": 5.0, "every": 5, "dtmin": 1e-5,
         "energy_bound": 5e-3, "momentum": (2,), "symmetry": "xy",
     },
+    # the same with eq. (19)'s density rate and its consistent forces and
+    # energy rate: runs
+    "hvi_gamma04_volume": {
+        "build": "input", "input": "examples/hvi/in.hvi", "stop": "# early-time gauges",
+        "vars": {"dx": 0.4, "T": 5.0, "gcu": 2.02, "gal": 1.97, "density": "continuity/volume"}, "T": 5.0,
+        "every": 5, "dtmin": 1e-5, "energy_bound": 5e-3, "momentum": (2,), "symmetry": "xy",
+    },
     # Taylor impact (examples/taylor/in.taylor at the report's dx = 0.38 mm,
     # three mirror planes, the third the anvil) run to 160 us, twice the
     # example's 80 us (the rod stops at 42-45 us): no momentum component

@@ -67,6 +67,15 @@ SERIES = {
         "runs": [({"dx": dx}, 1) for dx in ("0.5", "0.4", "0.3", "0.25")],
         "metric": "u_free_surface_eos_error", "reference": "bumper free surface, its EOS's release isentrope 7.24 km/s",
     },
+    # with Steinberg's Gruneisen gammas (thermal pressure on release), which
+    # needs eq. (19)'s density rate with its consistent forces and energy
+    # rate below dx 0.5
+    "hvi-steinberg": {
+        "runs": [("hvi", {"dx": dx, "gcu": "2.02", "gal": "1.97", "density": "continuity/volume"}, 1)
+                 for dx in ("0.5", "0.4", "0.3", "0.25")],
+        "metric": "u_free_surface_eos_error",
+        "reference": "bumper free surface, its EOS's release isentrope 7.72 km/s (Al Gamma0 1.97)",
+    },
 }
 
 KEEP = ("natoms", "steps", "wall_s", "cpu_s", "nprocs", "plateau_mean", "plateau_error", "shock_error_in_h",
