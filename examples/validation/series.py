@@ -158,7 +158,8 @@ def plot(datadir: Path, out: Path) -> None:
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
     fig.tight_layout()
     out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=120)
+    # the legend sits outside the axes: keep it and the axis labels whole
+    fig.savefig(out, dpi=120, bbox_inches="tight")
     plt.close(fig)
     print(f"figure: {out}")
 
