@@ -11,7 +11,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from conftest import run_lmp
 from magisph import cli
+import test_activity as scenes
 
 CASES = {
     # case: (overrides, unused, tolerance relative to each column's largest value)
@@ -51,3 +53,30 @@ def test_serial_2_and_4_ranks_agree(case, tmp_path):
         # positions, velocities, rho, e (and p, epsp): sums in another order
         err = np.max(np.abs(state - ref) / np.where(scale > 0, scale, 1.0))
         assert err < tol, (nprocs, err)
+
+
+def test_volume_form_and_artificial_stress_serial_equals_2_ranks(tmp_path):
+    """The same impact with eq. (19)'s density form (its 1/(rho_i rho_j)
+    force and energy weights) and the artificial stress, 30 steps (the
+    plate's rear goes into tension, so R is at work): serial and 2 ranks
+    agree to round-off (ghosts compute R and 1/rho from the fields they
+    receive)."""
+    pair = "pair_style magi density continuity/volume artificial-stress 1.0 4"
+    script = scenes.SCENE.format(L=6.0, L1=7.0, vz=-5.55, act="activity off").replace("pair_style magi\n", pair + "\n")
+    assert pair in script
+    tail = scenes.FINAL.format(n=30)
+    states = {}
+    for np_ in (1, 2):
+        out = tmp_path / f"np{np_}"
+        out.mkdir()
+        run_lmp(script + tail, out, np_=np_)
+        states[np_] = np.loadtxt(out / "dump.final", skiprows=9)
+    a, b = states[1], states[2]
+    scale = np.abs(a).max(axis=0)
+    assert np.max(np.abs(a - b) / np.where(scale > 0, scale, 1.0)) < 1e-10
+    # the artificial stress changed the run (against the same without it)
+    plain = tmp_path / "plain"
+    plain.mkdir()
+    run_lmp(script.replace(" artificial-stress 1.0 4", "") + tail, plain)
+    c = np.loadtxt(plain / "dump.final", skiprows=9)
+    assert np.abs(c[:, 4:7] - a[:, 4:7]).max() > 1e-6

@@ -66,3 +66,4 @@ def test_thin_plate_impact_blow_up_is_named(tmp_path):
     (tmp_path / "ok").mkdir()
     ok = run_lmp(script.replace("magi/leapfrog cfl 1.0", "magi/leapfrog cfl 0.3"), tmp_path / "ok")
     assert ok.returncode == 0
+
