@@ -453,7 +453,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       }
       // the predictor's plastic strain is not booked: the corrector's is
       double scratch = epsp[i];
-      pair->plastic_return(i, s[i], centred ? scratch : epsp[i]);
+      pair->plastic_return(i, s[i], centred ? scratch : epsp[i], dt);
     }
     pair->update_eos(i);
   }
@@ -549,7 +549,7 @@ void FixMagiLeapfrog::final_integrate()
         pred[k] = s[i][k];
         s[i][k] = sh[i][k] + dth * ds[k];
       }
-      pair->plastic_return(i, s[i], epsp[i]);
+      pair->plastic_return(i, s[i], epsp[i], update->dt);
       if (keep)
         for (int k = 0; k < 6; k++) soff[i][k] = pred[k] - s[i][k];
     }

@@ -29,8 +29,10 @@
 #include "physics/artificial_stress.h"
 #include "physics/viscosity.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 
 using namespace LAMMPS_NS;
 
@@ -329,9 +331,35 @@ void PairMagi::parse_material(int itype, const std::vector<std::string> &args)
           newstrength = std::make_unique<magi::ElasticPlasticStrength>(shear, yield);
         } else
           newstrength = std::make_unique<magi::ElasticStrength>(shear);
+      } else if (style == "johnson-cook") {
+        // every parameter named, none defaulted: their units are the run's
+        static const char *names[] = {"shear", "a", "b", "n", "c", "m", "tmelt", "troom", "cv", "epsdot0"};
+        std::map<std::string, double> v;
+        while (k < args.size() && args[k] != "eos" && args[k] != "h" && args[k] != "strength") {
+          const std::string &p = args[k];
+          if (std::find(std::begin(names), std::end(names), p) == std::end(names))
+            error->all(FLERR,
+                       "pair_coeff magi: unknown johnson-cook parameter {}; expected shear, a, b, n, c, m, "
+                       "tmelt, troom, cv, epsdot0",
+                       p);
+          v[p] = number(k + 1, p.c_str());
+          k += 2;
+        }
+        for (const char *name : names)
+          if (!v.count(name)) error->all(FLERR, "pair_coeff magi: strength johnson-cook needs {}", name);
+        for (const char *name : {"shear", "a", "n", "m", "cv", "epsdot0"}) positive(v[name], name);
+        if (v["b"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook b = {} must be >= 0", v["b"]);
+        if (v["c"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook c = {} must be >= 0", v["c"]);
+        if (v["tmelt"] <= v["troom"])
+          error->all(FLERR, "pair_coeff magi: johnson-cook tmelt = {} must be above troom = {}", v["tmelt"],
+                     v["troom"]);
+        newstrength = std::make_unique<magi::JohnsonCookStrength>(v["shear"], v["a"], v["b"], v["n"], v["c"],
+                                                                  v["m"], v["tmelt"], v["troom"], v["cv"],
+                                                                  v["epsdot0"]);
       } else
         error->all(FLERR,
-                   "pair_coeff magi: unknown strength {}; available: none, elastic, elastic-plastic",
+                   "pair_coeff magi: unknown strength {}; available: none, elastic, elastic-plastic, "
+                   "johnson-cook",
                    style);
     } else {
       error->all(FLERR, "pair_coeff magi: unknown keyword {}; valid keywords are h, eos, strength", key);

@@ -119,14 +119,15 @@ class PairMagi : public Pair {
       for (int k = 0; k < 6; k++) ds[k] = 0.0;
   }
   // Plastic return of eq. (39) for atom i's material, adding to epsp.
-  void plastic_return(int i, double *s, double &epsp) const
+  // dt: the step the trial stress was integrated over (rate-dependent yield)
+  void plastic_return(int i, double *s, double &epsp, double dt) const
   {
     const magi::Strength *m = strength[atom->type[i]].get();
     if (m && m->kind == magi::Strength::ELASTIC_PLASTIC)
       static_cast<const magi::ElasticPlasticStrength *>(m)->magi::ElasticPlasticStrength::plastic_return(
           s, epsp);
     else if (m)
-      m->plastic_return(s, epsp);
+      m->plastic_return(s, epsp, dt, avec->e[i]);
   }
   // does atom i's EOS describe its state (a gas: e >= 0)?
   bool admissible(int i) const { return eos[atom->type[i]]->admissible(avec->rho[i], avec->e[i]); }

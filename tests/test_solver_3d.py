@@ -347,6 +347,14 @@ BAD_SOLVER_INPUT = [
     ("pair_style magi viscosity -1 1 0.1", r"alpha = -1 must be >= 0"),
     ("pair_style magi kernel gauss", r"unknown kernel gauss"),
     ("pair_style magi artificial-stress 0.3", r"artificial-stress needs eps n, or off"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson-cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
+     "tmelt 2 troom 1 cv 1", r"strength johnson-cook needs epsdot0"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson-cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
+     "tmelt 1 troom 1 cv 1 epsdot0 1", r"tmelt = 1 must be above troom = 1"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson-cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
+     "tmelt 2 troom 1 cv 1 epsdot0 1 d 3", r"unknown johnson-cook parameter d"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson-cook shear 1 a 0 b 1 n 0.3 c 0.1 m 1 "
+     "tmelt 2 troom 1 cv 1 epsdot0 1", r"a = 0 must be > 0"),
     ("pair_style magi artificial-stress 0 4", r"artificial-stress eps = 0 must be in \(0, 1\]"),
     ("pair_style magi artificial-stress 0.3 0", r"artificial-stress n = 0 must be an integer in 1..12"),
     ("pair_style magi artificial-stress 0.3 2.5", r"Expected integer parameter"),

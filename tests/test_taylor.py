@@ -45,3 +45,19 @@ def test_taylor_reduced(tmp_path):
     assert m["epsp_max"] > 0.5, m          # the foot flows plastically
     assert (tmp_path / "taylor.png").stat().st_size > 10_000
     assert json.loads((tmp_path / "taylor.json").read_text())["L_over_L0"] == m["L_over_L0"]
+
+
+def test_taylor_johnson_cook_reduced(tmp_path):
+    """The rod with Johnson-Cook for ARMCO iron (in.taylor -var jc 1, the
+    physics notes' constants) at dx = 0.76 mm: it comes to rest, total
+    energy to time-integration error, the foot flows plastically, and the
+    final length is within 5 % of the experiment's 0.78 (measured 0.750,
+    -3.9 %; the constant yield 0.6 GPa gives 0.785: docs/validation.md)."""
+    cli.run("taylor", tmp_path, 1, {"dx": "0.76e-3", "jc": "1"}, quiet=True, magi_only=True)
+    m = cli.analyze("taylor", tmp_path)
+    assert m["ke_final_over_ke0"] < 0.01, m
+    assert abs(m["energy_drift"]) < 5e-3, m
+    assert m["epsp_max"] > 0.5, m
+    assert m["L_over_L0"] == pytest.approx(taylor.EXPERIMENT["L_over_L0"], rel=0.05), m
+    log = (tmp_path / "log.taylor.lammps").read_text()
+    assert "johnson-cook" in log, "the account names the strength model"

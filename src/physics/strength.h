@@ -44,14 +44,16 @@ class Strength {
  public:
   // The concrete type, so that hot loops can call the final classes'
   // inline plastic_return() without a virtual call.
-  enum Kind { ELASTIC, ELASTIC_PLASTIC };
+  enum Kind { ELASTIC, ELASTIC_PLASTIC, JOHNSON_COOK };
   explicit Strength(Kind k) : kind(k) {}
   virtual ~Strength() = default;
   const Kind kind;
   virtual double shear_modulus() const = 0;
   // Bring S back to the yield surface if needed, accumulating the equivalent
-  // plastic strain; returns true if the step was plastic.
-  virtual bool plastic_return(double *s, double &epsp) const = 0;
+  // plastic strain; returns true if the step was plastic. dt is the step
+  // the trial stress was integrated over (for a rate-dependent yield), e
+  // the specific internal energy (for a temperature-dependent one).
+  virtual bool plastic_return(double *s, double &epsp, double dt, double e) const = 0;
   virtual std::string describe() const = 0;
 };
 
@@ -60,7 +62,7 @@ class ElasticStrength : public Strength {
  public:
   explicit ElasticStrength(double shear, Kind k = ELASTIC) : Strength(k), g(shear) {}
   double shear_modulus() const override { return g; }
-  bool plastic_return(double *, double &) const override { return false; }
+  bool plastic_return(double *, double &, double, double) const override { return false; }
   std::string describe() const override;
   double g;
 };
@@ -74,7 +76,7 @@ class ElasticPlasticStrength final : public ElasticStrength {
       ElasticStrength(shear, ELASTIC_PLASTIC), y0(yield)
   {
   }
-  bool plastic_return(double *s, double &epsp) const override
+  bool plastic_return(double *s, double &epsp, double = 0.0, double = 0.0) const override
   {
     // compare squares first: most calls are elastic and need no sqrt
     const double seq2 = 1.5 * double_dot(s);
@@ -87,6 +89,33 @@ class ElasticPlasticStrength final : public ElasticStrength {
   }
   std::string describe() const override;
   double y0;
+};
+
+// Johnson and Cook (1983), named in the report as the next step:
+//   Y = (A + B epsp^n) (1 + C ln(max(1, epsdot / epsdot0))) (1 - T*^m),
+//   T* = (T - Troom)/(Tmelt - Troom) in [0, 1], T = Troom + e / cv
+// (e the specific internal energy from the room-temperature state, all of
+// it taken as heat). The radial return solves for the plastic strain
+// increment d of the step, sigma_trial - 3 G d = Y(epsp + d, d/dt), by
+// Newton's method kept inside a bracket (f decreases in d); a melted
+// particle (T* >= 1) keeps no deviatoric stress.
+class JohnsonCookStrength final : public ElasticStrength {
+ public:
+  JohnsonCookStrength(double shear, double a, double b, double n, double c, double m, double tmelt,
+                      double troom, double cv, double epsdot0) :
+      ElasticStrength(shear, JOHNSON_COOK), a(a), b(b), n(n), c(c), m(m), tmelt(tmelt), troom(troom),
+      cv(cv), epsdot0(epsdot0)
+  {
+  }
+  // the yield stress at plastic strain epsp, plastic strain rate rate and
+  // specific internal energy e
+  double yield(double epsp, double rate, double e) const;
+  bool plastic_return(double *s, double &epsp, double dt, double e) const override;
+  std::string describe() const override;
+  double a, b, n, c, m, tmelt, troom, cv, epsdot0;
+
+ private:
+  double thermal(double e) const;
 };
 
 }    // namespace magi

@@ -24,12 +24,12 @@ TEST(Strength, RadialReturnLandsOnYieldSurface)
   double s[6] = {0.01, -0.004, -0.006, 0.002, -0.001, 0.003};
   const double before = von_mises(s);
   double epsp = 0.0;
-  EXPECT_TRUE(m.plastic_return(s, epsp));
+  EXPECT_TRUE(m.plastic_return(s, epsp, 1.0, 0.0));
   EXPECT_NEAR(von_mises(s), 0.006, 1e-15);
   EXPECT_NEAR(epsp, (before - 0.006) / (3 * 0.8), 1e-15);
   // direction kept
   double again[6] = {s[0], s[1], s[2], s[3], s[4], s[5]};
-  EXPECT_FALSE(m.plastic_return(again, epsp));
+  EXPECT_FALSE(m.plastic_return(again, epsp, 1.0, 0.0));
   for (int k = 0; k < 6; ++k) EXPECT_EQ(again[k], s[k]);
 }
 
@@ -81,4 +81,79 @@ TEST(Strength, JaumannRateIsObjectiveUnderRigidRotation)
         for (int q = 0; q < 3; ++q) R[a][b] += Q[a][p] * S0[p][q] * Q[b][q];
   const int ia[6] = {0, 1, 2, 0, 0, 1}, ib[6] = {0, 1, 2, 1, 2, 2};
   for (int k = 0; k < 6; ++k) EXPECT_NEAR(s[k], R[ia[k]][ib[k]], 1e-10) << k;
+}
+
+// ---------------------------------------------------------------- Johnson-Cook
+namespace {
+// ARMCO iron (physics notes), SI: A 175 MPa, B 380 MPa, n 0.32, C 0.06,
+// m 0.55, Tmelt 1811 K, Troom 294 K, cv 452 J/kg/K, epsdot0 1/s
+JohnsonCookStrength armco(double b = 380e6, double c = 0.06)
+{
+  return JohnsonCookStrength(81.8e9, 175e6, b, 0.32, c, 0.55, 1811.0, 294.0, 452.0, 1.0);
+}
+void trial(double *s, double scale)
+{
+  const double t[6] = {1.0, -0.4, -0.6, 0.2, -0.1, 0.3};
+  for (int k = 0; k < 6; ++k) s[k] = scale * t[k];
+}
+}    // namespace
+
+TEST(JohnsonCook, WithoutHardeningRateOrHeatItIsVonMisesAtA)
+{
+  const JohnsonCookStrength jc = armco(0.0, 0.0);
+  const ElasticPlasticStrength vm(81.8e9, 175e6);
+  double s1[6], s2[6];
+  trial(s1, 4e8);
+  trial(s2, 4e8);
+  double e1 = 0.0, e2 = 0.0;
+  EXPECT_TRUE(jc.plastic_return(s1, e1, 1e-8, 0.0));
+  EXPECT_TRUE(vm.plastic_return(s2, e2));
+  for (int k = 0; k < 6; ++k) EXPECT_NEAR(s1[k], s2[k], 1e-6 * 175e6);
+  EXPECT_NEAR(e1, e2, 1e-12);
+}
+
+TEST(JohnsonCook, ReturnLandsOnTheHardenedRateDependentSurface)
+{
+  const JohnsonCookStrength jc = armco();
+  for (double dt : {1e-8, 1e-6, 1e-3}) {
+    double s[6];
+    trial(s, 6e8);
+    const double seq = von_mises(s);
+    double epsp = 0.05;
+    const double before = epsp;
+    ASSERT_TRUE(jc.plastic_return(s, epsp, dt, 0.0));
+    const double d = epsp - before;
+    EXPECT_GT(d, 0.0);
+    // consistency: the stress is the yield at the new strain and the step's rate
+    EXPECT_NEAR(von_mises(s), jc.yield(epsp, d / dt, 0.0), 1e-9 * von_mises(s)) << dt;
+    // and the trial less the plastic part
+    EXPECT_NEAR(von_mises(s), seq - 3.0 * jc.g * d, 1e-9 * seq) << dt;
+  }
+  // a faster step (smaller dt for the same trial) ends on a higher stress
+  double fast[6], slow[6];
+  trial(fast, 6e8);
+  trial(slow, 6e8);
+  double ef = 0.05, es = 0.05;
+  jc.plastic_return(fast, ef, 1e-9, 0.0);
+  jc.plastic_return(slow, es, 1e-3, 0.0);
+  EXPECT_GT(von_mises(fast), von_mises(slow));
+}
+
+TEST(JohnsonCook, ElasticBelowYieldSoftensWhenHotAndMelts)
+{
+  const JohnsonCookStrength jc = armco();
+  double s[6];
+  trial(s, 1e8);    // sigma_eq about 1.6e8 < A
+  const double keep = s[0];
+  double epsp = 0.0;
+  EXPECT_FALSE(jc.plastic_return(s, epsp, 1e-8, 0.0));
+  EXPECT_EQ(s[0], keep);
+  // half way to melting (e = cv (Tm - Tr) / 2): Y scaled by 1 - 0.5^m
+  const double ehalf = 0.5 * 452.0 * (1811.0 - 294.0);
+  EXPECT_NEAR(jc.yield(0.0, 0.0, ehalf), 175e6 * (1.0 - std::pow(0.5, 0.55)), 1e-6 * 175e6);
+  EXPECT_TRUE(jc.plastic_return(s, epsp, 1e-8, ehalf));    // the same stress now yields
+  // melted: no deviator left
+  trial(s, 1e8);
+  EXPECT_TRUE(jc.plastic_return(s, epsp, 1e-8, 2.0 * ehalf));
+  for (int k = 0; k < 6; ++k) EXPECT_EQ(s[k], 0.0);
 }
