@@ -255,3 +255,25 @@ def test_taylor_run_twice_as_long_stays_at_rest():
     assert end["L_over_L0"] == pytest.approx(half["L_over_L0"], abs=1e-3), end
     assert end["D_over_D0"] == pytest.approx(half["D_over_D0"], abs=5e-3), end
     assert half["ke_over_ke0"] < 0.01 and end["ke_over_ke0"] < 0.01, (half, end)
+
+
+def test_artificial_stress_comes_back_from_a_restart_file(tmp_path):
+    # pair_style magi stores its settings in restart files: a continuation
+    # that reads one (and re-issues only the fix) keeps the artificial
+    # stress (the scene account names it) and continues the run exactly as
+    # the uninterrupted one
+    bar = stability.BAR.format(nx=8, ny=3, xc=4.0, h=1.2, v=0.2, G=0.5, pair="artificial-stress 1.0 4",
+                               skin=0.36, T=100.0, dtmin=1e-6, cfl=0.15).replace(" account no", "")
+    final = "write_dump all custom dump.final id x y z vx vy vz modify sort id format float %.17g\n"
+    (tmp_path / "a").mkdir()
+    run_lmp(bar + "run 20\n" + final, tmp_path / "a")
+    (tmp_path / "b").mkdir()
+    run_lmp(bar + "run 10\nwrite_restart bar.restart\n", tmp_path / "b")
+    cont = ("read_restart bar.restart\nfix step all magi/leapfrog cfl 0.15 tstop 100.0 dtmin 1e-6\n"
+            "neighbor 0.36 bin\nneigh_modify every 1 delay 0 check yes\nrun 10\n" + final)
+    run_lmp(cont, tmp_path / "b")
+    log = (tmp_path / "b" / "log.lammps").read_text()
+    assert "artificial stress: eps 1 n 4" in log, log[-3000:]
+    a = np.loadtxt(tmp_path / "a" / "dump.final", skiprows=9)
+    b = np.loadtxt(tmp_path / "b" / "dump.final", skiprows=9)
+    assert np.abs(a - b).max() < 1e-12 * np.abs(a).max()
