@@ -625,9 +625,7 @@ void PairMagi::dilate_activity()
   // setup force of a continuation sees the set the last force saw)
   for (int i = 0; i < nall; i++) actmark[i] = active[i] == 1 ? 1.0 : 0.0;
 
-  int moving = 0;
-  for (size_t k = 0; k < planes.size(); k++)
-    if (vref[planes[k].axis] != 0.0) moving |= 1 << k;
+  const int moving = moving_planes();
   if (moving) {
     const double reach = mirror_reach();
     for (int i = 0; i < nlocal; i++)
@@ -683,9 +681,10 @@ PairMagi::HalfList PairMagi::half_list() const
    inside while the active set stays within the first hop; every partner of
    an updated atom is found by the search, wherever it is. Levels spread
    hop by hop with a forward communication after each, so ghosts carry
-   their owners' levels. A pair of two listed atoms is kept once (owned: j
-   > i; ghost: by coordinates, as LAMMPS's newton lists do); a pair with an
-   unlisted partner is kept by the listed atom's owner only.
+   their owners' levels. A pair of two listed atoms is kept once (owned:
+   by the earlier of their cell-order slots; ghost: by coordinates, as
+   LAMMPS's newton lists do); a pair with an unlisted partner is kept by
+   the listed atom's owner only.
 ------------------------------------------------------------------------- */
 
 void PairMagi::build_near_lists(double rlist)
@@ -700,8 +699,13 @@ void PairMagi::build_near_lists(double rlist)
     near_flag.resize(atom->nmax);
   }
   double *level = near_levels.data();
+  // atoms in reach of a plane whose image moves against them are updated
+  // although at rest (dilate_activity): they seed the levels too, with a
+  // skin of room for the motion until the next build
+  const int moving = moving_planes();
+  const double reach = mirror_reach() + neighbor->skin;
   for (int i = 0; i < nall; i++)
-    level[i] = (active[i] || near_moving_plane(x[i], neighbor->skin)) ? 0.0 : UNREACHED;
+    level[i] = (active[i] || (moving && (plane_mask(x[i], reach) & moving))) ? 0.0 : UNREACHED;
   near_grid.build(x, nall, rlist, 2);
   for (int k = 1; k <= 2; k++) {
     for (int j = 0; j < nall; j++) near_flag[j] = level[j] <= k - 1;
@@ -770,12 +774,12 @@ void PairMagi::build_near_lists(double rlist)
 
 /* ---------------------------------------------------------------------- */
 
-bool PairMagi::near_moving_plane(const double *x, double margin) const
+int PairMagi::moving_planes() const
 {
   int moving = 0;
   for (size_t k = 0; k < planes.size(); k++)
     if (vref[planes[k].axis] != 0.0) moving |= 1 << k;
-  return moving && (plane_mask(x, mirror_reach() + margin) & moving);
+  return moving;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -1004,6 +1008,14 @@ void PairMagi::eval()
 
   // image of record q in the planes of mask P: positions and normal
   // velocities reflected, S' = M S M
+  // a symmetric tensor (xx yy zz xy xz yz) reflected in the plane along
+  // axis ax, M T M: the off-diagonal components with one index along ax
+  // change sign
+  auto reflect_offdiag = [](double *t, int ax) {
+    const int c1 = ax == 2 ? 4 : 3, c2 = ax == 0 ? 4 : 5;
+    t[c1] = -t[c1];
+    t[c2] = -t[c2];
+  };
   auto reflect_record = [&](const double *q, int P, double *out) {
     for (int k = 0; k < R_SIZE; k++) out[k] = q[k];
     for (size_t k = 0; k < planes.size(); k++) {
@@ -1011,24 +1023,14 @@ void PairMagi::eval()
       const int ax = planes[k].axis;
       out[R_X + ax] = 2.0 * planes[k].coord - out[R_X + ax];
       out[R_V + ax] = -out[R_V + ax];
-      if (STRENGTH) {
-        // off-diagonal components with one index along ax change sign
-        const int c1 = ax == 2 ? 4 : 3, c2 = ax == 0 ? 4 : 5;
-        out[R_T + c1] = -out[R_T + c1];
-        out[R_T + c2] = -out[R_T + c2];
-      }
+      if (STRENGTH) reflect_offdiag(out + R_T, ax);
     }
   };
   // the artificial stress of an image: reflected as S is
   auto reflect_astress = [&](const double *q, int P, double *out) {
     for (int k = 0; k < AS_SIZE; k++) out[k] = q[k];
-    for (size_t k = 0; k < planes.size(); k++) {
-      if (!(P & (1 << k))) continue;
-      const int ax = planes[k].axis;
-      const int c1 = ax == 2 ? 4 : 3, c2 = ax == 0 ? 4 : 5;
-      out[c1] = -out[c1];
-      out[c2] = -out[c2];
-    }
+    for (size_t k = 0; k < planes.size(); k++)
+      if (P & (1 << k)) reflect_offdiag(out, planes[k].axis);
   };
   // add a contribution to an image onto the real particle (reflected back)
   auto add_reflected = [&](const double *c, int P, double *to) {

@@ -71,10 +71,10 @@ class PairMagi : public Pair {
   // the updated set of the last force evaluation (1: active or within 2h
   // of an active atom), locals and ghosts; valid until atoms are exchanged
   const double *updated() const { return actmark.data(); }
-  // does an atom at x lie within reach (plus margin) of a mirror plane whose
-  // image moves against it (vref normal to the plane)? Such atoms are in
-  // the updated set although at rest.
-  bool near_moving_plane(const double *x, double margin) const;
+  // the mirror planes (bit k: planes[k]) whose images move against the
+  // material at rest (vref normal to the plane): atoms within their reach
+  // are in the updated set although at rest
+  int moving_planes() const;
   // activity neighbors near (fix magi/leapfrog): the pair keeps its own half
   // list of the pairs with an atom near the active set instead of LAMMPS's.
   // near_level(i): hops from the active set at the last build (0 active,

@@ -35,17 +35,16 @@ double JohnsonCookStrength::thermal(double e) const
 
 double JohnsonCookStrength::yield(double epsp, double rate, double e) const
 {
-  const double hard = a + (epsp > 0.0 ? b * std::pow(epsp, n) : 0.0);
   const double r = rate / epsdot0;
   const double visc = r > 1.0 ? 1.0 + c * std::log(r) : 1.0;
-  return hard * visc * thermal(e);
+  return hardening(epsp) * visc * thermal(e);
 }
 
 bool JohnsonCookStrength::plastic_return(double *s, double &epsp, double dt, double e) const
 {
   const double seq2 = 1.5 * double_dot(s);
   const double th = thermal(e);
-  const double y_now = (a + (epsp > 0.0 ? b * std::pow(epsp, n) : 0.0)) * th;    // rate term 1
+  const double y_now = hardening(epsp) * th;    // rate term 1
   if (seq2 <= y_now * y_now) return false;
   const double seq = std::sqrt(seq2);
   if (th <= 0.0) {

@@ -115,6 +115,7 @@ class JohnsonCookStrength final : public ElasticStrength {
   double a, b, n, c, m, tmelt, troom, cv, epsdot0;
 
  private:
+  double hardening(double epsp) const { return a + (epsp > 0.0 ? b * std::pow(epsp, n) : 0.0); }
   double thermal(double e) const;
 };
 
