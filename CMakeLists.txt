@@ -35,9 +35,11 @@ endif()
 target_include_directories(magiphysics INTERFACE ${PROJECT_SOURCE_DIR}/src)
 set_target_properties(magiphysics PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-file(GLOB MAGI_STYLE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+file(GLOB MAGI_STYLE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp
+  ${PROJECT_SOURCE_DIR}/src/activity/*.cpp)
 add_library(magiplugin MODULE ${MAGI_STYLE_SOURCES})
 target_link_libraries(magiplugin PRIVATE lammps magiphysics)
+target_include_directories(magiplugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # no errno from sqrt: lets the compiler use the sqrt instruction inline
 # (results unchanged; nothing here reads errno). No semantic interposition:
 # nothing outside replaces the plugin's functions, so calls between them

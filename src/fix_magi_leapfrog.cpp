@@ -19,11 +19,16 @@
        e and S likewise, the plastic return, the EOS: second order in dt.
      scheme report: the forward values of initial_integrate are kept, as
        eqs. (41), (43), (44) print them: first order in dt for rho, e, S.
-   end_of_step: dt^{n+1} = omega min h/(c + |v|) from the state at t^{n+1}.
+   end_of_step: dt^{n+1} from the state at t^{n+1} (physics/timestep.h).
+
+   The materials (EOS, strength) are the pair's table (material.h); the
+   activity flags are a unit of their own (activity/activity.h) that this
+   fix owns and whose communication it carries.
 ------------------------------------------------------------------------- */
 
 #include "fix_magi_leapfrog.h"
 
+#include "activity/activity.h"
 #include "atom.h"
 #include "atom_vec_magi.h"
 #include "comm.h"
@@ -39,7 +44,7 @@
 #include "timer.h"
 #include "update.h"
 
-#include "physics/viscosity.h"
+#include "physics/state_check.h"
 
 #include <cmath>
 #include <cstring>
@@ -47,20 +52,19 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-static constexpr double BIG = 1.0e300;
+static constexpr double BIG = magi::CflLaw::NO_LIMIT;
 
 /* ----------------------------------------------------------------------
    fix ID group magi/leapfrog [cfl omega] [signal report|viscous] [scheme centred|report]
-                              [wallheat g1 g2 [eps e] | off] [tstop T] [dtmin dt] [dtmax dt]
+                              [tstop T] [dtmin dt] [dtmax dt]
                               [activity on [vref vx vy vz] [threshold eps] [neighbors near|all] | off]
                               [account yes|no]
 ------------------------------------------------------------------------- */
 
 FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), cfl(0.3), viscous_signal(0), centred(1), wallheat(0), g1(0.5), g2(1.0), eps_heat(0.1),
-    tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0), rates_valid(0), activity(0),
-    vref{0.0, 0.0, 0.0}, threshold(0.0), account(1), nupdate(0), nupdate_skipped(0),
-    near(0), near_builds0(0), pair(nullptr), mirror(nullptr), avec(nullptr)
+    Fix(lmp, narg, arg), centred(1), tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0),
+    rates_valid(0), account_flag(1), nupdate(0), nupdate_skipped(0), near_builds0(0), pair(nullptr),
+    mirror(nullptr), avec(nullptr)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -69,41 +73,27 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 0;
 
+  bool act_on = false;
+  MagiActivity::Settings act;
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
     if (key == "cfl") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog cfl", error);
-      cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(cfl > 0.0 && cfl <= 1.0))
+      law.cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(law.cfl > 0.0 && law.cfl <= 1.0))
         error->all(FLERR, "fix magi/leapfrog: cfl = {} must be in (0, 1]", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "wallheat") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog wallheat", error);
-      if (strcmp(arg[iarg + 1], "off") == 0) {
-        wallheat = 0;
-        iarg += 2;
-        continue;
-      }
-      if (iarg + 3 > narg) error->all(FLERR, "fix magi/leapfrog wallheat needs g1 g2, or off");
-      wallheat = 1;
-      g1 = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      g2 = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
-      if (g1 < 0.0) error->all(FLERR, "fix magi/leapfrog: wallheat g1 = {} must be >= 0", g1);
-      if (g2 < 0.0) error->all(FLERR, "fix magi/leapfrog: wallheat g2 = {} must be >= 0", g2);
-      iarg += 3;
-      if (iarg + 1 < narg && strcmp(arg[iarg], "eps") == 0) {
-        eps_heat = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-        if (!(eps_heat > 0.0))
-          error->all(FLERR, "fix magi/leapfrog: wallheat eps = {} must be > 0", eps_heat);
-        iarg += 2;
-      }
+      // a pair term: its owner is the pair style (the message fits the
+      // 100 characters LAMMPS's Python module keeps)
+      error->all(FLERR, "fix magi/leapfrog: wallheat goes on pair_style magi: pair_style magi ... wallheat G1 G2 [eps E]");
     } else if (key == "signal") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog signal", error);
       if (strcmp(arg[iarg + 1], "report") == 0)
-        viscous_signal = 0;
+        law.viscous = false;
       else if (strcmp(arg[iarg + 1], "viscous") == 0)
-        viscous_signal = 1;
+        law.viscous = true;
       else
         error->all(FLERR, "fix magi/leapfrog: unknown signal {}; use report or viscous", arg[iarg + 1]);
       iarg += 2;
@@ -130,31 +120,31 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
     } else if (key == "activity") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog activity", error);
       if (strcmp(arg[iarg + 1], "off") == 0) {
-        activity = 0;
+        act_on = false;
         iarg += 2;
         continue;
       }
       if (strcmp(arg[iarg + 1], "on") != 0)
         error->all(FLERR, "fix magi/leapfrog: activity {} must be on or off", arg[iarg + 1]);
-      activity = 1;
+      act_on = true;
       iarg += 2;
       while (iarg < narg) {
         if (strcmp(arg[iarg], "vref") == 0) {
           if (iarg + 4 > narg) error->all(FLERR, "fix magi/leapfrog: activity vref needs vx vy vz");
-          for (int k = 0; k < 3; k++) vref[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+          for (int k = 0; k < 3; k++) act.vref[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
           iarg += 4;
         } else if (strcmp(arg[iarg], "threshold") == 0) {
           if (iarg + 2 > narg) error->all(FLERR, "fix magi/leapfrog: activity threshold needs a value");
-          threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-          if (!(threshold >= 0.0 && threshold < 1.0))
+          act.threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+          if (!(act.threshold >= 0.0 && act.threshold < 1.0))
             error->all(FLERR, "fix magi/leapfrog: activity threshold = {} must be in [0, 1)", arg[iarg + 1]);
           iarg += 2;
         } else if (strcmp(arg[iarg], "neighbors") == 0) {
           if (iarg + 2 > narg) error->all(FLERR, "fix magi/leapfrog: activity neighbors needs near or all");
           if (strcmp(arg[iarg + 1], "near") == 0)
-            near = 1;
+            act.near = true;
           else if (strcmp(arg[iarg + 1], "all") == 0)
-            near = 0;
+            act.near = false;
           else
             error->all(FLERR, "fix magi/leapfrog: activity neighbors {} must be near or all", arg[iarg + 1]);
           iarg += 2;
@@ -163,25 +153,32 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
       }
     } else if (key == "account") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog account", error);
-      account = utils::logical(FLERR, arg[iarg + 1], false, lmp);
+      account_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
       iarg += 2;
     } else {
       error->all(FLERR,
                  "fix magi/leapfrog: unknown keyword {}; valid keywords are cfl, signal, scheme, "
-                 "wallheat, tstop, dtmin, dtmax, activity, account",
+                 "tstop, dtmin, dtmax, activity, account",
                  key);
     }
   }
   if (dtmax > 0.0 && dtmin > dtmax)
     error->all(FLERR, "fix magi/leapfrog: dtmin = {} exceeds dtmax = {}", dtmin, dtmax);
-  if (!activity) near = 0;
+  if (act_on) {
+    activity = std::make_unique<MagiActivity>(lmp, this, act);
+    // the activity unit's communication: one double per atom
+    comm_forward = comm_reverse = 1;
+  }
 }
+
+FixMagiLeapfrog::~FixMagiLeapfrog() = default;
 
 /* ---------------------------------------------------------------------- */
 
 int FixMagiLeapfrog::setmask()
 {
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_EXCHANGE;
+  // the activity unit marks the updated set before every force
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_EXCHANGE | (activity ? PRE_FORCE : 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -197,14 +194,18 @@ void FixMagiLeapfrog::init()
   if (modify->get_fix_by_style("^magi/leapfrog$").size() > 1)
     error->all(FLERR, "Only one fix magi/leapfrog may be defined");
 
-  pair->set_wall_heating(wallheat, g1, g2, eps_heat);
-  pair->set_activity(activity, vref);
-  if (activity && pair->density_mode() == PairMagi::SUMMATION && comm->me == 0)
-    error->warning(FLERR,
-                   "fix magi/leapfrog activity with summation density is not exact: the density "
-                   "of an atom at rest changes when its neighbors move before it is activated");
-  if (activity && groupbit != 1)
-    error->all(FLERR, "fix magi/leapfrog activity on needs the fix to act on group all");
+  // the pair's terms that limit the step
+  const PairMagi::WallHeating wh = pair->wall_heating();
+  law.alpha = pair->visc_alpha();
+  law.beta = pair->visc_beta();
+  law.heat = wh.on;
+  law.g1 = wh.g1;
+  law.g2 = wh.g2;
+
+  if (activity) {
+    if (groupbit != 1) error->all(FLERR, "fix magi/leapfrog activity on needs the fix to act on group all");
+    activity->init();
+  }
   if (neighbor->includegroup)
     error->all(FLERR,
                "fix magi/leapfrog: neigh_modify include {} leaves atoms without neighbors; for "
@@ -215,130 +216,37 @@ void FixMagiLeapfrog::init()
 }
 
 /* ----------------------------------------------------------------------
+   the activity unit, for pair_style magi (magi_selection.h)
+------------------------------------------------------------------------- */
+
+void *FixMagiLeapfrog::extract(const char *name, int &dim)
+{
+  dim = 0;
+  if (activity && strcmp(name, "magi/selection") == 0) return static_cast<MagiSelection *>(activity.get());
+  return nullptr;
+}
+
+/* ----------------------------------------------------------------------
    before the setup force: put back the predicted state that the last
    force evaluation of the previous run (or of the run a restart file came
    from) saw, so the setup force reproduces its rates and the run continues
    exactly; zero offsets on a fresh start. Then the EOS (ghosts get p and c
-   at the borders that follow).
+   at the borders that follow). Activity flags: classified on the state the
+   last step ended with when continuing, on the initial EOS state when fresh;
+   with activity off every atom is active.
 ------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::setup_pre_exchange()
 {
-  // continuing: on the state the last step ended with (the offsets add the
-  // predicted one); fresh: on the EOS of the initial state
-  if (rates_valid) classify_activity();
+  auto classify = [&]() {
+    if (activity)
+      activity->classify(rates_valid != 0);
+    else
+      for (int i = 0; i < atom->nlocal; i++) avec->active[i] = 1;
+  };
+  if (rates_valid) classify();
   apply_offsets(1.0);
-  if (!rates_valid) classify_activity();
-}
-
-/* ----------------------------------------------------------------------
-   activity at the start of a run. Fresh (no run before, no restart file):
-   an atom is inactive if it is at rest in the exact sense that makes its
-   rates zero next to other such atoms: velocity vref, zero deviatoric
-   stress, zero pressure. Continuing (a second run, a restart file): the
-   flags carry over, so the run continues as if uninterrupted; an inactive
-   atom is activated only if its state left rest by more than the
-   threshold's scales since (a velocity or set command between runs).
-   With activity off every atom is active.
-------------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::classify_activity()
-{
-  const int nlocal = atom->nlocal;
-  int *active = avec->active;
-  double **v = atom->v, **s = avec->s;
-  const bool continuing = rates_valid != 0;
-  bigint pressed = 0;
-  for (int i = 0; i < nlocal; i++) {
-    if (!activity) {
-      active[i] = 1;
-      continue;
-    }
-    if (continuing) {
-      if (!active[i] && departed(i)) active[i] = 1;
-      continue;
-    }
-    bool rest = v[i][0] == vref[0] && v[i][1] == vref[1] && v[i][2] == vref[2];
-    for (int k = 0; k < 6 && rest; k++) rest = s[i][k] == 0.0;
-    if (rest && avec->p[i] != 0.0) {
-      pressed++;
-      rest = false;
-    }
-    active[i] = rest ? 0 : 1;
-  }
-  if (!activity) return;
-  bigint all = 0;
-  MPI_Allreduce(&pressed, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (all && comm->me == 0)
-    error->warning(FLERR,
-                   "fix magi/leapfrog activity: {} atoms at rest have non-zero pressure and stay "
-                   "active (set rho = rho0 and e so that P(rho, e) = 0 to let them rest)",
-                   all);
-}
-
-/* ----------------------------------------------------------------------
-   does this step change atom i by more than the threshold, relative to its
-   own scales? |a| dt against eps c, |drho| dt against eps rho, |de| dt
-   against eps c^2, |L| dt against eps. With eps = 0: any non-zero rate.
-------------------------------------------------------------------------- */
-
-bool FixMagiLeapfrog::significant(int i, double dt) const
-{
-  double **f = atom->f;
-  const double c = avec->cs[i];
-  const double a = std::sqrt(f[i][0] * f[i][0] + f[i][1] * f[i][1] + f[i][2] * f[i][2]) / atom->rmass[i];
-  if (a * dt > threshold * c) return true;
-  if (std::fabs(avec->drho[i]) * dt > threshold * avec->rho[i]) return true;
-  if (std::fabs(avec->de[i]) * dt > threshold * c * c) return true;
-  if (pair->any_strength()) {
-    double l2 = 0.0;
-    for (int k = 0; k < 9; k++) l2 += avec->vgrad[i][k] * avec->vgrad[i][k];
-    if (std::sqrt(l2) * dt > threshold) return true;
-  }
-  return false;
-}
-
-/* ----------------------------------------------------------------------
-   has inactive atom i's state left rest by more than the threshold's
-   scales? |v - vref| against eps c, |P| and |S| against eps rho c^2.
-   With eps = 0: any departure. Every step activates such atoms, so an
-   atom inactive at the end of a step has not departed, and a continuation
-   that finds it departed knows its state was changed between the runs.
-------------------------------------------------------------------------- */
-
-bool FixMagiLeapfrog::departed(int i) const
-{
-  const double *v = atom->v[i], *s = avec->s[i];
-  const double c = avec->cs[i], eps = threshold;
-  const double dv2 = (v[0] - vref[0]) * (v[0] - vref[0]) + (v[1] - vref[1]) * (v[1] - vref[1]) +
-      (v[2] - vref[2]) * (v[2] - vref[2]);
-  if (dv2 > eps * eps * c * c) return true;
-  const double sc = eps * avec->rho[i] * c * c;
-  if (std::fabs(avec->p[i]) > sc) return true;
-  double ss = 0.0;
-  for (int k = 0; k < 6; k++) ss += s[k] * s[k];
-  return ss > sc * sc;
-}
-
-/* ----------------------------------------------------------------------
-   atom i becomes active in this step's final_integrate. Flag 2: active
-   from the next step on (initial_integrate makes it 1), so that the setup
-   force of a restart written now sees the updated set this force saw.
-------------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::activate(int i)
-{
-  avec->active[i] = 2;
-  // beyond the first hop of the near list: the next force needs a new one
-  if (near && pair->near_level(i) > 1.0) pair->request_near_rebuild();
-}
-
-bigint FixMagiLeapfrog::count_active() const
-{
-  bigint n = 0, all = 0;
-  for (int i = 0; i < atom->nlocal; i++) n += avec->active[i] != 0;
-  MPI_Allreduce(&n, &all, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  return all;
+  if (!rates_valid) classify();
 }
 
 void FixMagiLeapfrog::apply_offsets(double sign)
@@ -346,6 +254,7 @@ void FixMagiLeapfrog::apply_offsets(double sign)
   const int nlocal = atom->nlocal;
   const int *mask = atom->mask;
   double **v = atom->v;
+  const MagiMaterials &mat = pair->materials();
   for (int i = 0; i < nlocal; i++) {
     if (mask[i] & groupbit) {
       for (int k = 0; k < 3; k++) v[i][k] += sign * avec->voff[i][k];
@@ -354,8 +263,20 @@ void FixMagiLeapfrog::apply_offsets(double sign)
       for (int k = 0; k < 6; k++) avec->s[i][k] += sign * avec->soff[i][k];
     }
     avec->divv[i] += sign * avec->divvoff[i];
-    pair->update_eos(i);
+    mat.update_eos(i);
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::setup_pre_force(int /*vflag*/)
+{
+  if (activity) activity->prepare();
+}
+
+void FixMagiLeapfrog::pre_force(int /*vflag*/)
+{
+  activity->prepare();
 }
 
 /* ---------------------------------------------------------------------- */
@@ -365,15 +286,14 @@ void FixMagiLeapfrog::setup(int /*vflag*/)
   apply_offsets(-1.0);
   const bool fresh = !rates_valid;
   // a fresh start has no divergence yet: take it from the setup force
-  if (fresh && wallheat) update_divergence();
+  if (fresh && law.heat) update_divergence();
   rates_valid = 1;
   stopped = 0;
   nupdate = nupdate_skipped = 0;
-  near_builds0 = pair->near_builds();
+  near_builds0 = activity ? activity->near_builds() : 0;
   if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
     if (comm->me == 0)
-      utils::logmesg(lmp, "fix magi/leapfrog: simulated time {} already at tstop {}\n",
-                     simulated_time(), tstop);
+      utils::logmesg(lmp, "fix magi/leapfrog: simulated time {} already at tstop {}\n", simulated_time(), tstop);
     timer->force_timeout();
     stopped = 1;
     return;
@@ -383,11 +303,10 @@ void FixMagiLeapfrog::setup(int /*vflag*/)
   // before the first step moves them: the next force must update their
   // neighbors (every atom that differs from rest is active at every force).
   // Continuing, the flags carried over were decided on these same rates.
-  if (activity && fresh) {
-    const double *updated = pair->updated();
+  if (activity && fresh)
     for (int i = 0; i < atom->nlocal; i++)
-      if (updated[i] != 0.0 && !avec->active[i] && significant(i, update->dt)) avec->active[i] = 1;
-  }
+      if (activity->is_updated(i) && !avec->active[i] && activity->significant(i, update->dt))
+        avec->active[i] = 1;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -399,20 +318,21 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double dt = update->dt, dth = 0.5 * dt;
-  const bool advance_rho = pair->density_mode() != PairMagi::SUMMATION;
-  const bool strength = pair->any_strength();
+  const bool advance_rho = pair->density_form() != magi::SUMMATION;
+  const MagiMaterials &mat = pair->materials();
+  const bool strength = mat.count_strength() > 0;
   double **vhalf = avec->vhalf, **s = avec->s, **sh = avec->sh;
   double *rho = avec->rho, *drho = avec->drho, *e = avec->e, *de = avec->de;
   double *rhoh = avec->rhoh, *eh = avec->eh, *epsp = avec->epsp;
   // the updated set of the last force evaluation (no exchange since)
-  const double *updated = activity ? pair->updated() : nullptr;
+  const MagiActivity *act = activity.get();
 
   int *active = avec->active;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     nupdate++;
     if (active[i] == 2) active[i] = 1;
-    if (activity && updated[i] == 0.0) {
+    if (act && !act->is_updated(i)) {
       // not updated: its rates are taken as zero (exactly zero with
       // threshold 0), so the update below reduces to a drift, and the
       // half-step values are the current ones (final_integrate reads them)
@@ -446,16 +366,16 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
     e[i] += dt * de[i];
     if (strength) {
       double ds[6];
-      pair->stress_rate(i, s[i], ds);
+      mat.stress_rate(i, s[i], ds);
       for (int k = 0; k < 6; k++) {
         if (centred) sh[i][k] = s[i][k] + dth * ds[k];
         s[i][k] += dt * ds[k];
       }
       // the predictor's plastic strain is not booked: the corrector's is
       double scratch = epsp[i];
-      pair->plastic_return(i, s[i], centred ? scratch : epsp[i], dt);
+      mat.plastic_return(i, s[i], centred ? scratch : epsp[i], dt);
     }
-    pair->update_eos(i);
+    mat.update_eos(i);
   }
 }
 
@@ -471,8 +391,9 @@ void FixMagiLeapfrog::final_integrate()
   const int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   const double dth = 0.5 * update->dt;
-  const bool advance_rho = pair->density_mode() != PairMagi::SUMMATION;
-  const bool strength = pair->any_strength();
+  const bool advance_rho = pair->density_form() != magi::SUMMATION;
+  const MagiMaterials &mat = pair->materials();
+  const bool strength = mat.count_strength() > 0;
   double **vhalf = avec->vhalf, **s = avec->s, **sh = avec->sh;
   double *rho = avec->rho, *drho = avec->drho, *e = avec->e, *de = avec->de;
   double *rhoh = avec->rhoh, *eh = avec->eh, *epsp = avec->epsp;
@@ -489,17 +410,17 @@ void FixMagiLeapfrog::final_integrate()
       (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12));
 
   int *active = avec->active;
-  const double *updated = activity ? pair->updated() : nullptr;
+  MagiActivity *act = activity.get();
   const double dt = update->dt;
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double im = 1.0 / rmass[i];
-    if (activity) {
-      if (updated[i] == 0.0) {
+    if (act) {
+      if (!act->is_updated(i)) {
         // the pair did not compute it; another fix may have pushed it
         // (gravity, an applied force): then it becomes active here
-        if (!significant(i, dt)) {
+        if (!act->significant(i, dt)) {
           // finish the step with zero rates (for an atom that drifted in
           // initial_integrate this changes nothing)
           for (int k = 0; k < 3; k++) {
@@ -521,9 +442,9 @@ void FixMagiLeapfrog::final_integrate()
           }
           continue;
         }
-        activate(i);
-      } else if (!active[i] && significant(i, dt))
-        activate(i);
+        act->activate(i);
+      } else if (!active[i] && act->significant(i, dt))
+        act->activate(i);
     }
     for (int k = 0; k < 3; k++) {
       const double vnew = vhalf[i][k] + dth * f[i][k] * im;
@@ -531,7 +452,7 @@ void FixMagiLeapfrog::final_integrate()
       v[i][k] = vnew;
     }
     if (!centred) {
-      if (activity && !active[i] && departed(i)) activate(i);
+      if (act && !active[i] && act->departed(i)) act->activate(i);
       continue;
     }
     if (advance_rho) {
@@ -544,30 +465,29 @@ void FixMagiLeapfrog::final_integrate()
     e[i] = enew;
     if (strength) {
       double ds[6], pred[6];
-      pair->stress_rate(i, s[i], ds);
+      mat.stress_rate(i, s[i], ds);
       for (int k = 0; k < 6; k++) {
         pred[k] = s[i][k];
         s[i][k] = sh[i][k] + dth * ds[k];
       }
-      pair->plastic_return(i, s[i], epsp[i], update->dt);
+      mat.plastic_return(i, s[i], epsp[i], update->dt);
       if (keep)
         for (int k = 0; k < 6; k++) soff[i][k] = pred[k] - s[i][k];
     }
-    pair->update_eos(i);
+    mat.update_eos(i);
     // an updated atom below the rate threshold whose state has drifted
     // from rest by more than the threshold's scales is active too
-    if (activity && !active[i] && departed(i)) activate(i);
+    if (act && !active[i] && act->departed(i)) act->activate(i);
   }
   // the divergence feeds only the wall heating of the next step
-  if (wallheat) update_divergence();
+  if (law.heat) update_divergence();
   check_state();
 }
 
 /* ----------------------------------------------------------------------
-   after every step: a particle whose state is unphysical (non-positive or
-   non-finite density, non-finite energy, pressure, sound speed, velocity or
-   position) stops the run with an error that names it, the quantity and
-   the likely cause, instead of spreading garbage through its neighbors
+   after every step: a particle whose state is unphysical (physics/
+   state_check.h) stops the run with an error that names it, the quantity
+   and the likely cause, instead of spreading garbage through its neighbors
 ------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::check_state()
@@ -575,18 +495,14 @@ void FixMagiLeapfrog::check_state()
   const int nlocal = atom->nlocal;
   double **x = atom->x, **v = atom->v;
   const double *rho = avec->rho, *e = avec->e, *p = avec->p, *cs = avec->cs;
-  // the particle to name: the root of the trouble first (a bad density,
-  // then a bad EOS state, then a non-finite velocity its neighbors caught)
+  const MagiMaterials &mat = pair->materials();
+  auto state_of = [&](int i) {
+    return magi::ParticleState{rho[i], e[i], p[i], cs[i], x[i], v[i], mat.admissible(i)};
+  };
+  // the particle to name: the root of the trouble first
   int bad = -1, worst = 0;
   for (int i = 0; i < nlocal && worst < 3; i++) {
-    int sev = 0;
-    if (!(rho[i] > 0.0) || !std::isfinite(rho[i]))
-      sev = 3;
-    else if (!pair->admissible(i) || !std::isfinite(e[i] + p[i]) || !(cs[i] >= 0.0) ||
-             !std::isfinite(cs[i]))
-      sev = 2;
-    else if (!std::isfinite(x[i][0] + x[i][1] + x[i][2] + v[i][0] + v[i][1] + v[i][2]))
-      sev = 1;
+    const int sev = magi::state_severity(state_of(i));
     if (sev > worst) worst = sev, bad = i;
   }
   struct {
@@ -594,35 +510,11 @@ void FixMagiLeapfrog::check_state()
   } local = {worst, comm->me}, global;
   MPI_Allreduce(&local, &global, 1, MPI_2INT, MPI_MAXLOC, world);
   if (global.sev == 0) return;
-  const int first = global.rank;
-  if (comm->me == first) {
+  if (comm->me == global.rank) {
     const int i = bad;
-    std::string what, cause;
-    if (!(rho[i] > 0.0) || !std::isfinite(rho[i])) {
-      what = fmt::format("density {:.6g}", rho[i]);
-      cause = "its density rate overshot in one step: compressed through its neighbors (lower "
-              "cfl, use signal viscous, raise the viscosity) or a solid expanded far beyond "
-              "its EOS's range (its sound speed, and the step, collapse)";
-    } else if (!pair->admissible(i)) {
-      what = fmt::format("energy {:.6g}", e[i]);
-      cause = "a gas with negative internal energy (pressure work in a strong expansion beyond "
-              "what the viscosity and time step resolve; lower cfl)";
-    } else if (!std::isfinite(e[i])) {
-      what = fmt::format("energy {:.6g}", e[i]);
-      cause = "a non-finite energy rate (a neighbor's state blew up, or particles on top of "
-              "each other)";
-    } else if (!std::isfinite(p[i]) || !(cs[i] >= 0.0) || !std::isfinite(cs[i])) {
-      what = fmt::format("pressure {:.6g}, sound speed {:.6g}", p[i], cs[i]);
-      cause = "its equation of state gives no finite pressure or sound speed at this density and "
-              "energy (check the material's constants, or it expanded far beyond the EOS's range)";
-    } else {
-      what = fmt::format("velocity ({:.6g} {:.6g} {:.6g})", v[i][0], v[i][1], v[i][2]);
-      cause = "a non-finite force: a neighbor's state blew up";
-    }
-    error->one(FLERR,
-               "fix magi/leapfrog: atom {} (type {}) at step {} has {} (rho {:.6g}, e {:.6g}, "
-               "h {:.6g}): {}",
-               atom->tag[i], atom->type[i], update->ntimestep, what, rho[i], e[i], avec->h[i], cause);
+    const magi::BadState b = magi::describe_bad_state(state_of(i));
+    error->one(FLERR, "fix magi/leapfrog: atom {} (type {}) at step {} has {} (rho {:.6g}, e {:.6g}, h {:.6g}): {}",
+               atom->tag[i], atom->type[i], update->ntimestep, b.what, rho[i], e[i], avec->h[i], b.cause);
   }
   MPI_Barrier(world);
   error->all(FLERR, "fix magi/leapfrog: unphysical particle state at step {}", update->ntimestep);
@@ -649,8 +541,7 @@ void FixMagiLeapfrog::end_of_step()
   update->update_time();
   if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
     if (comm->me == 0)
-      utils::logmesg(lmp, "fix magi/leapfrog: reached tstop {} at step {}\n", tstop,
-                     update->ntimestep);
+      utils::logmesg(lmp, "fix magi/leapfrog: reached tstop {} at step {}\n", tstop, update->ntimestep);
     timer->force_timeout();
     stopped = 1;
     return;
@@ -659,7 +550,7 @@ void FixMagiLeapfrog::end_of_step()
 }
 
 /* ----------------------------------------------------------------------
-   dt = omega min h / (c + |v|) over the group (report, "Time integration")
+   the smallest step any atom of the group allows (physics/timestep.h)
 ------------------------------------------------------------------------- */
 
 double FixMagiLeapfrog::cfl_step()
@@ -672,27 +563,11 @@ double FixMagiLeapfrog::cfl_step()
     int rank;
   } local = {BIG, comm->me}, global;
   int imin = -1;
-  // report: h/(c + |v|). viscous: the viscosity's signal speed added, as in
-  // Monaghan's limit h/(c + 1.2 (alpha c + beta max mu)), with mu estimated
-  // per particle as h |div v| in compression (div v = -drho/rho of the last
-  // force evaluation): it keeps a cold gas (c = 0) from imploding in one step.
-  const double a12 = 1.2 * pair->visc_alpha(), b12 = 1.2 * pair->visc_beta();
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    double denom = avec->cs[i] + speed;
-    if (viscous_signal) {
-      const double divv = -avec->drho[i] / avec->rho[i];
-      denom += a12 * avec->cs[i] + b12 * avec->h[i] * (divv < 0.0 ? -divv : 0.0);
-    }
-    double dt = denom > 0.0 ? cfl * avec->h[i] / denom : BIG;
-    // wall heating is an explicit diffusion: its step limit h^2/xi (xi
-    // grows with h^2 |div v| in compression, and at the centre of an
-    // implosion exceeds c h: the CFL step alone let e overshoot below 0)
-    if (wallheat) {
-      const double xi = magi::heat_diffusivity(avec->h[i], avec->cs[i], avec->divv[i], g1, g2);
-      if (xi > 0.0) dt = std::min(dt, cfl * avec->h[i] * avec->h[i] / xi);
-    }
+    const double dt =
+        law.step(avec->h[i], avec->cs[i], speed, -avec->drho[i] / avec->rho[i], avec->divv[i]);
     if (dt < local.value) {
       local.value = dt;
       imin = i;
@@ -792,42 +667,68 @@ void FixMagiLeapfrog::post_run()
 {
   if (stopped) timer->reset_timeout();
   stopped = 0;
-  if (account) print_account();
+  if (account_flag) print_account();
 }
 
 /* ----------------------------------------------------------------------
-   the scene's account after a run: which physics was on, what activity
+   the scene's account of this run (indices ACC_*), totals over all ranks;
+   the times are LAMMPS's timers
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::account(double *values) const
+{
+  bigint loc[5] = {pair->pairs_computed(), pair->pairs_skipped(), nupdate, nupdate_skipped,
+                   static_cast<bigint>(activity ? activity->near_atoms() : 0)},
+         all[5];
+  MPI_Allreduce(loc, all, 5, MPI_LMP_BIGINT, MPI_SUM, world);
+  values[ACC_PAIRS] = static_cast<double>(all[0]);
+  values[ACC_PAIRS_SKIPPED] = static_cast<double>(all[1]);
+  values[ACC_UPDATES] = static_cast<double>(all[2] - all[3]);
+  values[ACC_UPDATES_SKIPPED] = static_cast<double>(all[3]);
+  values[ACC_ACTIVE] = static_cast<double>(activity ? activity->count_active() : atom->natoms);
+  values[ACC_NEAR_ATOMS] = static_cast<double>(all[4]);
+  values[ACC_NEAR_BUILDS] = static_cast<double>(activity ? activity->near_builds() - near_builds0 : 0);
+  values[ACC_TIME] = timer->get_wall(Timer::TOTAL);
+  values[ACC_PAIR] = timer->get_wall(Timer::PAIR);
+  values[ACC_NEIGH] = timer->get_wall(Timer::NEIGH);
+  values[ACC_COMM] = timer->get_wall(Timer::COMM);
+  values[ACC_MODIFY] = timer->get_wall(Timer::MODIFY);
+  values[ACC_OUTPUT] = timer->get_wall(Timer::OUTPUT);
+}
+
+/* ----------------------------------------------------------------------
+   the account in words after a run: which physics was on, what activity
    skipped, where the time went
 ------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::print_account()
 {
-  bigint loc[5] = {pair->pairs_computed(), pair->pairs_skipped(), nupdate, nupdate_skipped,
-                   static_cast<bigint>(near ? pair->near_atoms() : 0)},
-         all[5];
-  MPI_Allreduce(loc, all, 5, MPI_LMP_BIGINT, MPI_SUM, world);
-  const bigint nact = count_active();
+  double a[ACC_SIZE];
+  account(a);
   if (comm->me != 0) return;
-  auto pct = [](double a, double b) { return b > 0.0 ? 100.0 * a / b : 0.0; };
+  auto pct = [](double x, double y) { return y > 0.0 ? 100.0 * x / y : 0.0; };
+  auto big = [](double x) { return static_cast<bigint>(x); };
   std::string out = "fix magi/leapfrog: scene account of this run\n";
-  out += pair->describe_materials();
-  out += pair->describe_terms();
-  out += activity ? fmt::format("  activity: on, vref ({} {} {}), threshold {}{}\n", vref[0], vref[1],
-                                vref[2], threshold, threshold > 0.0 ? " (not exact)" : " (exact)")
-                  : std::string("  activity: off\n");
-  if (near)
-    out += fmt::format("  neighbor lists: near the active set, {} of {} atoms listed now; {} builds\n",
-                       all[4], atom->natoms, pair->near_builds() - near_builds0);
-  const double npairs = static_cast<double>(all[0] + all[1]);
-  out += fmt::format("  pair interactions (neighbor-list pairs): {} computed, {} skipped ({:.1f} %)\n", all[0], all[1],
-                     pct(all[1], npairs));
-  out += fmt::format("  atom updates: {} done, {} skipped ({:.1f} %); active now {} of {}\n",
-                     all[2] - all[3], all[3], pct(all[3], all[2]), nact, atom->natoms);
-  const double total = timer->get_wall(Timer::TOTAL);
+  out += pair->describe();
+  if (activity) {
+    const auto &s = activity->settings();
+    out += fmt::format("  activity: on, vref ({} {} {}), threshold {}{}\n", s.vref[0], s.vref[1], s.vref[2],
+                       s.threshold, s.threshold > 0.0 ? " (not exact)" : " (exact)");
+    if (s.near)
+      out += fmt::format("  neighbor lists: near the active set, {} of {} atoms listed now; {} builds\n",
+                         big(a[ACC_NEAR_ATOMS]), atom->natoms, big(a[ACC_NEAR_BUILDS]));
+  } else
+    out += "  activity: off\n";
+  const double npairs = a[ACC_PAIRS] + a[ACC_PAIRS_SKIPPED];
+  out += fmt::format("  pair interactions (neighbor-list pairs): {} computed, {} skipped ({:.1f} %)\n",
+                     big(a[ACC_PAIRS]), big(a[ACC_PAIRS_SKIPPED]), pct(a[ACC_PAIRS_SKIPPED], npairs));
+  const double nupd = a[ACC_UPDATES] + a[ACC_UPDATES_SKIPPED];
+  out += fmt::format("  atom updates: {} done, {} skipped ({:.1f} %); active now {} of {}\n", big(a[ACC_UPDATES]),
+                     big(a[ACC_UPDATES_SKIPPED]), pct(a[ACC_UPDATES_SKIPPED], nupd), big(a[ACC_ACTIVE]),
+                     atom->natoms);
+  const double total = a[ACC_TIME];
   if (total > 0.0) {
-    const double tp = timer->get_wall(Timer::PAIR), tn = timer->get_wall(Timer::NEIGH),
-                 tc = timer->get_wall(Timer::COMM), tm = timer->get_wall(Timer::MODIFY),
-                 to = timer->get_wall(Timer::OUTPUT);
+    const double tp = a[ACC_PAIR], tn = a[ACC_NEIGH], tc = a[ACC_COMM], tm = a[ACC_MODIFY], to = a[ACC_OUTPUT];
     out += fmt::format("  time: pair {:.1f} %, neighbor {:.1f} %, comm {:.1f} %, integrate and fixes "
                        "{:.1f} %, output {:.1f} %, other {:.1f} % of {:.4g} s\n",
                        pct(tp, total), pct(tn, total), pct(tc, total), pct(tm, total), pct(to, total),
@@ -841,7 +742,7 @@ void FixMagiLeapfrog::print_account()
 void FixMagiLeapfrog::write_restart(FILE *fp)
 {
   // the state between steps is all per-atom; only the count of lost atoms
-  // is the fix's own
+  // and whether the rates are valid are the fix's own
   const double list[2] = {static_cast<double>(nlost), static_cast<double>(rates_valid)};
   if (comm->me == 0) {
     const int size = sizeof(list);
@@ -867,5 +768,34 @@ double FixMagiLeapfrog::compute_vector(int n)
   if (n == 0) return update->dt;
   if (n == 1) return simulated_time();
   if (n == 2) return static_cast<double>(nlost);
-  return static_cast<double>(count_active());
+  return static_cast<double>(activity ? activity->count_active() : atom->natoms);
+}
+
+/* ----------------------------------------------------------------------
+   the activity unit's communication
+------------------------------------------------------------------------- */
+
+int FixMagiLeapfrog::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
+{
+  return activity->pack_forward_comm(n, list, buf);
+}
+
+void FixMagiLeapfrog::unpack_forward_comm(int n, int first, double *buf)
+{
+  activity->unpack_forward_comm(n, first, buf);
+}
+
+int FixMagiLeapfrog::pack_reverse_comm(int n, int first, double *buf)
+{
+  return activity->pack_reverse_comm(n, first, buf);
+}
+
+void FixMagiLeapfrog::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  activity->unpack_reverse_comm(n, list, buf);
+}
+
+double FixMagiLeapfrog::memory_usage()
+{
+  return activity ? activity->memory_usage() : 0.0;
 }

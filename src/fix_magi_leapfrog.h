@@ -11,17 +11,24 @@
 
 #include "fix.h"
 
+#include "physics/timestep.h"
+
+#include <memory>
+
 namespace LAMMPS_NS {
 
 class FixMagiLeapfrog : public Fix {
  public:
   FixMagiLeapfrog(class LAMMPS *, int, char **);
+  ~FixMagiLeapfrog() override;
 
   int setmask() override;
   void init() override;
   void setup_pre_exchange() override;
+  void setup_pre_force(int) override;
   void setup(int) override;
   void initial_integrate(int) override;
+  void pre_force(int) override;
   void final_integrate() override;
   void end_of_step() override;
   void pre_exchange() override;
@@ -29,30 +36,31 @@ class FixMagiLeapfrog : public Fix {
   void write_restart(FILE *) override;
   void restart(char *) override;
   double compute_vector(int) override;
+  void *extract(const char *, int &) override;
+  int pack_forward_comm(int, int *, double *, int, int *) override;
+  void unpack_forward_comm(int, int, double *) override;
+  int pack_reverse_comm(int, int, double *) override;
+  void unpack_reverse_comm(int, int *, double *) override;
+  double memory_usage() override;
 
-  // activity neighbors near: pair magi builds its own lists
-  int wants_near_lists() const { return activity && near; }
+  // the scene's cost account of this run (compute magi/account)
+  enum { ACC_PAIRS, ACC_PAIRS_SKIPPED, ACC_UPDATES, ACC_UPDATES_SKIPPED, ACC_ACTIVE, ACC_NEAR_ATOMS,
+         ACC_NEAR_BUILDS, ACC_TIME, ACC_PAIR, ACC_NEIGH, ACC_COMM, ACC_MODIFY, ACC_OUTPUT, ACC_SIZE };
+  void account(double *values) const;
 
  private:
-  double cfl;                  // omega of the CFL limit
-  int viscous_signal;          // 1: the CFL speed includes the viscous signal speed
+  magi::CflLaw law;            // the time-step limit (cfl and signal from the keywords)
   int centred;                 // 1: time-centred rho, e, S (2nd order); 0: as printed
-  int wallheat;
-  double g1, g2, eps_heat;
   double tstop;                // < 0: no stop time
   double dtmin, dtmax;         // dtmax <= 0: no cap
   bigint nlost;                // atoms removed after leaving a fixed box
   int stopped;                 // this fix ended the run at tstop
   int rates_valid;             // a force evaluation has set divv (and offsets)
-  int activity;                // 1: activity flags (inactive atoms are not integrated)
-  double vref[3];              // velocity of inactive material ("at rest")
-  double threshold;            // relative change per step that makes an atom active (0: any)
-  int account;                 // 1: print the scene's cost account after each run
+  int account_flag;            // 1: print the scene's cost account after each run
   bigint nupdate, nupdate_skipped;    // atom updates in this run, and those skipped
+  bigint near_builds0;         // the activity unit's near-list builds at this run's setup
 
-  int near;                    // activity neighbors near: lists near the active set only
-  bigint near_builds0;         // the pair's near-list builds at this run's setup
-
+  std::unique_ptr<class MagiActivity> activity;    // null: activity off
   class PairMagi *pair;
   class FixMagiMirror *mirror;
   class AtomVecMagi *avec;
@@ -62,12 +70,7 @@ class FixMagiLeapfrog : public Fix {
   void set_dt(double dt);
   void update_divergence();
   void apply_offsets(double sign);
-  void classify_activity();
-  bigint count_active() const;
   void print_account();
-  bool significant(int i, double dt) const;
-  bool departed(int i) const;
-  void activate(int i);
   void check_state();
 };
 

@@ -12,6 +12,7 @@
 #include "domain.h"
 #include "error.h"
 #include "force.h"
+#include "pair_magi.h"
 
 #include <cstring>
 
@@ -31,7 +32,7 @@ FixMagiMirror::FixMagiMirror(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg,
     if (face.size() != 3 || (face[0] != 'x' && face[0] != 'y' && face[0] != 'z') ||
         (face.substr(1) != "lo" && face.substr(1) != "hi"))
       error->all(FLERR, "fix magi/mirror: unknown face {}; use xlo, xhi, ylo, yhi, zlo or zhi", face);
-    PairMagi::Plane pl;
+    magi::Plane pl;
     pl.axis = face[0] - 'x';
     pl.side = face.substr(1) == "lo" ? 1 : -1;
     for (const auto &other : planes)

@@ -10,7 +10,7 @@
 #define LMP_FIX_MAGI_MIRROR_H
 
 #include "fix.h"
-#include "pair_magi.h"
+#include "physics/mirror.h"
 
 #include <vector>
 
@@ -25,10 +25,10 @@ class FixMagiMirror : public Fix {
   // Reflect atom i back if its drift took it across a plane (position,
   // normal velocity and half-step velocity), so particles never cross.
   void constrain(int i);
-  const std::vector<PairMagi::Plane> &plane_list() const { return planes; }
+  const std::vector<magi::Plane> &plane_list() const { return planes; }
 
  private:
-  std::vector<PairMagi::Plane> planes;
+  std::vector<magi::Plane> planes;
   std::vector<std::string> edge;    // "EDGE" planes follow the box
 };
 

@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "atom_vec_magi.h"
+#include "compute_magi_account.h"
 #include "compute_magi_atom.h"
 #include "compute_magi_global.h"
 #include "fix_magi_leapfrog.h"
@@ -86,6 +87,8 @@ extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc)
                   lmp->modify->fix_map, &fix_creator<FixMagiMirror>);
   add_style<true>(lmp, handle, reg, "compute", "magi/atom", "MAGI per-atom pressure, stress, ...",
                   lmp->modify->compute_map, &compute_creator<ComputeMagiAtom>);
+  add_style<true>(lmp, handle, reg, "compute", "magi/account", "MAGI scene cost account",
+                  lmp->modify->compute_map, &compute_creator<ComputeMagiAccount>);
   add_style<true>(lmp, handle, reg, "compute", "magi/global", "MAGI energies and momentum",
                   lmp->modify->compute_map, &compute_creator<ComputeMagiGlobal>);
   add_style<false>(lmp, handle, reg, "command", "magi/set", "set atom_style magi fields",

@@ -63,9 +63,9 @@ def test_random_valid_parameters_run(eos, strength, visc, density, hfac, cfl, sc
         scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, mass=rho0, rho=rho, e=1.0, h=hfac, v=v,
                     box=((0, n), (0, n), (0, n)))
         lmp.commands_string(f"""
-            pair_style magi density {density} {visc}
+            pair_style magi density {density} {visc} {wallheat}
             pair_coeff 1 1 {eos} {strength}
-            fix step all magi/leapfrog cfl {cfl} scheme {scheme} {wallheat} {activity} account no
+            fix step all magi/leapfrog cfl {cfl} scheme {scheme} {activity} account no
             compute g all magi/global
             thermo_style custom step c_g[4] c_g[5] c_g[6]
             run 0

@@ -93,9 +93,9 @@ def test_heat_conduction_spreads_gaussian():
     scenes.load(lmp, scenes.HEADER_1D, x=x, mass=1.0, rho=1.0, e=e, h=H, box=box)
     # Gamma = 0: pressure does not depend on e, so nothing moves; c = c0
     lmp.commands_string(f"""
-        pair_style magi dimension 1 viscosity off
+        pair_style magi dimension 1 viscosity off wallheat {g1} 1.0 eps 0.01
         pair_coeff 1 1 eos mie-gruneisen rho0 1.0 c0 1.0 s 1.5 gamma 0.0
-        fix step all magi/leapfrog wallheat {g1} 1.0 eps 0.01 tstop {t_end}
+        fix step all magi/leapfrog tstop {t_end}
         run 100000
     """)
     st = scenes.state(lmp)

@@ -79,9 +79,9 @@ def gas_wave_energy_error(cfl):
     scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.2, v=v,
                 box=((0, n), (0, n), (0, n)))
     lmp.commands_string(f"""
-        pair_style magi viscosity 0.5 1.0 0.1
+        pair_style magi viscosity 0.5 1.0 0.1 wallheat 0.5 1.0
         pair_coeff 1 1 eos ideal-gas 1.6667
-        fix step all magi/leapfrog cfl {cfl} wallheat 0.5 1.0 tstop 20.0
+        fix step all magi/leapfrog cfl {cfl} tstop 20.0
         compute g all magi/global
         thermo_style custom step time c_g[3]
         run 0
@@ -204,10 +204,10 @@ def blast_2d(full: bool, n=10, dx=1.0):
 def blast_commands(full: bool, pair: str = "") -> str:
     mirror = "" if full else "fix walls all magi/mirror xlo EDGE ylo EDGE"
     return f"""
-        pair_style magi {pair}
+        pair_style magi {pair} wallheat 0.5 1.0
         pair_coeff 1 1 {BLAST_MATERIAL}
         {mirror}
-        fix step all magi/leapfrog cfl 0.3 wallheat 0.5 1.0
+        fix step all magi/leapfrog cfl 0.3
     """
 
 
@@ -264,7 +264,7 @@ def dump_script(tmp_path, nsteps, restart=None, read=None, every=None):
         head += f"\nread_data {tmp_path / 'blast.data'}\n" + blast_commands(False)
     else:
         head = f"read_restart {read}\nfix walls all magi/mirror xlo EDGE ylo EDGE\n" \
-               "fix step all magi/leapfrog cfl 0.3 wallheat 0.5 1.0\n"
+               "fix step all magi/leapfrog cfl 0.3\n"
     tail = f"restart {every} {every_file(tmp_path)}\n" if every else ""
     tail += f"run {nsteps}\n"
     if restart:
@@ -346,6 +346,12 @@ BAD_SOLVER_INPUT = [
     ("pair_style magi viscosity 0.5 1.0", r"viscosity needs alpha beta eps"),
     ("pair_style magi viscosity -1 1 0.1", r"alpha = -1 must be >= 0"),
     ("pair_style magi kernel gauss", r"unknown kernel gauss"),
+    ("pair_style magi wallheat 0.5", r"wallheat needs g1 g2, or off"),
+    ("pair_style magi wallheat -1 1", r"wallheat g1 = -1 must be >= 0"),
+    ("pair_style magi wallheat 0.5 1 eps", r"wallheat eps needs a value"),
+    ("pair_style magi wallheat 0.5 1 eps 0", r"wallheat eps = 0 must be > 0"),
+    ("pair_style magi\n" + GAS + "fix s all magi/leapfrog wallheat 0.5 1.0",
+     r"wallheat goes on pair_style magi: pair_style magi ... wallheat G1 G2"),
     ("pair_style magi artificial-stress 0.3", r"artificial-stress needs eps n, or off"),
     ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson-cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
      "tmelt 2 troom 1 cv 1", r"strength johnson-cook needs epsdot0"),
@@ -518,10 +524,10 @@ def cold_implosion_energy_error(signal):
     scenes.load(lmp, scenes.HEADER_3D.format(b="fs fs p").replace("dimension 3", "dimension 2"), x=x,
                 mass=1.0, rho=1.0, e=0.0, h=1.0, v=v, box=((0, 32), (0, 32), (-0.5, 0.5)))
     lmp.commands_string(f"""
-        pair_style magi
+        pair_style magi wallheat 0.5 1.0
         pair_coeff 1 1 eos ideal-gas 1.6666667
         fix walls all magi/mirror xlo EDGE ylo EDGE
-        fix step all magi/leapfrog cfl 0.3 signal {signal} wallheat 0.5 1.0 tstop 6.0
+        fix step all magi/leapfrog cfl 0.3 signal {signal} tstop 6.0
         compute g all magi/global
         thermo_style custom step c_g[3]
         run 0

@@ -120,9 +120,9 @@ def solid_magi(support, strength=True, viscosity=True, wallheat=False, astress=F
         visc += " artificial-stress 1.0 4"
     return ROD.format(style="atom_style magi", skin=0.1 * d) + f"""
 magi/set group all mass {7890 * 0.00038 ** 3} rho 7890 e 0 h {d / 2}
-pair_style magi density continuity {visc}
+pair_style magi density continuity {visc} {heat}
 pair_coeff 1 1 eos linear rho0 7890 c0 4569 {st}
-fix step all magi/leapfrog cfl 0.3 dtmax 1e-8 {heat}
+fix step all magi/leapfrog cfl 0.3 dtmax 1e-8
 """
 
 

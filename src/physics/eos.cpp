@@ -20,7 +20,7 @@ std::string IdealGasEos::describe() const
 }
 
 MieGruneisenEos::MieGruneisenEos(double r0, double c, double sl, double g0) :
-    Eos(MIE_GRUNEISEN), rho0(r0), c0(c), s(sl), gamma0(g0)
+    rho0(r0), c0(c), s(sl), gamma0(g0)
 {
   a0 = rho0 * c0 * c0;
   b0 = a0 * (1.0 + 2.0 * (s - 1.0));

@@ -10,12 +10,7 @@ namespace magi {
 // P(rho, e) and the adiabatic sound speed c^2 = dP/drho|_e + (P/rho^2) dP/de|_rho.
 class Eos {
  public:
-  // The concrete type, so that hot loops can call the final classes'
-  // inline evaluate() without a virtual call.
-  enum Kind { IDEAL_GAS, MIE_GRUNEISEN, LINEAR };
-  explicit Eos(Kind k) : kind(k) {}
   virtual ~Eos() = default;
-  const Kind kind;
   virtual void evaluate(double rho, double e, double &p, double &c) const = 0;
   // Reference density (where a solid is unstressed); 0 if the EOS has none.
   virtual double reference_density() const { return 0.0; }
@@ -27,7 +22,7 @@ class Eos {
 // Ideal gas, report eq. (33): P = (gamma - 1) rho e, c = sqrt(gamma P / rho).
 class IdealGasEos final : public Eos {
  public:
-  explicit IdealGasEos(double g) : Eos(IDEAL_GAS), gamma(g) {}
+  explicit IdealGasEos(double g) : gamma(g) {}
   void evaluate(double rho, double e, double &p, double &c) const override
   {
     p = (gamma - 1.0) * rho * e;
@@ -70,7 +65,7 @@ class MieGruneisenEos final : public Eos {
 // Linear (Tait-free) EOS, as pair smd/ulsph's linear EOS: P = c0^2 (rho - rho0).
 class LinearEos final : public Eos {
  public:
-  LinearEos(double r0, double c) : Eos(LINEAR), rho0(r0), c0(c) {}
+  LinearEos(double r0, double c) : rho0(r0), c0(c) {}
   void evaluate(double rho, double, double &p, double &c) const override
   {
     p = c0 * c0 * (rho - rho0);

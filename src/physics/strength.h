@@ -42,12 +42,7 @@ inline void jaumann_rate(const double *L, const double *s, double shear, double 
 
 class Strength {
  public:
-  // The concrete type, so that hot loops can call the final classes'
-  // inline plastic_return() without a virtual call.
-  enum Kind { ELASTIC, ELASTIC_PLASTIC, JOHNSON_COOK };
-  explicit Strength(Kind k) : kind(k) {}
   virtual ~Strength() = default;
-  const Kind kind;
   virtual double shear_modulus() const = 0;
   // Bring S back to the yield surface if needed, accumulating the equivalent
   // plastic strain; returns true if the step was plastic. dt is the step
@@ -60,7 +55,7 @@ class Strength {
 // Hooke's law with the Jaumann rate, no yield.
 class ElasticStrength : public Strength {
  public:
-  explicit ElasticStrength(double shear, Kind k = ELASTIC) : Strength(k), g(shear) {}
+  explicit ElasticStrength(double shear) : g(shear) {}
   double shear_modulus() const override { return g; }
   bool plastic_return(double *, double &, double, double) const override { return false; }
   std::string describe() const override;
@@ -72,10 +67,7 @@ class ElasticStrength : public Strength {
 // grows by (sigma_eq - Y0)/(3 G).
 class ElasticPlasticStrength final : public ElasticStrength {
  public:
-  ElasticPlasticStrength(double shear, double yield) :
-      ElasticStrength(shear, ELASTIC_PLASTIC), y0(yield)
-  {
-  }
+  ElasticPlasticStrength(double shear, double yield) : ElasticStrength(shear), y0(yield) {}
   bool plastic_return(double *s, double &epsp, double = 0.0, double = 0.0) const override
   {
     // compare squares first: most calls are elastic and need no sqrt
@@ -103,7 +95,7 @@ class JohnsonCookStrength final : public ElasticStrength {
  public:
   JohnsonCookStrength(double shear, double a, double b, double n, double c, double m, double tmelt,
                       double troom, double cv, double epsdot0) :
-      ElasticStrength(shear, JOHNSON_COOK), a(a), b(b), n(n), c(c), m(m), tmelt(tmelt), troom(troom),
+      ElasticStrength(shear), a(a), b(b), n(n), c(c), m(m), tmelt(tmelt), troom(troom),
       cv(cv), epsdot0(epsdot0)
   {
   }

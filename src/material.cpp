@@ -1,0 +1,241 @@
+/* ----------------------------------------------------------------------
+   MAGI-SPH: the per-type material table (see material.h).
+------------------------------------------------------------------------- */
+
+#include "material.h"
+
+#include "comm.h"
+#include "error.h"
+
+#include <algorithm>
+#include <map>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+void MagiMaterials::allocate(int ntypes)
+{
+  eos.resize(ntypes + 1);
+  strength.resize(ntypes + 1);
+  words.resize(ntypes + 1);
+  htype.resize(ntypes + 1, 0.0);
+}
+
+double MagiMaterials::number(const std::vector<std::string> &args, size_t k, const std::string &what)
+{
+  if (k >= args.size()) error->all(FLERR, "pair_coeff magi: missing value for {}", what);
+  return utils::numeric(FLERR, args[k], false, lmp);
+}
+
+static double positive(Error *error, double v, const std::string &what)
+{
+  if (!(v > 0.0)) error->all(FLERR, "pair_coeff magi: {} = {} must be > 0", what, v);
+  return v;
+}
+
+/* ----------------------------------------------------------------------
+   [h value] eos STYLE args [strength STYLE args], in any order
+------------------------------------------------------------------------- */
+
+void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
+{
+  std::unique_ptr<magi::Eos> neweos;
+  std::unique_ptr<magi::Strength> newstrength;
+  double hval = 0.0;
+
+  size_t k = 0;
+  while (k < args.size()) {
+    const std::string &key = args[k];
+    if (key == "h") {
+      hval = positive(error, number(args, k + 1, "h"), "h");
+      k += 2;
+    } else if (key == "eos") {
+      neweos = parse_eos(args, k);
+    } else if (key == "strength") {
+      newstrength = parse_strength(args, k);
+    } else {
+      error->all(FLERR, "pair_coeff magi: unknown keyword {}; valid keywords are h, eos, strength", key);
+    }
+  }
+  if (!neweos) error->all(FLERR, "pair_coeff magi: type {} needs an eos", itype);
+
+  eos[itype] = std::move(neweos);
+  strength[itype] = std::move(newstrength);
+  htype[itype] = hval;
+  std::string joined;
+  for (const auto &a : args) joined += (joined.empty() ? "" : " ") + a;
+  words[itype] = joined;
+}
+
+/* ----------------------------------------------------------------------
+   eos ideal-gas gamma | mie-gruneisen rho0 R c0 C s S gamma G | linear rho0 R c0 C
+   k: at "eos" on entry, after the EOS's words on return
+------------------------------------------------------------------------- */
+
+std::unique_ptr<magi::Eos> MagiMaterials::parse_eos(const std::vector<std::string> &args, size_t &k)
+{
+  if (k + 1 >= args.size()) error->all(FLERR, "pair_coeff magi: eos needs a style");
+  const std::string style = args[k + 1];
+  k += 2;
+  if (style == "ideal-gas") {
+    const double gamma = number(args, k, "ideal-gas gamma");
+    if (!(gamma > 1.0)) error->all(FLERR, "pair_coeff magi: ideal-gas gamma = {} must be > 1", gamma);
+    k += 1;
+    return std::make_unique<magi::IdealGasEos>(gamma);
+  }
+  if (style != "mie-gruneisen" && style != "linear")
+    error->all(FLERR, "pair_coeff magi: unknown eos {}; available: ideal-gas, mie-gruneisen, linear", style);
+  const bool mg = style == "mie-gruneisen";
+  double rho0 = -1, c0 = -1, s = -1, gamma = -1;
+  while (k < args.size() && args[k] != "strength" && args[k] != "h" && args[k] != "eos") {
+    const std::string &p = args[k];
+    if (p == "rho0")
+      rho0 = positive(error, number(args, k + 1, "rho0"), "rho0");
+    else if (p == "c0")
+      c0 = positive(error, number(args, k + 1, "c0"), "c0");
+    else if (mg && p == "s") {
+      s = number(args, k + 1, "s");
+      if (s < 0.0) error->all(FLERR, "pair_coeff magi: mie-gruneisen s = {} must be >= 0", s);
+    } else if (mg && p == "gamma") {
+      gamma = number(args, k + 1, "gamma");
+      if (gamma < 0.0) error->all(FLERR, "pair_coeff magi: mie-gruneisen gamma = {} must be >= 0", gamma);
+    } else
+      error->all(FLERR, "pair_coeff magi: unknown {} parameter {}; expected {}", style, p,
+                 mg ? "rho0, c0, s, gamma" : "rho0, c0");
+    k += 2;
+  }
+  if (rho0 < 0) error->all(FLERR, "pair_coeff magi: eos {} needs rho0", style);
+  if (c0 < 0) error->all(FLERR, "pair_coeff magi: eos {} needs c0", style);
+  if (!mg) return std::make_unique<magi::LinearEos>(rho0, c0);
+  if (s < 0) error->all(FLERR, "pair_coeff magi: eos mie-gruneisen needs s");
+  if (gamma < 0) error->all(FLERR, "pair_coeff magi: eos mie-gruneisen needs gamma");
+  return std::make_unique<magi::MieGruneisenEos>(rho0, c0, s, gamma);
+}
+
+/* ----------------------------------------------------------------------
+   strength none | elastic shear G | elastic-plastic shear G yield Y |
+            johnson-cook shear G a A b B n N c C m M tmelt TM troom TR cv CV epsdot0 E0
+   k: at "strength" on entry, after the model's words on return
+------------------------------------------------------------------------- */
+
+std::unique_ptr<magi::Strength> MagiMaterials::parse_strength(const std::vector<std::string> &args,
+                                                              size_t &k)
+{
+  if (k + 1 >= args.size()) error->all(FLERR, "pair_coeff magi: strength needs a style");
+  const std::string style = args[k + 1];
+  k += 2;
+  auto more = [&]() { return k < args.size() && args[k] != "eos" && args[k] != "h" && args[k] != "strength"; };
+  if (style == "none") return nullptr;
+  if (style == "elastic" || style == "elastic-plastic") {
+    const bool plastic = style == "elastic-plastic";
+    double shear = -1, yield = -1;
+    while (more()) {
+      const std::string &p = args[k];
+      if (p == "shear")
+        shear = positive(error, number(args, k + 1, "shear"), "shear");
+      else if (plastic && p == "yield")
+        yield = positive(error, number(args, k + 1, "yield"), "yield");
+      else
+        error->all(FLERR, "pair_coeff magi: unknown {} parameter {}; expected {}", style, p,
+                   plastic ? "shear, yield" : "shear");
+      k += 2;
+    }
+    if (shear < 0) error->all(FLERR, "pair_coeff magi: strength {} needs shear", style);
+    if (!plastic) return std::make_unique<magi::ElasticStrength>(shear);
+    if (yield < 0) error->all(FLERR, "pair_coeff magi: strength elastic-plastic needs yield");
+    return std::make_unique<magi::ElasticPlasticStrength>(shear, yield);
+  }
+  if (style != "johnson-cook")
+    error->all(FLERR,
+               "pair_coeff magi: unknown strength {}; available: none, elastic, elastic-plastic, "
+               "johnson-cook",
+               style);
+  // every parameter named, none defaulted: their units are the run's
+  static const char *names[] = {"shear", "a", "b", "n", "c", "m", "tmelt", "troom", "cv", "epsdot0"};
+  std::map<std::string, double> v;
+  while (more()) {
+    const std::string &p = args[k];
+    if (std::find(std::begin(names), std::end(names), p) == std::end(names))
+      error->all(FLERR,
+                 "pair_coeff magi: unknown johnson-cook parameter {}; expected shear, a, b, n, c, m, "
+                 "tmelt, troom, cv, epsdot0",
+                 p);
+    v[p] = number(args, k + 1, p);
+    k += 2;
+  }
+  for (const char *name : names)
+    if (!v.count(name)) error->all(FLERR, "pair_coeff magi: strength johnson-cook needs {}", name);
+  for (const char *name : {"shear", "a", "n", "m", "cv", "epsdot0"}) positive(error, v[name], name);
+  if (v["b"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook b = {} must be >= 0", v["b"]);
+  if (v["c"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook c = {} must be >= 0", v["c"]);
+  if (v["tmelt"] <= v["troom"])
+    error->all(FLERR, "pair_coeff magi: johnson-cook tmelt = {} must be above troom = {}", v["tmelt"],
+               v["troom"]);
+  return std::make_unique<magi::JohnsonCookStrength>(v["shear"], v["a"], v["b"], v["n"], v["c"], v["m"],
+                                                     v["tmelt"], v["troom"], v["cv"], v["epsdot0"]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void MagiMaterials::init()
+{
+  avec = dynamic_cast<AtomVecMagi *>(atom->avec);
+  const int ntypes = atom->ntypes;
+  allocate(ntypes);
+  std::vector<bigint> count(ntypes + 1, 0), total(ntypes + 1, 0);
+  for (int i = 0; i < atom->nlocal; i++) count[atom->type[i]]++;
+  MPI_Allreduce(count.data(), total.data(), ntypes + 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  for (int t = 1; t <= ntypes; t++)
+    if (total[t] > 0 && !eos[t])
+      error->all(FLERR, "pair_style magi: atom type {} has {} atoms but no pair_coeff material", t, total[t]);
+  nstrength = 0;
+  shear.assign(ntypes + 1, 0.0);
+  strength_c2.assign(ntypes + 1, 0.0);
+  for (int t = 1; t <= ntypes; t++)
+    if (strength[t]) {
+      nstrength++;
+      shear[t] = strength[t]->shear_modulus();
+      strength_c2[t] = 4.0 * shear[t] / 3.0;
+    }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void MagiMaterials::write_restart(FILE *fp) const
+{
+  for (int t = 1; t < static_cast<int>(eos.size()); t++) {
+    const int len = eos[t] ? static_cast<int>(words[t].size()) : -1;
+    fwrite(&len, sizeof(int), 1, fp);
+    if (len > 0) fwrite(words[t].data(), 1, len, fp);
+  }
+}
+
+void MagiMaterials::read_restart(FILE *fp)
+{
+  allocate(atom->ntypes);
+  for (int t = 1; t <= atom->ntypes; t++) {
+    int len = 0;
+    if (comm->me == 0) utils::sfread(FLERR, &len, sizeof(int), 1, fp, nullptr, error);
+    MPI_Bcast(&len, 1, MPI_INT, 0, world);
+    if (len < 0) continue;
+    std::string text(len, ' ');
+    if (comm->me == 0 && len > 0) utils::sfread(FLERR, text.data(), 1, len, fp, nullptr, error);
+    MPI_Bcast(text.data(), len, MPI_CHAR, 0, world);
+    parse(t, utils::split_words(text));
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+std::string MagiMaterials::describe() const
+{
+  std::string out;
+  for (int t = 1; t < static_cast<int>(eos.size()); t++) {
+    if (!eos[t]) continue;
+    out += fmt::format("  type {}: eos {}, strength {}{}\n", t, eos[t]->describe(),
+                       strength[t] ? strength[t]->describe() : "none",
+                       htype[t] > 0.0 ? fmt::format(", h {}", htype[t]) : "");
+  }
+  return out;
+}

@@ -1,0 +1,103 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MAGI-SPH: the per-type material table (equation of state + strength).
+   pair_style magi parses it from pair_coeff and stores it in restart files;
+   fix magi/leapfrog applies it to the atoms it advances.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MAGI_MATERIAL_H
+#define LMP_MAGI_MATERIAL_H
+
+#include "atom.h"
+#include "atom_vec_magi.h"
+#include "pointers.h"
+
+#include "physics/eos.h"
+#include "physics/strength.h"
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+
+class MagiMaterials : protected Pointers {
+ public:
+  explicit MagiMaterials(class LAMMPS *lmp) : Pointers(lmp) {}
+
+  // size the table for types 1..ntypes (keeps what is set)
+  void allocate(int ntypes);
+  // pair_coeff I I [h value] eos STYLE args [strength STYLE args]: the
+  // material of type itype from the words after the type pair
+  void parse(int itype, const std::vector<std::string> &args);
+  // each type's pair_coeff words, re-parsed on reading
+  void write_restart(FILE *fp) const;
+  void read_restart(FILE *fp);
+  // one line per type with a material
+  std::string describe() const;
+
+  // before a run: every type with atoms has a material; the per-type
+  // values the hot loops read; the atom style's arrays
+  void init();
+
+  bool defined(int type) const { return eos[type] != nullptr; }
+  // pair_coeff h of the type (0: the atoms' own h)
+  double h(int type) const { return htype[type]; }
+  double reference_density(int type) const { return eos[type]->reference_density(); }
+  bool has_strength(int type) const { return strength[type] != nullptr; }
+  int count_strength() const { return nstrength; }
+
+  // Pressure and sound speed of atom i from its EOS (the sound speed
+  // includes the elastic part for solids: c^2 = c_eos^2 + 4G/(3 rho)).
+  void update_eos(int i) const
+  {
+    const int t = atom->type[i];
+    double p, c;
+    eos[t]->evaluate(avec->rho[i], avec->e[i], p, c);
+    if (strength[t]) c = std::sqrt(c * c + strength_c2[t] / avec->rho[i]);
+    avec->p[i] = p;
+    avec->cs[i] = c;
+  }
+  // the same for atoms 0..n-1
+  void update_eos_all(int n) const
+  {
+    for (int i = 0; i < n; i++) update_eos(i);
+  }
+  // Jaumann rate dS/dt of atom i for deviatoric stress s (eqs. 35-38
+  // corrected) from its velocity gradient; zero for types without strength.
+  void stress_rate(int i, const double *s, double *ds) const
+  {
+    const int t = atom->type[i];
+    if (strength[t])
+      magi::jaumann_rate(avec->vgrad[i], s, shear[t], ds);
+    else
+      for (int k = 0; k < 6; k++) ds[k] = 0.0;
+  }
+  // Plastic return of eq. (39) for atom i's material, adding to epsp.
+  // dt: the step the trial stress was integrated over (rate-dependent yield)
+  void plastic_return(int i, double *s, double &epsp, double dt) const
+  {
+    const magi::Strength *m = strength[atom->type[i]].get();
+    if (m) m->plastic_return(s, epsp, dt, avec->e[i]);
+  }
+  // does atom i's EOS describe its state (a gas: e >= 0)?
+  bool admissible(int i) const { return eos[atom->type[i]]->admissible(avec->rho[i], avec->e[i]); }
+
+ private:
+  std::vector<std::unique_ptr<magi::Eos>> eos;              // per type, 1..ntypes
+  std::vector<std::unique_ptr<magi::Strength>> strength;    // nullptr = none
+  std::vector<std::string> words;                           // pair_coeff words, for restart
+  std::vector<double> htype;                                // pair_coeff h (0 = per-atom h)
+  std::vector<double> shear, strength_c2;                   // per type: G and 4G/3
+  int nstrength = 0;
+  AtomVecMagi *avec = nullptr;
+
+  std::unique_ptr<magi::Eos> parse_eos(const std::vector<std::string> &args, size_t &k);
+  std::unique_ptr<magi::Strength> parse_strength(const std::vector<std::string> &args, size_t &k);
+  double number(const std::vector<std::string> &args, size_t k, const std::string &what);
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,222 @@
+/* MAGI-SPH physics unit (no LAMMPS dependency): one SPH pair interaction.
+
+   Everything pair_style magi adds for one pair of particles a, b in one force
+   evaluation: the density rate (report eq. 19 or 24), the force (eq. 20 with
+   sigma = -P I + S, the Monaghan-Gingold viscosity of eqs. 25-27 and Gray et
+   al.'s artificial stress), the specific energy rate (eq. 21 with viscous
+   heating, the artificial heat conduction of eqs. 28-30) and the velocity
+   gradient (eqs. 36-38). The pair loop calls sph_pair() once per neighbor
+   pair and once per mirror image (physics/mirror.h); it holds no physics. */
+#ifndef MAGI_PHYSICS_SPH_PAIR_H
+#define MAGI_PHYSICS_SPH_PAIR_H
+
+#include "physics/artificial_stress.h"
+#include "physics/kernel.h"
+#include "physics/viscosity.h"
+
+#include <cmath>
+
+namespace magi {
+
+// How the density evolves: eq. (24) (mass weights), eq. (19) (volume
+// weights, with forces and energy rate consistent with it), or eq. (23).
+enum DensityForm { CONTINUITY = 0, CONTINUITY_VOLUME = 1, SUMMATION = 2 };
+
+// What the pair terms read of a particle: one contiguous record per atom,
+// padded to whole cache lines.
+// line 1: x, h, v, m (every neighbor); line 2: P/rho^2, V = m/rho,
+// S/rho^2 (every neighbor, S only with strength); line 3: rho and c
+// (viscosity, only for approaching pairs), 1/h (read for a only), e and xi
+// (heat), the updated-set flag, 1/rho.
+namespace rec {
+  enum { X = 0, H = 3, V = 4, M = 7, PR2 = 8, VOL = 9, T = 10, RHO = 16, C, IH, E, XI, ACT, IRHO, SIZE = 24 };
+}
+// What the pair terms add to a particle: force, density rate, energy rate,
+// velocity gradient (9, row major).
+namespace acc {
+  enum { F = 0, DRHO = 3, DE, L, SIZE = 16 };
+}
+// The artificial-stress record: R (6 components), the particle spacing dp,
+// 1/W(dp, h), and whether R != 0.
+namespace asr {
+  enum { DP = 6, IWDP, ON, SIZE = 10 };
+}
+
+// The run's constants of the pair terms.
+struct PairTerms {
+  const CubicSpline *kernel;
+  double alpha, beta, eps_visc;    // viscosity, eqs. 25-27
+  double g1, g2, eps_heat;         // wall heating, eqs. 28-30
+  double astress_eps;              // artificial stress: Gray et al.'s eps (0: off)
+  int astress_n;                   //   and the power n of W(r)/W(dp)
+};
+
+// t . g for a symmetric tensor t (xx yy zz xy xz yz) and a vector g
+inline void tdot(const double *t, const double *g, double *out)
+{
+  out[0] = t[0] * g[0] + t[3] * g[1] + t[4] * g[2];
+  out[1] = t[3] * g[0] + t[1] * g[1] + t[5] * g[2];
+  out[2] = t[4] * g[0] + t[5] * g[1] + t[2] * g[2];
+}
+
+// Fill the record w of a particle from its state. s may be null without
+// strength. act: 1 if the particle is in the updated set.
+template <int HEAT, int STRENGTH>
+inline void fill_record(const PairTerms &t, double *w, const double *x, const double *v, double m,
+                        double rho, double p, double c, double e, double h, double divv,
+                        const double *s, double act)
+{
+  const double ir = 1.0 / rho;
+  for (int k = 0; k < 3; k++) {
+    w[rec::X + k] = x[k];
+    w[rec::V + k] = v[k];
+  }
+  w[rec::M] = m;
+  w[rec::RHO] = rho;
+  w[rec::IRHO] = ir;
+  w[rec::VOL] = m * ir;
+  w[rec::PR2] = p * ir * ir;
+  w[rec::C] = c;
+  w[rec::E] = e;
+  w[rec::H] = h;
+  w[rec::IH] = 1.0 / h;
+  if (HEAT) w[rec::XI] = heat_diffusivity(h, c, divv, t.g1, t.g2);
+  w[rec::ACT] = act;
+  if (STRENGTH)
+    for (int k = 0; k < 6; k++) w[rec::T + k] = s[k] * ir * ir;
+}
+
+// Fill the artificial-stress record as of a particle: R from its stress
+// (physics/artificial_stress.h), its spacing dp = (m/rho0)^(1/d) (rho0 of
+// its EOS; the current density if the EOS has none) and 1/W(dp, h).
+inline void fill_astress(const PairTerms &t, double *as, const double *s, double p, double rho,
+                         double m, double rho0, double h)
+{
+  as[asr::ON] = artificial_stress(s, p, rho, t.astress_eps, as) ? 1.0 : 0.0;
+  const double vol = m / (rho0 > 0.0 ? rho0 : rho);
+  const int d = t.kernel->dimension();
+  as[asr::DP] = d == 3 ? std::cbrt(vol) : (d == 2 ? std::sqrt(vol) : vol);
+  as[asr::IWDP] = 1.0 / t.kernel->w(as[asr::DP], h);
+}
+
+// One interaction a <-> b of two records at squared distance rsq with the
+// pair's smoothing length hij: adds to ca (on a) and cb (on b). ra, rb: the
+// artificial-stress records (STRENGTH == 2 only). STRENGTH: 0 no deviatoric
+// stress, 1 with it, 2 with it and the artificial stress. The force on b is
+// minus the force on a; the energy rates balance the work of the force
+// (conservation to round-off, tests/cpp/test_sph_pair.cpp).
+template <int DENS, int VISC, int HEAT, int STRENGTH>
+inline void sph_pair(const PairTerms &t, const double *a, const double *b, double rsq, double hij,
+                     double *ca, double *cb, const double *ra, const double *rb)
+{
+  const CubicSpline &kern = *t.kernel;
+  const double r = std::sqrt(rsq);
+  const double inv_r = 1.0 / r;
+  // equal smoothing lengths (the common case) reuse the atom's 1/h
+  const double inv_h = a[rec::H] == b[rec::H] ? a[rec::IH] : 1.0 / hij;
+  const double fw = kern.grad_over_r_inv(r, inv_r, hij, inv_h);
+  const double dx[3] = {a[rec::X] - b[rec::X], a[rec::X + 1] - b[rec::X + 1], a[rec::X + 2] - b[rec::X + 2]};
+  const double g[3] = {dx[0] * fw, dx[1] * fw, dx[2] * fw};    // grad_a W_ab
+  const double dv[3] = {a[rec::V] - b[rec::V], a[rec::V + 1] - b[rec::V + 1], a[rec::V + 2] - b[rec::V + 2]};
+  const double vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
+  const double vdotg = fw * vdotr;
+  const double ma = a[rec::M], mb = b[rec::M];
+
+  // density rate: eq. (24) m_b v_ab . grad W, or eq. (19) rho_a V_b v_ab . grad W
+  if (DENS == CONTINUITY_VOLUME) {
+    ca[acc::DRHO] += a[rec::RHO] * b[rec::VOL] * vdotg;
+    cb[acc::DRHO] += b[rec::RHO] * a[rec::VOL] * vdotg;
+  } else {
+    ca[acc::DRHO] += mb * vdotg;
+    cb[acc::DRHO] += ma * vdotg;
+  }
+
+  double visc = 0.0;
+  if (VISC)
+    visc = monaghan_pi(vdotr, rsq, hij, 0.5 * (a[rec::C] + b[rec::C]), 0.5 * (a[rec::RHO] + b[rec::RHO]),
+                       t.alpha, t.beta, t.eps_visc);
+
+  // momentum, eq. (20):
+  // f_a = -m_a m_b [(P_a/rho_a^2 + P_b/rho_b^2 + Pi) g - (S_a/rho_a^2 + S_b/rho_b^2) g]
+  // With eq. (19)'s density rate the weights are 1/(rho_a rho_b) instead
+  // of 1/rho^2 (qa = rho_a/rho_b turns P_a/rho_a^2 into P_a/(rho_a rho_b)):
+  // f_a = -V_a V_b (P_a + P_b) g, and de_a = (P_a/rho_a^2) drho_a per
+  // particle, so the energy equation matches the density rate at a
+  // material interface as eq. (24)'s weights do for eq. (24).
+  const double qa = DENS == CONTINUITY_VOLUME ? a[rec::RHO] * b[rec::IRHO] : 1.0;
+  const double qb = DENS == CONTINUITY_VOLUME ? b[rec::RHO] * a[rec::IRHO] : 1.0;
+  const double pa = a[rec::PR2] * qa, pb = b[rec::PR2] * qb;
+  const double iso = pa + pb + visc;
+  const double mm = ma * mb;
+  double fa[3] = {-mm * iso * g[0], -mm * iso * g[1], -mm * iso * g[2]};
+  double wa = pa * vdotg, wb = pb * vdotg;    // work terms of eq. (21)
+  if (STRENGTH) {
+    // (S_a/rho_a^2 + S_b/rho_b^2) g for the force
+    double tsum[6], tg[3];
+    double taq[6], tbq[6];
+    for (int k = 0; k < 6; k++) {
+      taq[k] = a[rec::T + k] * qa;
+      tbq[k] = b[rec::T + k] * qb;
+      tsum[k] = taq[k] + tbq[k];
+    }
+    tdot(tsum, g, tg);
+    for (int k = 0; k < 3; k++) fa[k] += mm * tg[k];
+    // dv (x) g serves the work terms S : (dv (x) g) and the velocity
+    // gradient L^ab = sum V_j (v_j - v_i)^a grad^b W_ij (eq. 36)
+    double dvg[9];
+    for (int aa = 0; aa < 3; aa++)
+      for (int bb = 0; bb < 3; bb++) dvg[3 * aa + bb] = dv[aa] * g[bb];
+    const double *ta = taq, *tb = tbq;
+    const double sxy = dvg[1] + dvg[3], sxz = dvg[2] + dvg[6], syz = dvg[5] + dvg[7];
+    wa -= ta[0] * dvg[0] + ta[1] * dvg[4] + ta[2] * dvg[8] + ta[3] * sxy + ta[4] * sxz + ta[5] * syz;
+    wb -= tb[0] * dvg[0] + tb[1] * dvg[4] + tb[2] * dvg[8] + tb[3] * sxy + tb[4] * sxz + tb[5] * syz;
+    const double va = a[rec::VOL], vb = b[rec::VOL];
+    for (int k = 0; k < 9; k++) {
+      ca[acc::L + k] -= vb * dvg[k];
+      cb[acc::L + k] -= va * dvg[k];
+    }
+    if (STRENGTH == 2 && ra[asr::ON] + rb[asr::ON] > 0.0) {
+      // artificial stress (Gray, Monaghan and Swift 2001, eq. 4.10): the
+      // pair's R_a + R_b weighted by f^n, f = W(r)/W(dp), repels particles
+      // that tension pulls closer than their spacing; its work, split
+      // half and half, keeps the total energy conserved. (A pair of two
+      // particles without tension has R = 0: skipped.)
+      const double iwd = ra[asr::DP] == rb[asr::DP] && a[rec::H] == b[rec::H]
+          ? ra[asr::IWDP]    // the common case: the particle's own 1/W(dp)
+          : 1.0 / kern.w(0.5 * (ra[asr::DP] + rb[asr::DP]), hij);
+      const double fr = kern.w(r, hij) * iwd;
+      double fn = fr;
+      for (int k = 1; k < t.astress_n; k++) fn *= fr;
+      double tr[6], trg[3];
+      for (int k = 0; k < 6; k++) tr[k] = (ra[k] + rb[k]) * fn;
+      tdot(tr, g, trg);
+      for (int k = 0; k < 3; k++) fa[k] += mm * trg[k];
+      const double was =
+          -0.5 * (tr[0] * dvg[0] + tr[1] * dvg[4] + tr[2] * dvg[8] + tr[3] * sxy + tr[4] * sxz + tr[5] * syz);
+      wa += was;
+      wb += was;
+    }
+  }
+  for (int k = 0; k < 3; k++) {
+    ca[acc::F + k] += fa[k];
+    cb[acc::F + k] -= fa[k];
+  }
+
+  // energy, eq. (21) with viscous heating:
+  // de_a = m_b [sigma_a/rho_a^2 : v_ab (x) g + Pi/2 v_ab . g]
+  const double vh = 0.5 * visc * vdotg;
+  ca[acc::DE] += mb * (wa + vh);
+  cb[acc::DE] += ma * (wb + vh);
+
+  if (HEAT) {
+    // eq. (28) with the missing m_j restored (physics notes)
+    const double hp = heat_pair(0.5 * (a[rec::XI] + b[rec::XI]), 0.5 * (a[rec::RHO] + b[rec::RHO]), fw * rsq,
+                                rsq, hij, t.eps_heat);
+    ca[acc::DE] += mb * hp * (a[rec::E] - b[rec::E]);
+    cb[acc::DE] += ma * hp * (b[rec::E] - a[rec::E]);
+  }
+}
+
+}    // namespace magi
+
+#endif

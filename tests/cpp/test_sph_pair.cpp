@@ -1,0 +1,231 @@
+// One SPH pair interaction (physics/sph_pair.h) and its mirror images
+// (physics/mirror.h): per pair, the force is antisymmetric, the energy
+// rates balance the work of the force, the rates do not depend on a common
+// velocity, heat flows from hot to cold, and an image interaction seen from
+// the other particle equals the reflected one.
+#include "physics/mirror.h"
+#include "physics/sph_pair.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace magi;
+
+namespace {
+
+struct Particle {
+  double x[3], v[3], m, rho, p, c, e, h, divv, s[6];
+};
+
+Particle random_particle(std::mt19937 &gen, double h)
+{
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Particle q;
+  for (double &k : q.x) k = 0.6 * h * u(gen);
+  for (double &k : q.v) k = u(gen);
+  q.m = 1.0 + 0.3 * u(gen);
+  q.rho = 2.0 + 0.5 * u(gen);
+  q.p = u(gen);    // tension or compression
+  q.c = 1.5 + 0.5 * u(gen);
+  q.e = 1.0 + 0.5 * u(gen);
+  q.h = h * (1.0 + 0.1 * u(gen));
+  q.divv = u(gen);
+  for (double &k : q.s) k = 0.5 * u(gen);
+  return q;
+}
+
+struct Records {
+  double w[rec::SIZE], as[asr::SIZE];
+};
+
+Records records(const PairTerms &t, const Particle &q)
+{
+  Records r{};
+  fill_record<1, 2>(t, r.w, q.x, q.v, q.m, q.rho, q.p, q.c, q.e, q.h, q.divv, q.s, 1.0);
+  fill_astress(t, r.as, q.s, q.p, q.rho, q.m, 0.0, q.h);
+  return r;
+}
+
+PairTerms terms(const CubicSpline &k)
+{
+  PairTerms t;
+  t.kernel = &k;
+  t.alpha = 0.75;
+  t.beta = 1.5;
+  t.eps_visc = 0.1;
+  t.g1 = 0.5;
+  t.g2 = 1.0;
+  t.eps_heat = 0.1;
+  t.astress_eps = 0.3;
+  t.astress_n = 4;
+  return t;
+}
+
+// every term on: viscosity, heat, strength with the artificial stress
+template <int DENS> void interact(const PairTerms &t, const Records &a, const Records &b, double *ca, double *cb)
+{
+  double rsq = 0.0;
+  for (int k = 0; k < 3; k++) rsq += (a.w[rec::X + k] - b.w[rec::X + k]) * (a.w[rec::X + k] - b.w[rec::X + k]);
+  const double hij = 0.5 * (a.w[rec::H] + b.w[rec::H]);
+  for (int k = 0; k < acc::SIZE; k++) ca[k] = cb[k] = 0.0;
+  sph_pair<DENS, 1, 1, 2>(t, a.w, b.w, rsq, hij, ca, cb, a.as, b.as);
+}
+
+template <int DENS> void check_balance()
+{
+  const CubicSpline kern(3);
+  const PairTerms t = terms(kern);
+  std::mt19937 gen(7 + DENS);
+  int approaching = 0;
+  for (int trial = 0; trial < 500; trial++) {
+    const Particle pa = random_particle(gen, 1.0), pb = random_particle(gen, 1.0);
+    const Records a = records(t, pa), b = records(t, pb);
+    double ca[acc::SIZE], cb[acc::SIZE];
+    interact<DENS>(t, a, b, ca, cb);
+    double dvdx = 0.0, power = 0.0, scale = 0.0;
+    for (int k = 0; k < 3; k++) {
+      // momentum: the force on b is exactly minus the force on a
+      EXPECT_EQ(cb[acc::F + k], -ca[acc::F + k]);
+      power += ca[acc::F + k] * (pa.v[k] - pb.v[k]);
+      scale += std::fabs(ca[acc::F + k] * (pa.v[k] - pb.v[k]));
+      dvdx += (pa.v[k] - pb.v[k]) * (pa.x[k] - pb.x[k]);
+    }
+    approaching += dvdx < 0.0;
+    // energy: the work of the pair force goes into the two energies
+    const double de = pa.m * ca[acc::DE] + pb.m * cb[acc::DE];
+    scale += std::fabs(pa.m * ca[acc::DE]) + std::fabs(pb.m * cb[acc::DE]);
+    EXPECT_NEAR(power + de, 0.0, 1e-13 * scale) << "trial " << trial;
+  }
+  EXPECT_GT(approaching, 100);    // the viscosity was exercised
+}
+
+}    // namespace
+
+TEST(SphPair, MomentumAndEnergyBalanceEq24)
+{
+  check_balance<CONTINUITY>();
+}
+
+TEST(SphPair, MomentumAndEnergyBalanceEq19)
+{
+  check_balance<CONTINUITY_VOLUME>();
+}
+
+TEST(SphPair, RatesIndependentOfCommonVelocity)
+{
+  const CubicSpline kern(3);
+  const PairTerms t = terms(kern);
+  std::mt19937 gen(3);
+  for (int trial = 0; trial < 100; trial++) {
+    Particle pa = random_particle(gen, 1.0), pb = random_particle(gen, 1.0);
+    double c0a[acc::SIZE], c0b[acc::SIZE], c1a[acc::SIZE], c1b[acc::SIZE];
+    interact<CONTINUITY>(t, records(t, pa), records(t, pb), c0a, c0b);
+    for (int k = 0; k < 3; k++) {
+      pa.v[k] += 10.0 * (k + 1);
+      pb.v[k] += 10.0 * (k + 1);
+    }
+    interact<CONTINUITY>(t, records(t, pa), records(t, pb), c1a, c1b);
+    for (int k = 0; k < acc::L + 9; k++) {
+      EXPECT_NEAR(c1a[k], c0a[k], 1e-11 * (1.0 + std::fabs(c0a[k])));
+      EXPECT_NEAR(c1b[k], c0b[k], 1e-11 * (1.0 + std::fabs(c0b[k])));
+    }
+  }
+}
+
+TEST(SphPair, HeatFlowsFromHotToCold)
+{
+  const CubicSpline kern(2);
+  PairTerms t = terms(kern);
+  Particle pa{}, pb{};
+  pa.x[0] = 0.0, pb.x[0] = 0.7;
+  pa.m = pb.m = 1.0;
+  pa.rho = pb.rho = 1.0;
+  pa.c = pb.c = 1.0;
+  pa.h = pb.h = 1.0;
+  pa.e = 2.0, pb.e = 1.0;    // at rest, no pressure, no stress: only heat
+  const Records a = records(t, pa), b = records(t, pb);
+  double ca[acc::SIZE] = {0.0}, cb[acc::SIZE] = {0.0};
+  sph_pair<CONTINUITY, 1, 1, 0>(t, a.w, b.w, 0.49, 1.0, ca, cb, nullptr, nullptr);
+  EXPECT_LT(ca[acc::DE], 0.0);
+  EXPECT_GT(cb[acc::DE], 0.0);
+  EXPECT_DOUBLE_EQ(pa.m * ca[acc::DE] + pb.m * cb[acc::DE], 0.0);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(ca[acc::F + k], 0.0);
+  // without wall heating nothing changes
+  double da[acc::SIZE] = {0.0}, db[acc::SIZE] = {0.0};
+  sph_pair<CONTINUITY, 1, 0, 0>(t, a.w, b.w, 0.49, 1.0, da, db, nullptr, nullptr);
+  EXPECT_EQ(da[acc::DE], 0.0);
+}
+
+TEST(SphPair, CompressionHeatsAndRaisesDensity)
+{
+  // two particles approaching: density rises, a gas under pressure is
+  // pushed apart and heated
+  const CubicSpline kern(3);
+  const PairTerms t = terms(kern);
+  Particle pa{}, pb{};
+  pa.x[0] = 0.0, pb.x[0] = 1.0;
+  pa.v[0] = 1.0, pb.v[0] = -1.0;
+  pa.m = pb.m = pa.rho = pb.rho = pa.c = pb.c = pa.h = pb.h = 1.0;
+  pa.p = pb.p = 1.0;
+  const Records a = records(t, pa), b = records(t, pb);
+  double ca[acc::SIZE] = {0.0}, cb[acc::SIZE] = {0.0};
+  sph_pair<CONTINUITY, 1, 0, 0>(t, a.w, b.w, 1.0, 1.0, ca, cb, nullptr, nullptr);
+  EXPECT_GT(ca[acc::DRHO], 0.0);
+  EXPECT_DOUBLE_EQ(ca[acc::DRHO], cb[acc::DRHO]);
+  EXPECT_LT(ca[acc::F], 0.0);    // a is pushed back, away from b
+  EXPECT_GT(ca[acc::DE], 0.0);
+  EXPECT_DOUBLE_EQ(ca[acc::DE], cb[acc::DE]);
+}
+
+TEST(Mirror, ImageInteractionSeenFromTheOtherSide)
+{
+  // the pair loop adds to b the reflection of what b's image gets from a;
+  // that must equal what b gets from a's image directly
+  const CubicSpline kern(3);
+  const PairTerms t = terms(kern);
+  MirrorPlanes mp;
+  mp.planes = {{0, -0.3, 1}, {1, 0.2, -1}, {2, 0.05, 1}};
+  std::mt19937 gen(11);
+  for (int P = 1; P < 8; P++)
+    for (int trial = 0; trial < 50; trial++) {
+      const Records a = records(t, random_particle(gen, 1.0)), b = records(t, random_particle(gen, 1.0));
+      Records ib = b, ia = a;
+      mp.reflect_record<2>(b.w, P, ib.w);
+      mp.reflect_astress(b.as, P, ib.as);
+      mp.reflect_record<2>(a.w, P, ia.w);
+      mp.reflect_astress(a.as, P, ia.as);
+      double ca[acc::SIZE], cib[acc::SIZE], cia[acc::SIZE], cb[acc::SIZE];
+      interact<CONTINUITY>(t, a, ib, ca, cib);
+      double seen[acc::SIZE] = {0.0};
+      mp.add_reflected<2>(cib, P, seen);
+      interact<CONTINUITY>(t, ia, b, cia, cb);
+      for (int k = 0; k < acc::L + 9; k++) EXPECT_NEAR(seen[k], cb[k], 1e-12 * (1.0 + std::fabs(cb[k])));
+      // and a feels b's image as a's image feels b, reflected
+      double back[acc::SIZE] = {0.0};
+      mp.add_reflected<2>(cia, P, back);
+      for (int k = 0; k < acc::L + 9; k++) EXPECT_NEAR(back[k], ca[k], 1e-12 * (1.0 + std::fabs(ca[k])));
+    }
+}
+
+TEST(Mirror, MaskDistanceAndMovingPlanes)
+{
+  MirrorPlanes mp;
+  mp.planes = {{0, 0.0, 1}, {2, 5.0, -1}};
+  const double x[3] = {0.5, 9.0, 4.0};
+  EXPECT_EQ(mp.mask(x, 0.6), 1);
+  EXPECT_EQ(mp.mask(x, 1.1), 3);
+  EXPECT_EQ(mp.mask(x, 0.4), 0);
+  // the image of x in both planes is (-0.5, 9, 6): distance 2 from x... in z
+  // and 1 in x
+  EXPECT_DOUBLE_EQ(mp.image_distsq(x, x, 3), 1.0 + 4.0);
+  const double v[3] = {0.0, 1.0, -2.0};
+  EXPECT_EQ(mp.moving(v), 2);
+  // M S M: xy and xz change sign for a plane normal to x
+  double s[6] = {1, 2, 3, 4, 5, 6};
+  MirrorPlanes::reflect_offdiag(s, 0);
+  EXPECT_EQ(s[3], -4);
+  EXPECT_EQ(s[4], -5);
+  EXPECT_EQ(s[5], 6);
+}
