@@ -1,5 +1,5 @@
 """Hypervelocity impact (examples/hvi, report Figure 3): the reference
-functions, the analysis on synthetic particle sets, the case's two layers as
+shock physics (magisph.analysis.shock), the analysis on synthetic particle sets, the case's two layers as
 a planar impact against the impedance match, and the reduced 3-D case
 through the magisph command line."""
 
@@ -11,75 +11,75 @@ import numpy as np
 import pytest
 
 from magisph import cli
-from magisph.analysis import hvi
-
-CU, AL = hvi.MATERIALS["Cu"], hvi.MATERIALS["Al"]
+from magisph.analysis import hvi, shock
+from magisph.materials import ALUMINIUM_HVI as AL
+from magisph.materials import COPPER_HVI as CU
 
 
 # ---------------------------------------------------------------- references
 
 def test_impedance_match_solves_the_jump_conditions():
     # one material on itself: the interface moves at half the impact speed
-    same = hvi.impedance_match(4.0, AL, AL)
+    same = shock.impedance_match(4.0, AL, AL)
     assert same["u"] == pytest.approx(2.0, rel=1e-12)
     assert same["P"] == pytest.approx(2.70 * (5.3 + 1.5 * 2.0) * 2.0, rel=1e-12)
     # Cu on Al at 5.55 km/s: the equal-pressure condition is a quadratic in u
     # (rho_a (C_a + S_a u) u = rho_c (C_c + S_c (v0 - u)) (v0 - u)); its root
     # in (0, v0), found here by numpy, against the bisection of the module
     v0 = 5.55
-    a = AL["rho0"] * AL["s"] - CU["rho0"] * CU["s"]
-    b = AL["rho0"] * AL["c0"] + CU["rho0"] * (CU["c0"] + 2.0 * CU["s"] * v0)
-    c = -CU["rho0"] * (CU["c0"] + CU["s"] * v0) * v0
+    a = AL.rho0 * AL.s - CU.rho0 * CU.s
+    b = AL.rho0 * AL.c0 + CU.rho0 * (CU.c0 + 2.0 * CU.s * v0)
+    c = -CU.rho0 * (CU.c0 + CU.s * v0) * v0
     roots = [r.real for r in np.roots([a, b, c]) if 0 < r.real < v0]
     assert len(roots) == 1
-    im = hvi.impedance_match(v0, CU, AL)
+    im = shock.impedance_match(v0, CU, AL, thickness=hvi.T_BUMPER)
     assert im["u"] == pytest.approx(roots[0], rel=1e-10)
-    assert im["P"] == pytest.approx(CU["rho0"] * (CU["c0"] + CU["s"] * (v0 - im["u"])) * (v0 - im["u"]), rel=1e-10)
-    assert im["t_breakout"] == pytest.approx(2.87 / (AL["c0"] + AL["s"] * im["u"]), rel=1e-10)
+    assert im["P"] == pytest.approx(CU.rho0 * (CU.c0 + CU.s * (v0 - im["u"])) * (v0 - im["u"]), rel=1e-10)
+    assert im["t_breakout"] == pytest.approx(2.87 / (AL.c0 + AL.s * im["u"]), rel=1e-10)
 
 
 def test_solver_hugoniot_and_free_surface_limits():
     # the solver's cubic P_H is the linear Hugoniot to third order in eta:
     # equal at weak shocks, 2.2 % low at this impact's aluminium state
     weak = 0.02
-    assert hvi.hugoniot_pressure(weak, AL, "poly") == pytest.approx(hvi.hugoniot_pressure(weak, AL), rel=1e-4)
+    assert shock.hugoniot_pressure(weak, AL, "poly") == pytest.approx(shock.hugoniot_pressure(weak, AL), rel=1e-4)
     ref = hvi.references()
     assert ref["poly"]["P"] / ref["linear"]["P"] - 1.0 == pytest.approx(-0.022, abs=0.002)
     # a weak shock releases along its own Hugoniot: free surface at 2 up
-    assert hvi.free_surface_velocity(weak, AL) == pytest.approx(2.0 * weak, rel=1e-3)
-    assert hvi.free_surface_velocity(weak, AL, "poly") == pytest.approx(2.0 * weak, rel=1e-3)
+    assert shock.free_surface_velocity(weak, AL) == pytest.approx(2.0 * weak, rel=1e-3)
+    assert shock.free_surface_velocity(weak, AL, "poly") == pytest.approx(2.0 * weak, rel=1e-3)
 
 
 def test_solver_eos_is_exact_on_its_hugoniot_and_its_release():
     # the solver's Mie-Gruneisen form gives P = P_H on its own Hugoniot
     # (e = e_H = P_H eta / (2 rho0 (1 + eta))) for any Gamma0
     for eta in (0.05, 0.3, 0.54, 0.9):
-        ph = float(hvi.poly_hugoniot(eta, AL["rho0"], AL["c0"], AL["s"]))
-        e_h = ph * eta / (2.0 * AL["rho0"] * (1.0 + eta))
+        ph = float(shock.poly_hugoniot(eta, AL.rho0, AL.c0, AL.s))
+        e_h = ph * eta / (2.0 * AL.rho0 * (1.0 + eta))
         for gamma in (0.0, 1.0, 1.97):
-            p, c2 = hvi.solver_eos(AL["rho0"] * (1.0 + eta), e_h, AL, gamma)
+            p, c2 = shock.solver_eos(AL.rho0 * (1.0 + eta), e_h, AL, gamma)
             assert p == pytest.approx(ph, rel=1e-12)
             assert c2 > 0.0
     # expanded branch: rho0 C0^2 eta + Gamma0 rho0 x (2 - x) e, x = rho/rho0
-    p, _ = hvi.solver_eos(0.5 * AL["rho0"], 2.0, AL, 1.97)
-    assert p == pytest.approx(-0.5 * AL["rho0"] * AL["c0"] ** 2 + 1.97 * AL["rho0"] * 0.75 * 2.0, rel=1e-12)
+    p, _ = shock.solver_eos(0.5 * AL.rho0, 2.0, AL, 1.97)
+    assert p == pytest.approx(-0.5 * AL.rho0 * AL.c0 ** 2 + 1.97 * AL.rho0 * 0.75 * 2.0, rel=1e-12)
     # P and c continuous at rho0 for a hot state
-    above = hvi.solver_eos(AL["rho0"] * (1 + 1e-9), 5.0, AL, 1.97)
-    below = hvi.solver_eos(AL["rho0"] * (1 - 1e-9), 5.0, AL, 1.97)
+    above = shock.solver_eos(AL.rho0 * (1 + 1e-9), 5.0, AL, 1.97)
+    below = shock.solver_eos(AL.rho0 * (1 - 1e-9), 5.0, AL, 1.97)
     assert above == pytest.approx(below, rel=1e-6)
     ref = hvi.references()
     u = ref["poly"]["u"]
     # with Gamma0 = 0 the isentrope is P = P_H(rho): the release integral
     # along the Hugoniot (free_surface_velocity, trapezoid on 4000 points)
-    assert hvi.release_velocity(u, AL, 0.0) == pytest.approx(ref["poly"]["u_free_surface"], rel=1e-5)
+    assert shock.release_velocity(u, AL, 0.0) == pytest.approx(ref["poly"]["u_free_surface"], rel=1e-5)
     # a weak shock releases at 2 up for any Gamma0 (the isentrope and the
     # Hugoniot agree to second order in the compression)
-    assert hvi.release_velocity(0.02, AL, 1.97) == pytest.approx(0.04, rel=1e-3)
+    assert shock.release_velocity(0.02, AL, 1.97) == pytest.approx(0.04, rel=1e-3)
     # this impact's aluminium with Steinberg's 1.97: hotter than the cold
     # curve, it releases faster (7.72 against 7.24 km/s); more steps do not
     # change it (RK4 in rho)
-    fast = hvi.release_velocity(u, AL, 1.97)
-    assert fast == pytest.approx(hvi.release_velocity(u, AL, 1.97, n=4000), rel=1e-6)
+    fast = shock.release_velocity(u, AL, 1.97)
+    assert fast == pytest.approx(shock.release_velocity(u, AL, 1.97, n=4000), rel=1e-6)
     assert fast == pytest.approx(7.723, abs=0.001)
     assert hvi.references(gamma_al=1.97)["poly"]["u_free_surface_eos"] == fast
 

@@ -1,5 +1,5 @@
 """Noh implosion: the exact solution module, and a reduced 2-D run through
-the magisph command line (run, MDAnalysis dump reading, metrics, figure)."""
+the magisph command line (run, dump reading, metrics, figure)."""
 
 from __future__ import annotations
 

@@ -6,8 +6,9 @@
 CASE is one of the input scripts under examples/ (see CASES below).
 `run` copies examples/<case>/in.<CASE> into the run folder and runs it with
 the venv's lmp (under mpirun for --np > 1), showing simulated time and ETA;
-`analyze` reads the final dump with MDAnalysis, writes metrics JSON and a
-PNG figure, and prints where they are.
+`analyze` reads the dumps and logs (magisph.io), writes metrics JSON and
+PNG figures (magisph.analysis.<case>, magisph.plots), and prints where
+they are.
 """
 
 from __future__ import annotations
@@ -23,12 +24,17 @@ import time
 from pathlib import Path
 
 from . import env
+from .analysis import hvi, noh, shocktube, taylor
+from .io import CpuMeter, cpu_seconds
+
+# the analysis module of each case's "analysis" name
+ANALYSES = {"hvi": hvi, "noh": noh, "shocktube": shocktube, "taylor": taylor}
 
 # Each case: the examples/ folder, its input scripts ("inputs", default
 # in.<case>; a stock-LAMMPS comparison runs after the MAGI script, from the
 # same driver and with the same --var overrides), the analysis module
-# (python/magisph/analysis/<name>.py, whose analyze(case, outdir, info,
-# **options) writes the figures and returns the metrics), the index variable
+# (ANALYSES: python/magisph/analysis/<name>.py, whose analyze(case, outdir,
+# info, **options) writes the figures and returns the metrics), the index variable
 # that --resolution sets, and the metrics printed after a run.
 CASES = {
     "noh1d": {"folder": "noh", "analysis": "noh", "options": {"dim": 1}, "resolution": "dx"},
@@ -61,28 +67,6 @@ def progress(t: float, tend: float, start: float, width: int = 30) -> str:
     bar = "#" * int(frac * width) + "." * (width - int(frac * width))
     eta_s = f"{eta:6.0f} s" if eta == eta else "     ? s"
     return f"\r  t = {t:10.4g} / {tend:g} [{bar}] {100 * frac:5.1f} %  elapsed {elapsed:6.0f} s  ETA {eta_s}"
-
-
-class CpuMeter:
-    """Cost in core-seconds, robust to a loaded machine: LAMMPS's loop time
-    times its "% CPU use" times the ranks, summed over the runs of a log
-    fed line by line."""
-
-    def __init__(self):
-        self.total, self._loop = 0.0, None
-
-    def feed(self, line: str) -> bool:
-        """Take one output line; True if it was a loop-time or CPU-use line."""
-        m = re.match(r"Loop time of (\S+) on (\d+) procs", line)
-        if m:
-            self._loop = float(m.group(1)) * int(m.group(2))
-            return True
-        m = re.match(r"\s*([\d.]+)% CPU use with", line)
-        if m and self._loop is not None:
-            self.total += self._loop * float(m.group(1)) / 100.0
-            self._loop = None
-            return True
-        return False
 
 
 def run_script(script: Path, outdir: Path, nprocs: int, overrides: dict[str, str], quiet: bool = False,
@@ -166,65 +150,15 @@ def run(case: str, outdir: Path, nprocs: int, overrides: dict[str, str], quiet: 
     return info
 
 
-def cpu_seconds(log: Path) -> float:
-    """Core-seconds of the runs in a LAMMPS log (loop time x % CPU x ranks)."""
-    if not log.exists():
-        return float("nan")
-    meter = CpuMeter()
-    for line in log.read_text().splitlines():
-        meter.feed(line)
-    return meter.total
-
-
-def box_lower_corners(path: Path) -> list[list[float]]:
-    """Lower box corner (xlo, ylo, zlo) of every frame of a dump file."""
-    out = []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("ITEM: BOX BOUNDS"):
-                out.append([float(next(f).split()[0]) for _ in range(3)])
-    return out
-
-
-def read_dump(path: Path, columns=("c_q[1]", "c_q[2]"), names=("rho", "e"), frame: int = -1):
-    """Positions, velocities, ids, types and extra per-atom columns of one
-    frame of a LAMMPS custom dump, read with MDAnalysis.
-
-    MDAnalysis moves the box's lower corner to the origin; positions here
-    are LAMMPS's own (the corner is added back), so shrink-wrapped boxes
-    with negative bounds read right."""
-    import warnings
-
-    import MDAnalysis as mda
-    import numpy as np
-
-    with warnings.catch_warnings():
-        # a dump has no masses or time unit; neither is used here
-        warnings.simplefilter("ignore", UserWarning)
-        u = mda.Universe(str(path), format="LAMMPSDUMP", additional_columns=list(columns),
-                         lammps_coordinate_convention="unscaled")
-        ts = u.trajectory[frame]
-    lo = np.array(box_lower_corners(path)[ts.frame])
-    out = {"x": np.array(ts.positions, dtype=float) + lo, "v": np.array(ts.velocities, dtype=float),
-           "id": np.array(u.atoms.ids, dtype=int), "type": np.array(u.atoms.types, dtype=int),
-           "step": int(ts.data.get("step", ts.frame))}
-    for col, name in zip(columns, names):
-        out[name] = np.array(ts.data[col], dtype=float)
-    return out
-
-
 def analyze(case: str, outdir: Path) -> dict:
     """Run the case's analysis on a finished run folder; metrics JSON is
     written to outdir/CASE.json and returned."""
-    import importlib
-
     import matplotlib
 
     matplotlib.use("Agg")
     spec = CASES[case]
     info = json.loads((outdir / "run.json").read_text())
-    module = importlib.import_module(f".analysis.{spec['analysis']}", __package__)
-    m = module.analyze(case, outdir, info, **spec.get("options", {}))
+    m = ANALYSES[spec["analysis"]].analyze(case, outdir, info, **spec.get("options", {}))
     cpu = info.get("cpu_s")
     if cpu is None:      # a run folder written before run.json recorded it
         log = next(iter(info["runs"].values()))["log"] if "runs" in info else "log.lammps"

@@ -10,7 +10,11 @@ the density is (1 + t/r)^(d - 1).
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
+
+from .. import io, plots
 
 
 def shock_radius(t: float, gamma: float = 5.0 / 3.0) -> float:
@@ -85,34 +89,17 @@ SUMMARY = ("plateau_mean", "plateau_error", "shock_radius", "exact_shock_radius"
 def analyze(case: str, outdir, info: dict, dim: int) -> dict:
     """`magisph analyze noh<d>d`: metrics of the final dump and the report's
     Figure 1 (density of every particle against radius, with the exact curve)."""
-    from pathlib import Path
-
-    import matplotlib.pyplot as plt
-
-    from ..cli import read_dump
-
     outdir = Path(outdir)
     variables = info["variables"]
-    data = read_dump(outdir / f"dump.{case}.final")
+    data = io.read_particles(outdir / f"dump.{case}.final", ("c_q[1]", "c_q[2]"), ("rho", "e"))
     r = np.linalg.norm(data["x"][:, :dim], axis=1)
     t = float(variables["T"])
     h = float(variables["hfac"]) * float(variables["dx"])
     m = metrics(r, data["rho"], data["e"], t, dim, h)
 
-    fig, ax = plt.subplots(figsize=(7, 4.5))
-    ax.plot(r, data["rho"], ".", ms=2, alpha=0.5, label=f"MAGI-SPH, {info['natoms']} particles")
-    rr = np.linspace(1e-3, r.max(), 2000)
-    ax.plot(rr, density(rr, t, dim), "k-", lw=1.2, label="exact (Noh)")
-    ax.set_xlabel("radius")
-    ax.set_ylabel("density")
-    ax.set_title(f"Noh implosion, {dim}-D, t = {t:g}: plateau {m.get('plateau_mean', float('nan')):.2f} "
-                 f"(exact {post_shock_density(dim):g})")
-    ax.set_ylim(0, 1.25 * post_shock_density(dim))
-    ax.legend(loc="upper right")
-    fig.tight_layout()
     png = outdir / f"{case}.png"
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    plots.noh_figure(png, r, data["rho"], t, dim, lambda rr: density(rr, t, dim), post_shock_density(dim),
+                     m.get("plateau_mean", float("nan")), info["natoms"])
     m["figures"] = [str(png)]
     m["summary"] = list(SUMMARY)
     return m

@@ -39,6 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
+from .. import io, plots
 from . import riemann
 
 PROBLEMS = {"sod": riemann.SOD, "lammps": riemann.LAMMPS_TUBE}
@@ -57,7 +58,7 @@ def exact(problem: str, x, t: float, x0: float = 0.0, table: Path | None = None)
     spec = PROBLEMS[problem]
     x = np.asarray(x, dtype=float)
     if problem == "lammps" and table is not None and abs(t - 20.0) < 1e-9:
-        ex = np.loadtxt(table)
+        ex = io.read_table(table)
         return tuple(np.interp(x - x0, ex[:, 0], ex[:, c]) for c in (1, 2, 3))
     return riemann.sample(x, t, spec["left"], spec["right"], spec["gamma"], x0=x0)
 
@@ -66,13 +67,11 @@ def load(dump: Path, stock: bool, gamma: float = 1.4) -> dict:
     """x, rho, u, p (and e per mass) of the particles in a final dump of
     in.*_magi (rho, e per mass) or in.*_stock (LAMMPS SPH's esph is internal
     energy per particle: divided by the particle's mass)."""
-    from ..cli import read_dump
-
     if stock:
-        d = read_dump(dump, columns=("mass", "c_rhoatom", "c_ieatom"), names=("mass", "rho", "esph"))
+        d = io.read_particles(dump, columns=("mass", "c_rhoatom", "c_ieatom"), names=("mass", "rho", "esph"))
         e = d["esph"] / d["mass"]
     else:
-        d = read_dump(dump, columns=("mass", "c_q[1]", "c_q[2]"), names=("mass", "rho", "e"))
+        d = io.read_particles(dump, columns=("mass", "c_q[1]", "c_q[2]"), names=("mass", "rho", "e"))
         e = d["e"]
     return {"x": d["x"][:, 0].astype(float), "rho": d["rho"], "u": d["v"][:, 0].astype(float),
             "p": (gamma - 1.0) * d["rho"] * e, "e": e, "type": d["type"]}
@@ -140,12 +139,10 @@ def plateaus(x, values: dict, star: dict, margin_left: float, margin_right: floa
 def cpu_s(outdir: Path, run: dict) -> float | None:
     """Core-seconds of one script's run: recorded by `magisph run`, or read
     from its log for a folder written before that (None without a log)."""
-    from ..cli import cpu_seconds
-
     if run.get("cpu_s") is not None:
         return run["cpu_s"]
     log = outdir / run.get("log", "")
-    return cpu_seconds(log) if log.is_file() else None
+    return io.cpu_seconds(log) if log.is_file() else None
 
 
 def style_of(script: str) -> str:
@@ -157,8 +154,6 @@ def analyze(case: str, outdir, info: dict, problem: str) -> dict:
     """`magisph analyze sod|shocktube`: L1 errors and plateaus of every run
     of the case (the MAGI script first, the stock one second), the overlay
     figure, and per style the particles, steps, wall time and ranks."""
-    import matplotlib.pyplot as plt
-
     outdir = Path(outdir)
     spec = PROBLEMS[problem]
     out = {"problem": problem, "styles": {}}
@@ -209,34 +204,14 @@ def analyze(case: str, outdir, info: dict, problem: str) -> dict:
     out["star_exact"] = {k: star[k] for k in ("rho_left", "rho_right", "u", "p")}
     out["star_positions"] = {k: star[k] for k in ("x_tail", "x_contact", "x_shock")}
 
-    fig, axes = plt.subplots(3, 1, figsize=(7, 8.5), sharex=True)
     first = next(iter(out["styles"].values()))
     lo, hi = first["window"]
     xx = np.linspace(lo, hi, 3000)
     exx = exact(problem, xx, first["T"], first["x0"],
                 table if problem == "lammps" else None)
-    marks = {"magi": ("o", "C0"), "stock": ("x", "C3")}
-    for style, d in curves.items():
-        s = out["styles"][style]
-        label = (f"pair magi ({s.get('density', '')} density)" if style == "magi"
-                 else "sph/rhosum + sph/idealgas")
-        label += f", L1 rho {s['L1_rho']:.4f}"
-        mk, col = marks.get(style, (".", "C2"))
-        sel = (d["x"] > lo - 0.05 * (hi - lo)) & (d["x"] < hi + 0.05 * (hi - lo))
-        for ax, f in zip(axes, FIELDS):
-            ax.plot(d["x"][sel], d[f][sel], mk, ms=2.5, mfc="none", color=col, alpha=0.5, label=label)
-    for ax, f, name, e in zip(axes, FIELDS, ("density", "velocity", "pressure"), exx):
-        ax.plot(xx, e, "k-", lw=1.1, label="exact")
-        ax.set_ylabel(name)
-    axes[-1].set_xlabel("x")
-    axes[-1].set_xlim(lo, hi)
-    title = {"sod": "Sod shock tube", "lammps": "LAMMPS's shock tube"}[problem]
-    axes[0].set_title(f"{title}, t = {first['T']:g}, dx = {first['dx']:g}, {first['natoms']} particles")
-    axes[0].legend(fontsize=8, loc="upper right")
-    fig.tight_layout()
     png = outdir / f"{case}.png"
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    plots.shocktube_figure(png, out["styles"], curves, xx, exx,
+                           {"sod": "Sod shock tube", "lammps": "LAMMPS's shock tube"}[problem])
     out["figures"] = [str(png)]
     out["summary"] = [k for k in out if k.endswith(("_L1_rho", "_L1_u", "_L1_p", "_wall_s", "_steps"))]
     return out
@@ -248,8 +223,6 @@ def series(rundirs, png: Path, case: str | None = None) -> str:
     import matplotlib
 
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
     rows = []
     for d in map(Path, rundirs):
         files = [d / f"{case}.json"] if case else sorted(d.glob("*.json"))
@@ -268,28 +241,7 @@ def series(rundirs, png: Path, case: str | None = None) -> str:
         lines.append(f"| {r['case']} | {name} | {r['dx']:g} | {r['natoms']} | {r['steps']} | "
                      f"{r['wall_s']:.1f} s ({r['nprocs']}) | {cpu} | {r['L1_rho']:.4f} | {r['L1_u']:.4f} | "
                      f"{r['L1_p']:.4f} |")
-    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
-    groups = {}
-    for r in rows:
-        groups.setdefault((r["case"], r["style"]), []).append(r)
-    for ax, key, xlabel in zip(axes, ("wall_s", "cpu_s"), ("wall time, 1 rank [s]", "CPU time of the run loops [s]")):
-        for (c, style), rs in sorted(groups.items()):
-            rs = [r for r in sorted(rs, key=lambda r: -r["dx"]) if r.get(key)]
-            if not rs:
-                continue
-            label = f"{c}: " + ("pair magi" if style == "magi" else "sph/rhosum + sph/idealgas")
-            ax.loglog([r[key] for r in rs], [r["L1_rho"] for r in rs], "o-" if style == "magi" else "s--",
-                      label=label)
-            for r in rs:
-                ax.annotate(f"dx {r['dx']:g}", (r[key], r["L1_rho"]), fontsize=7,
-                            textcoords="offset points", xytext=(4, 3))
-        ax.set_xlabel(xlabel)
-        ax.grid(True, which="both", alpha=0.3)
-    axes[0].set_ylabel("L1 density error")
-    axes[0].legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
+    plots.shocktube_series_figure(rows, png)
     return "\n".join(lines)
 
 

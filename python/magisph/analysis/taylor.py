@@ -11,10 +11,11 @@ L = max z + dx/2 (the anvil is the plane z = 0), D = 2 (max r + dx/2).
 
 from __future__ import annotations
 
-import re
 from pathlib import Path
 
 import numpy as np
+
+from .. import io, plots
 
 EXPERIMENT = {"L_over_L0": 0.78, "D_over_D0": 1.80}
 REPORT = {"L_over_L0": 0.79, "D_over_D0": 1.55}
@@ -28,29 +29,6 @@ def shape(x: np.ndarray, dx: float) -> tuple[float, float]:
     (x: positions, n x 3; the rod's axis is the z axis)."""
     r = np.hypot(x[:, 0], x[:, 1])
     return float(x[:, 2].max() + 0.5 * dx), float(2.0 * (r.max() + 0.5 * dx))
-
-
-def read_thermo(log: Path) -> dict[str, np.ndarray]:
-    """Columns of every thermo block of a LAMMPS log, concatenated."""
-    cols, names, rows = None, None, []
-    for line in log.read_text().splitlines():
-        words = line.split()
-        if words[:2] == ["Step", "Time"]:
-            cols = words
-            names = names or words
-            continue
-        if line.startswith("Loop time"):
-            cols = None
-            continue
-        if cols and cols == names and len(words) == len(cols):
-            try:
-                rows.append([float(w) for w in words])
-            except ValueError:
-                cols = None
-    if not rows:
-        return {}
-    a = np.array(rows)
-    return {name: a[:, k] for k, name in enumerate(names)}
 
 
 def stop_time(t: np.ndarray, ke: np.ndarray, frac: float = 0.01) -> float:
@@ -75,40 +53,19 @@ def _style_metrics(prefix: str, x0, x1, dx, thermo, ke_col, ei_cols) -> dict:
     return out
 
 
-def profile(ax, x, eps, dx, mirror_x: bool, title: str, vmax: float, L0: float, D0: float):
-    """Side view of the rod: the particles of the slice next to the x-z
-    plane, mirrored to the full profile if the run holds the quarter rod."""
-    near = np.abs(x[:, 1]) < dx
-    px, pz, pe = x[near, 0], x[near, 2], eps[near]
-    if mirror_x:
-        px, pz, pe = np.concatenate([px, -px]), np.concatenate([pz, pz]), np.concatenate([pe, pe])
-    sc = ax.scatter(1e3 * px, 1e3 * pz, c=pe, s=6, cmap="viridis", vmin=0, vmax=vmax)
-    ax.plot(1e3 * np.array([-D0, -D0, D0, D0]) / 2, 1e3 * np.array([0, L0, L0, 0]), "k:", lw=0.8,
-            label="initial rod")
-    ax.axhline(1e3 * EXPERIMENT["L_over_L0"] * L0, color="r", lw=0.8, ls="--", label="experiment L, D")
-    for s in (-1, 1):
-        ax.plot([s * 1e3 * EXPERIMENT["D_over_D0"] * D0 / 2] * 2, [0, 2.5], "r--", lw=0.8)
-    ax.set_aspect("equal")
-    ax.set_xlabel("x (mm)")
-    ax.set_ylabel("z (mm)")
-    ax.set_title(title, fontsize=9)
-    return sc
-
-
 def analyze(case: str, outdir, info: dict) -> dict:
-    import matplotlib.pyplot as plt
-
-    from ..cli import read_dump
-
+    """`magisph analyze taylor`: the rod's final shape and energy against
+    the experiment and the report, of pair magi and (if it ran) smd/ulsph,
+    and the figure."""
     outdir = Path(outdir)
     v = info["variables"]
     dx = float(v["dx"])
     cols = ("c_q[1]", "c_q[4]")
-    first = read_dump(outdir / "dump.taylor.0", cols, ("rho", "epsp"))
-    last = read_dump(outdir / "dump.taylor.final", cols, ("rho", "epsp"))
+    first = io.read_particles(outdir / "dump.taylor.0", cols, ("rho", "epsp"))
+    last = io.read_particles(outdir / "dump.taylor.final", cols, ("rho", "epsp"))
     runs = info.get("runs", {})
     log = outdir / runs.get("in.taylor", {}).get("log", "log.taylor.lammps")
-    th = read_thermo(log) if log.exists() else {}
+    th = io.read_thermo(log) if log.exists() else {}
     m = _style_metrics("", first["x"], last["x"], dx, th, "c_g[1]", ["c_g[2]"])
     m["epsp_max"] = float(last["epsp"].max())
     m["reference_experiment"] = EXPERIMENT
@@ -117,51 +74,21 @@ def analyze(case: str, outdir, info: dict) -> dict:
     smd = None
     if (outdir / "dump.taylor_smd.final").exists():
         scols = ("c_rho", "c_epsp")
-        s0 = read_dump(outdir / "dump.taylor_smd.0", scols, ("rho", "epsp"))
-        s1 = read_dump(outdir / "dump.taylor_smd.final", scols, ("rho", "epsp"))
+        s0 = io.read_particles(outdir / "dump.taylor_smd.0", scols, ("rho", "epsp"))
+        s1 = io.read_particles(outdir / "dump.taylor_smd.final", scols, ("rho", "epsp"))
         slog = outdir / runs.get("in.taylor_smd", {}).get("log", "log.taylor_smd.lammps")
-        sth = read_thermo(slog) if slog.exists() else {}
+        sth = io.read_thermo(slog) if slog.exists() else {}
         m.update(_style_metrics("smd_", s0["x"], s1["x"], dx, sth, "KinEng", ["c_sumeint"]))
         m["smd_epsp_max"] = float(s1["epsp"].max())
         if "in.taylor_smd" in runs:
             m["smd_natoms"] = runs["in.taylor_smd"]["natoms"]
             m["smd_steps"] = runs["in.taylor_smd"]["steps"]
             m["smd_wall_s"] = runs["in.taylor_smd"]["wall_s"]
-            from ..cli import cpu_seconds
-            m["smd_cpu_s"] = runs["in.taylor_smd"].get("cpu_s") or cpu_seconds(slog)
+            m["smd_cpu_s"] = runs["in.taylor_smd"].get("cpu_s") or io.cpu_seconds(slog)
         smd = s1
 
-    vmax = max(m["epsp_max"], m.get("smd_epsp_max", 0.0))
-    panels = 2 if smd is not None else 1
-    fig, axes = plt.subplots(1, panels + 1, figsize=(4.2 * panels + 4.5, 6.2),
-                             gridspec_kw={"width_ratios": [1] * panels + [1.3]})
-    L0, D0 = m["L0"], m["D0"]
-    sc = profile(axes[0], last["x"], last["epsp"], dx, True,
-                 f"pair magi (quarter rod, 3 mirror planes)\nL/L0 = {m['L_over_L0']:.3f}, D/D0 = {m['D_over_D0']:.2f}", vmax, L0, D0)
-    if smd is not None:
-        profile(axes[1], smd["x"], smd["epsp"], dx, False,
-                f"pair smd/ulsph (full rod on its mirror image)\nL/L0 = {m['smd_L_over_L0']:.3f}, D/D0 = {m['smd_D_over_D0']:.2f}",
-                vmax, m["smd_L0"], m["smd_D0"])
-    for ax in axes[:panels]:
-        ax.set_ylim(-0.5, 1e3 * L0 * 1.02)
-        ax.set_xlim(-1e3 * D0 * 1.2, 1e3 * D0 * 1.2)
-    axes[0].legend(loc="upper right", fontsize=7)
-    fig.colorbar(sc, ax=axes[:panels], label="plastic strain", shrink=0.6)
-    ax = axes[-1]
-    if th:
-        ax.plot(1e6 * th["Time"], (th["v_zmax"] + 0.5 * dx) / L0, label="pair magi")
-    if smd is not None and sth:
-        ax.plot(1e6 * sth["Time"], (sth["v_zmax"] + 0.5 * dx) / m["smd_L0"], "--", label="pair smd/ulsph")
-    ax.axhline(EXPERIMENT["L_over_L0"], color="r", lw=0.8, ls="--", label="experiment")
-    ax.axhline(REPORT["L_over_L0"], color="gray", lw=0.8, ls=":", label="report (MAGI 1993)")
-    ax.set_xlabel("time (us)")
-    ax.set_ylabel("L / L0")
-    ax.set_title(f"Taylor impact, ARMCO iron, 221 m/s, dx = {1e3 * dx:g} mm\n"
-                 "experiment L/L0 0.78, D/D0 1.80; report 0.79, 1.55", fontsize=9)
-    ax.legend(fontsize=8)
     png = outdir / "taylor.png"
-    fig.savefig(png, dpi=120, bbox_inches="tight")
-    plt.close(fig)
+    plots.taylor_figure(png, m, last, smd, th, sth if smd is not None else {}, dx, EXPERIMENT, REPORT)
     m["figures"] = [str(png)]
     m["summary"] = list(SUMMARY)
     return m

@@ -1,0 +1,334 @@
+"""The figures of the validation cases (magisph analyze): every plot in one
+place, apart from the metrics (magisph.analysis.*), which compute what is
+drawn here. The functions take the data and the reference values they draw
+as arguments and import nothing from the analysis modules (matplotlib is
+imported where a figure is made, so importing this module costs nothing).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+# ---------------------------------------------------------------- hvi
+
+def mirror_quarter(x):
+    """The full body from the quarter x, y > 0: the four reflections."""
+    sx = np.array([1, -1, 1, -1])
+    sy = np.array([1, 1, -1, -1])
+    return np.concatenate([x * np.array([a, b, 1.0]) for a, b in zip(sx, sy)])
+
+
+HVI_COLOURS = {"Cu": "#d9541e", "Al": "#2a6fb0"}
+
+
+def hvi_side_view(frame, t: float, dx: float, png, types: dict, title: str = ""):
+    """The report's Figure 3a: the debris cloud seen from the side, coloured
+    by material. Left: projection of the whole body onto the x-z plane (a
+    radiograph's view); right: the slice |y| < 1.5 dx through the axis.
+    types: atom type of each material, {"Cu": 1, "Al": 2}."""
+    import matplotlib.pyplot as plt
+
+    x, atom_types = frame["x"], frame["type"]
+    fig, axes = plt.subplots(1, 2, figsize=(11, 6.5), sharey=True)
+    for ax, slab in zip(axes, (False, True)):
+        for name in ("Al", "Cu"):
+            sel = atom_types == types[name]
+            if slab:
+                sel &= x[:, 1] < 1.5 * dx
+            pts = x[sel]
+            xs = np.r_[pts[:, 0], -pts[:, 0]]
+            zs = np.r_[pts[:, 2], pts[:, 2]]
+            ax.scatter(xs, zs, s=1.0 if not slab else 3.0, c=HVI_COLOURS[name], lw=0, label=name, rasterized=True)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x (mm)")
+        ax.set_title("projection (radiograph view)" if not slab else f"slice |y| < {1.5 * dx:g} mm")
+    axes[0].set_ylabel("z (mm), impact along -z")
+    axes[0].legend(loc="upper right", markerscale=6)
+    fig.suptitle(title or f"debris cloud at t = {t:.2f} us")
+    fig.tight_layout()
+    fig.savefig(png, dpi=130)
+    plt.close(fig)
+
+
+def hvi_views_3d(frame, t: float, png, types: dict, max_points: int = 60000):
+    """The report's Figures 3c and 3d: perspective views of the aluminium
+    particles only and of the copper particles only, mirrored to the full
+    body (every k-th particle when there are more than max_points)."""
+    import matplotlib.pyplot as plt
+
+    x, atom_types = frame["x"], frame["type"]
+    fig = plt.figure(figsize=(12, 6))
+    for k, (name, label) in enumerate((("Al", "aluminium (bumper)"), ("Cu", "copper (projectile)"))):
+        pts = mirror_quarter(x[atom_types == types[name]])
+        step = max(1, int(np.ceil(len(pts) / max_points)))
+        pts = pts[::step]
+        ax = fig.add_subplot(1, 2, k + 1, projection="3d")
+        ax.scatter(pts[:, 0], pts[:, 1], pts[:, 2], s=0.6, c=HVI_COLOURS[name], lw=0, alpha=0.6, rasterized=True)
+        ax.view_init(elev=20, azim=-60)
+        lim = np.abs(x[:, :2]).max()
+        ax.set_xlim(-lim, lim)
+        ax.set_ylim(-lim, lim)
+        ax.set_zlim(x[:, 2].min(), x[:, 2].max())
+        ax.set_box_aspect((1, 1, (x[:, 2].max() - x[:, 2].min()) / (2 * lim)))
+        ax.set_xlabel("x (mm)")
+        ax.set_ylabel("y (mm)")
+        ax.set_zlabel("z (mm)")
+        shown = "" if step == 1 else f", 1 in {step} particles shown"
+        ax.set_title(f"{label}{shown}")
+    fig.suptitle(f"t = {t:.2f} us")
+    fig.tight_layout(pad=2.5)
+    fig.savefig(png, dpi=130)
+    plt.close(fig)
+
+
+def hvi_early_panels(av, ap, hist: dict, refs: dict, t_max: float = 1.0):
+    """The on-axis gauges against the impedance match: velocities (contact
+    layers, bumper rear layer) and the pressure next to the contact."""
+    t = hist["t"]
+    sel = t <= t_max
+    lin, poly = refs["linear"], refs["poly"]
+    av.plot(t[sel], -hist["vz_cuface"][sel], c=HVI_COLOURS["Cu"], lw=1, label="Cu contact layer")
+    av.plot(t[sel], -hist["vz_alface"][sel], c=HVI_COLOURS["Al"], lw=1, label="Al contact layer")
+    av.plot(t[sel], -0.5 * (hist["vz_cuface"] + hist["vz_alface"])[sel], "k-", lw=1.5, label="interface (mean)")
+    av.plot(t[sel], -hist["vz_alrear"][sel], "m-", lw=1.2, label="bumper rear layer")
+    av.axhline(lin["u"], c="k", ls="--", lw=0.8, label=f"impedance match u = {lin['u']:.3f}")
+    av.axhline(lin["u_free_surface_2u"], c="m", ls="--", lw=0.8, label=f"2u = {lin['u_free_surface_2u']:.2f}")
+    av.axhline(poly["u_free_surface_eos"], c="m", ls=":", lw=0.8,
+               label=f"release isentrope of the EOS (Al Gamma0 {refs['gamma_al']:g}): "
+                     f"{poly['u_free_surface_eos']:.2f}")
+    av.axvline(lin["t_breakout"], c="0.6", lw=0.6)
+    av.set_ylim(0, 1.6 * refs["v0"])
+    av.set_xlabel("t (us)")
+    av.set_ylabel("km/s along the impact")
+    av.set_title("early time, on the axis (r < Rp/3)")
+    av.legend(fontsize=7)
+    ap.plot(t[sel], hist["p_cuslab"][sel], c=HVI_COLOURS["Cu"], label="Cu, 1 mm at the contact")
+    ap.plot(t[sel], hist["p_alslab"][sel], c=HVI_COLOURS["Al"], label="Al, 1 mm at the contact")
+    ap.axhline(lin["P"], c="k", ls="--", lw=0.8, label=f"impedance match {lin['P']:.1f} GPa")
+    ap.axhline(poly["P"], c="k", ls=":", lw=0.8, label=f"with the solver's P_H {poly['P']:.1f} GPa")
+    ap.axvline(lin["t_breakout"], c="0.6", lw=0.6)
+    ap.set_xlabel("t (us)")
+    ap.set_ylabel("pressure (GPa)")
+    ap.set_title("early time: pressure next to the contact")
+    ap.legend(fontsize=7)
+
+
+def hvi_history_figure(series: dict, hist: dict, refs: dict, png, disk_diameter: float, title: str = ""):
+    """Metrics against time: extents, leading-edge velocities, hole diameter,
+    energy and momentum drift; disk_diameter: the hole panel's reference line."""
+    import matplotlib.pyplot as plt
+
+    t = np.asarray(series["t"])
+    fig, ax = plt.subplots(2, 3, figsize=(17, 8.5))
+    a = ax[0, 0]
+    a.plot(t, series["cloud_front"], "k-o", ms=3, label="cloud front (z)")
+    a.plot(t, series["cu_front"], "-o", c=HVI_COLOURS["Cu"], ms=3, label="Cu front")
+    a.plot(t, series["cu_rear"], "--", c=HVI_COLOURS["Cu"], label="Cu rear")
+    a.plot(t, series["al_front"], "-o", c=HVI_COLOURS["Al"], ms=3, label="Al debris front")
+    a.plot(t, series["cu_radius"], ":", c=HVI_COLOURS["Cu"], lw=2, label="Cu radius")
+    a.plot(t, series["al_radius"], ":", c=HVI_COLOURS["Al"], lw=2, label="Al debris radius")
+    a.set_xlabel("t (us)")
+    a.set_ylabel("mm")
+    a.set_title("extent of the debris cloud (99.5 % of the particles)")
+    a.legend(fontsize=8)
+    a = ax[0, 1]
+    a.plot(t, series["v_fastest"], "k-", label="fastest particle")
+    a.plot(t, series["v_fast_q"], "k--", label="99.5 % quantile of -vz")
+    tm = 0.5 * (t[1:] + t[:-1])
+    a.plot(tm, -np.diff(series["cloud_front"]) / np.diff(t), "o-", c="0.4", ms=3, label="d(front)/dt")
+    a.plot(t, series["cu_vz_mean"], "-", c=HVI_COLOURS["Cu"], label="Cu mean")
+    a.axhline(refs["v0"], c="g", lw=0.8, ls="-", label=f"impact {refs['v0']:g}")
+    a.axhline(refs["linear"]["u_free_surface_2u"], c="m", lw=0.8, ls="--",
+              label=f"2 up(Al) = {refs['linear']['u_free_surface_2u']:.2f}")
+    a.axhline(refs["plug_velocity"], c="c", lw=0.8, ls=":", label=f"disk + plug {refs['plug_velocity']:.2f}")
+    a.set_ylim(0, 1.6 * refs["v0"])
+    a.set_xlabel("t (us)")
+    a.set_ylabel("km/s (along the impact)")
+    a.set_title("leading-edge velocity")
+    a.legend(fontsize=8)
+    a = ax[0, 2]
+    a.plot(t, series["hole_diameter"], "k-o", ms=3, label="bumper hole")
+    a.axhline(disk_diameter, c="0.5", ls="--", lw=0.8, label="disk diameter")
+    a.set_xlabel("t (us)")
+    a.set_ylabel("mm")
+    a.set_title("bumper hole diameter")
+    a.legend(fontsize=8)
+    hvi_early_panels(ax[1, 0], ax[1, 1], hist, refs)
+    a = ax[1, 2]
+    e0 = hist["etot"][0]
+    pz0 = abs(hist["pz"][0])
+    a.semilogy(hist["t"], np.abs(hist["etot"] - e0) / e0 + 1e-17, label="|E - E0| / E0")
+    a.semilogy(hist["t"], np.abs(hist["pz"] - hist["pz"][0]) / pz0 + 1e-17, label="|pz - pz0| / |pz0|")
+    a.set_xlabel("t (us)")
+    a.set_title("conservation")
+    a.legend(fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def hvi_planar_figure(hist: dict, refs: dict, png, title: str):
+    """The planar column's gauges over the whole run (in.hvi -var planar 1)."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(1, 2, figsize=(12, 4.5))
+    hvi_early_panels(ax[0], ax[1], hist, refs, t_max=float(hist["t"][-1]))
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- noh
+
+def noh_figure(png, r, rho, t: float, dim: int, exact_density, plateau_exact: float, plateau_mean: float,
+               natoms: int):
+    """The report's Figure 1: the density of every particle against radius,
+    with the exact curve (exact_density(r))."""
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    ax.plot(r, rho, ".", ms=2, alpha=0.5, label=f"MAGI-SPH, {natoms} particles")
+    rr = np.linspace(1e-3, r.max(), 2000)
+    ax.plot(rr, exact_density(rr), "k-", lw=1.2, label="exact (Noh)")
+    ax.set_xlabel("radius")
+    ax.set_ylabel("density")
+    ax.set_title(f"Noh implosion, {dim}-D, t = {t:g}: plateau {plateau_mean:.2f} "
+                 f"(exact {plateau_exact:g})")
+    ax.set_ylim(0, 1.25 * plateau_exact)
+    ax.legend(loc="upper right")
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- shock tubes
+
+SHOCKTUBE_FIELDS = ("rho", "u", "p")
+
+
+def shocktube_figure(png, styles: dict, curves: dict, xx, exact_fields, name: str):
+    """Density, velocity and pressure: the exact line (exact_fields at xx,
+    over the first style's window), and the particles of each style
+    (curves[style]: x, rho, u, p; styles[style]: its metrics)."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(3, 1, figsize=(7, 8.5), sharex=True)
+    first = next(iter(styles.values()))
+    lo, hi = first["window"]
+    marks = {"magi": ("o", "C0"), "stock": ("x", "C3")}
+    for style, d in curves.items():
+        s = styles[style]
+        label = (f"pair magi ({s.get('density', '')} density)" if style == "magi"
+                 else "sph/rhosum + sph/idealgas")
+        label += f", L1 rho {s['L1_rho']:.4f}"
+        mk, col = marks.get(style, (".", "C2"))
+        sel = (d["x"] > lo - 0.05 * (hi - lo)) & (d["x"] < hi + 0.05 * (hi - lo))
+        for ax, f in zip(axes, SHOCKTUBE_FIELDS):
+            ax.plot(d["x"][sel], d[f][sel], mk, ms=2.5, mfc="none", color=col, alpha=0.5, label=label)
+    for ax, f, label, e in zip(axes, SHOCKTUBE_FIELDS, ("density", "velocity", "pressure"), exact_fields):
+        ax.plot(xx, e, "k-", lw=1.1, label="exact")
+        ax.set_ylabel(label)
+    axes[-1].set_xlabel("x")
+    axes[-1].set_xlim(lo, hi)
+    axes[0].set_title(f"{name}, t = {first['T']:g}, dx = {first['dx']:g}, {first['natoms']} particles")
+    axes[0].legend(fontsize=8, loc="upper right")
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def shocktube_series_figure(rows: list[dict], png):
+    """The cost plot of a shock-tube resolution series: L1 density error
+    against wall time and against CPU time, each style across the
+    resolutions (rows: one per run and style)."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    groups = {}
+    for r in rows:
+        groups.setdefault((r["case"], r["style"]), []).append(r)
+    for ax, key, xlabel in zip(axes, ("wall_s", "cpu_s"), ("wall time, 1 rank [s]", "CPU time of the run loops [s]")):
+        for (c, style), rs in sorted(groups.items()):
+            rs = [r for r in sorted(rs, key=lambda r: -r["dx"]) if r.get(key)]
+            if not rs:
+                continue
+            label = f"{c}: " + ("pair magi" if style == "magi" else "sph/rhosum + sph/idealgas")
+            ax.loglog([r[key] for r in rs], [r["L1_rho"] for r in rs], "o-" if style == "magi" else "s--",
+                      label=label)
+            for r in rs:
+                ax.annotate(f"dx {r['dx']:g}", (r[key], r["L1_rho"]), fontsize=7,
+                            textcoords="offset points", xytext=(4, 3))
+        ax.set_xlabel(xlabel)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].set_ylabel("L1 density error")
+    axes[0].legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+# ---------------------------------------------------------------- taylor
+
+def taylor_profile(ax, x, eps, dx, mirror_x: bool, title: str, vmax: float, L0: float, D0: float,
+                   experiment: dict):
+    """Side view of the rod: the particles of the slice next to the x-z
+    plane, mirrored to the full profile if the run holds the quarter rod."""
+    near = np.abs(x[:, 1]) < dx
+    px, pz, pe = x[near, 0], x[near, 2], eps[near]
+    if mirror_x:
+        px, pz, pe = np.concatenate([px, -px]), np.concatenate([pz, pz]), np.concatenate([pe, pe])
+    sc = ax.scatter(1e3 * px, 1e3 * pz, c=pe, s=6, cmap="viridis", vmin=0, vmax=vmax)
+    ax.plot(1e3 * np.array([-D0, -D0, D0, D0]) / 2, 1e3 * np.array([0, L0, L0, 0]), "k:", lw=0.8,
+            label="initial rod")
+    ax.axhline(1e3 * experiment["L_over_L0"] * L0, color="r", lw=0.8, ls="--", label="experiment L, D")
+    for s in (-1, 1):
+        ax.plot([s * 1e3 * experiment["D_over_D0"] * D0 / 2] * 2, [0, 2.5], "r--", lw=0.8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (mm)")
+    ax.set_ylabel("z (mm)")
+    ax.set_title(title, fontsize=9)
+    return sc
+
+
+def taylor_figure(png, m: dict, last: dict, smd: dict | None, th: dict, sth: dict, dx: float,
+                  experiment: dict, report: dict):
+    """The report's Figure 2: the final profiles of pair magi (and of
+    smd/ulsph if it ran), coloured by plastic strain, and L/L0 against time
+    (th, sth: the thermo columns of the two logs), against the experiment
+    and the report."""
+    import matplotlib.pyplot as plt
+
+    vmax = max(m["epsp_max"], m.get("smd_epsp_max", 0.0))
+    panels = 2 if smd is not None else 1
+    fig, axes = plt.subplots(1, panels + 1, figsize=(4.2 * panels + 4.5, 6.2),
+                             gridspec_kw={"width_ratios": [1] * panels + [1.3]})
+    L0, D0 = m["L0"], m["D0"]
+    sc = taylor_profile(axes[0], last["x"], last["epsp"], dx, True,
+                        f"pair magi (quarter rod, 3 mirror planes)\nL/L0 = {m['L_over_L0']:.3f}, D/D0 = {m['D_over_D0']:.2f}",
+                        vmax, L0, D0, experiment)
+    if smd is not None:
+        taylor_profile(axes[1], smd["x"], smd["epsp"], dx, False,
+                       f"pair smd/ulsph (full rod on its mirror image)\nL/L0 = {m['smd_L_over_L0']:.3f}, D/D0 = {m['smd_D_over_D0']:.2f}",
+                       vmax, m["smd_L0"], m["smd_D0"], experiment)
+    for ax in axes[:panels]:
+        ax.set_ylim(-0.5, 1e3 * L0 * 1.02)
+        ax.set_xlim(-1e3 * D0 * 1.2, 1e3 * D0 * 1.2)
+    axes[0].legend(loc="upper right", fontsize=7)
+    fig.colorbar(sc, ax=axes[:panels], label="plastic strain", shrink=0.6)
+    ax = axes[-1]
+    if th:
+        ax.plot(1e6 * th["Time"], (th["v_zmax"] + 0.5 * dx) / L0, label="pair magi")
+    if smd is not None and sth:
+        ax.plot(1e6 * sth["Time"], (sth["v_zmax"] + 0.5 * dx) / m["smd_L0"], "--", label="pair smd/ulsph")
+    ax.axhline(experiment["L_over_L0"], color="r", lw=0.8, ls="--", label="experiment")
+    ax.axhline(report["L_over_L0"], color="gray", lw=0.8, ls=":", label="report (MAGI 1993)")
+    ax.set_xlabel("time (us)")
+    ax.set_ylabel("L / L0")
+    ax.set_title(f"Taylor impact, ARMCO iron, 221 m/s, dx = {1e3 * dx:g} mm\n"
+                 "experiment L/L0 0.78, D/D0 1.80; report 0.79, 1.55", fontsize=9)
+    ax.legend(fontsize=8)
+    fig.savefig(png, dpi=120, bbox_inches="tight")
+    plt.close(fig)
