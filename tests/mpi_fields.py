@@ -10,15 +10,14 @@ import sys
 import numpy as np
 from mpi4py import MPI
 
-sys.path.insert(0, __file__.rsplit("/", 1)[0])
-import lattice  # noqa: E402
-from magisph import env  # noqa: E402
+import scenes  # tests/scenes.py: this script's folder is first on sys.path
+from magisph import env
 
 comm = MPI.COMM_WORLD
 out = sys.argv[1]
 
 lmp = env.lammps_instance(comm=comm)
-lattice.build(lmp, n=6)
+scenes.build_lattice(lmp, n=6)
 # every atom moves half a box length in x (and a little in y, z): all atoms
 # change owner on 2 ranks; the fields must follow them.
 lmp.commands_string("""
@@ -34,9 +33,9 @@ lmp.commands_string("""
 owner0 = {int(t): comm.rank for t in lmp.numpy.extract_atom("id")}
 lmp.command("run 60")
 
-snap = lattice.snapshot(lmp, ghosts=True)
+snap = scenes.snapshot(lmp, ghosts=True)
 nlocal = lmp.extract_global("nlocal")
-want = lattice.expected(snap["id"])
+want = scenes.lattice_expected(snap["id"])
 # owners carry every field; ghosts get what the pair sums read (borders)
 owned = ("mass", "rho", "e", "h", "p", "cs", "epsp", "divv", "s", "vhalf", "active")
 border = ("mass", "rho", "e", "h", "p", "cs", "divv", "s", "active")
@@ -58,6 +57,6 @@ local = {k: v[:nlocal] for k, v in snap.items()}
 parts = comm.gather(local, root=0)
 if comm.rank == 0:
     merged = {k: np.concatenate([p[k] for p in parts]) for k in local}
-    merged = lattice.sort_by_id(merged)
+    merged = scenes.sort_by_id(merged)
     np.savez(out, moved=moved, nghost=nghost, nprocs=comm.size, **merged)
 lmp.close()

@@ -1,5 +1,18 @@
-"""Small scenes for the solver tests: particle sets written as data files,
-and the state of a LAMMPS instance read back sorted by atom ID."""
+"""Scenes of the solver tests: the one place for the input headers and the
+particle sets that several tests share.
+
+* header(): the commands before the box (magisph.scene.header): units,
+  dimension, boundary, atom_style magi, atom_modify map array;
+* write_data() / load(): a particle set as a data file (magisph.scene);
+  state(): the owned atoms' fields read back sorted by ID;
+* line_1d(), cubic_lattice(): particle positions;
+* impact(): the copper block on an aluminium plate of the activity,
+  unphysical-state and MPI tests (materials COPPER_TESTS, ALUMINIUM_TESTS);
+* the field lattice (build_lattice, lattice_expected, snapshot, ...): every
+  atom_style magi field filled with values that are a pure function of the
+  atom ID, so that any lost, swapped or stale value shows up (the atom
+  style tests and mpi_fields.py).
+"""
 
 from __future__ import annotations
 
@@ -9,40 +22,14 @@ import tempfile
 import numpy as np
 
 from magisph import extract_atom
+from magisph.materials import ALUMINIUM_TESTS, COPPER_TESTS, num
+from magisph.scene import header, load, write_data  # noqa: F401  (the tests' scene builders)
 
+# pair_coeff of the impact scenes' materials (mm, us, mg units)
+CU = COPPER_TESTS.pair_coeff()
+AL = ALUMINIUM_TESTS.pair_coeff()
 
-def write_data(path, x, *, types=None, mass, rho, e=0.0, h, v=None, box, s=None):
-    """Data file for atom_style magi. x: (n, 3); scalars or per-atom arrays."""
-    x = np.asarray(x, dtype=float)
-    n = len(x)
-    b = lambda a: np.broadcast_to(np.asarray(a, dtype=float), (n,))
-    types = np.ones(n, dtype=int) if types is None else np.asarray(types, dtype=int)
-    s = np.zeros((n, 6)) if s is None else np.broadcast_to(np.asarray(s, dtype=float), (n, 6))
-    mass, rho, e, h = b(mass), b(rho), b(e), b(h)
-    lines = ["magi scene", "", f"{n} atoms", f"{types.max()} atom types", "",
-             f"{float(box[0][0])!r} {float(box[0][1])!r} xlo xhi", f"{float(box[1][0])!r} {float(box[1][1])!r} ylo yhi",
-             f"{float(box[2][0])!r} {float(box[2][1])!r} zlo zhi", "", "Atoms # magi", ""]
-    for i in range(n):
-        cols = [i + 1, types[i], mass[i], rho[i], e[i], h[i], *s[i], 0.0, *x[i]]
-        lines.append(" ".join(repr(float(c)) if k > 1 else str(c) for k, c in enumerate(cols)))
-    if v is not None:
-        v = np.broadcast_to(np.asarray(v, dtype=float), (n, 3))
-        lines += ["", "Velocities", ""]
-        lines += [f"{i + 1} {float(v[i][0])!r} {float(v[i][1])!r} {float(v[i][2])!r}" for i in range(n)]
-    with open(path, "w") as fh:
-        fh.write("\n".join(lines) + "\n")
-
-
-def load(lmp, header: str, **data) -> None:
-    """Run the header commands, then read_data the particle set."""
-    lmp.commands_string(header)
-    fd, path = tempfile.mkstemp(suffix=".data")
-    os.close(fd)
-    try:
-        write_data(path, **data)
-        lmp.command(f"read_data {path}")
-    finally:
-        os.unlink(path)
+HEADER_1D = header(dimension=2, boundary="p f p")
 
 
 def state(lmp) -> dict[str, np.ndarray]:
@@ -61,6 +48,8 @@ def state(lmp) -> dict[str, np.ndarray]:
     return {k: a[order] for k, a in out.items()}
 
 
+# ------------------------------------------------------------ positions
+
 def line_1d(n: int, dx: float = 1.0):
     """n particles on the x axis of a periodic 1-D box of length n dx."""
     x = np.zeros((n, 3))
@@ -69,18 +58,146 @@ def line_1d(n: int, dx: float = 1.0):
     return x, box
 
 
-HEADER_1D = """
-units lj
-dimension 2
-boundary p f p
-atom_style magi
-atom_modify map array
+def cubic_lattice(n, dx, origin=(0.0, 0.0, 0.0), dim=3):
+    """Simple cubic (or square) lattice, n = (nx, ny, nz), cell centres."""
+    idx = np.stack(np.meshgrid(*[np.arange(k) for k in n], indexing="ij"), -1).reshape(-1, 3)
+    x = (idx + 0.5) * dx + np.asarray(origin)
+    if dim == 2:
+        x[:, 2] = 0.0
+    return x
+
+
+# ------------------------------------------------------------ the impact scene
+
+# a quarter of a small copper block hitting a wide aluminium plate at rest
+# (rho = rho0, e = 0: P = 0), mm-us-mg units, h = 2 dx; {L}, {L1}: the
+# plate's and the box's width, {vz} the block's velocity, {act} fix
+# magi/leapfrog's activity keywords
+IMPACT = header(boundary="s s s") + """lattice sc 64 origin 0.5 0.5 0.5
+region box block 0 {L1} 0 {L1} 0 2.5 units box
+create_box 2 box
+region plate block 0 {L} 0 {L} 0 0.75 units box
+region proj block 0 0.75 0 0.75 0.75 1.5 units box
+create_atoms 2 region plate
+create_atoms 1 region proj
+reset_atoms id sort yes
+""" + f"""magi/set type 1 mass $({num(COPPER_TESTS.rho0)}*0.25^3) rho {num(COPPER_TESTS.rho0)} e 0 h 0.5
+magi/set type 2 mass $({num(ALUMINIUM_TESTS.rho0)}*0.25^3) rho {num(ALUMINIUM_TESTS.rho0)} e 0 h 0.5
+""" + """group proj type 1
+velocity proj set 0 0 {vz} units box
+pair_style magi
+""" + f"""pair_coeff 1 1 {CU}
+pair_coeff 2 2 {AL}
+""" + """fix walls all magi/mirror xlo 0.0 ylo 0.0
+fix step all magi/leapfrog cfl 0.3 {act}
+compute g all magi/global
+thermo_style custom step time c_g[3] f_step[4]
+thermo_modify norm no
+thermo 1
+compute q all property/atom rho e p cs sxx syy szz sxy sxz syz epsp
 """
 
-HEADER_3D = """
-units lj
-dimension 3
-boundary {b}
-atom_style magi
-atom_modify map array
+# the end of an impact run: n steps, then the final state with 17 digits
+FINAL = """
+run {n}
+write_dump all custom dump.final id x y z vx vy vz c_q[*] modify sort id format float %.17g
 """
+
+
+def impact(act: str = "activity off", L: float = 6.0, vz: float = -5.55) -> str:
+    """The impact scene's input up to its run (IMPACT filled in)."""
+    return IMPACT.format(L=L, L1=L + 1, vz=vz, act=act)
+
+
+# ------------------------------------------------------------ the field lattice
+
+LATTICE_SETUP = header(boundary="p p p", processors="* 1 1")
+
+
+def lattice_data_file(n: int) -> str:
+    """A simple cubic lattice of n^3 atoms, spacing 1, in an n^3 periodic box;
+    IDs in x-fastest order and type 2 in the lower half (z < n/2), so that the
+    set does not depend on how many ranks create it."""
+    lines = ["magi lattice", "", f"{n ** 3} atoms", "2 atom types", "",
+             f"0 {n} xlo xhi", f"0 {n} ylo yhi", f"0 {n} zlo zhi", "", "Atoms # magi", ""]
+    tag = 0
+    for k in range(n):
+        for j in range(n):
+            for i in range(n):
+                tag += 1
+                typ = 2 if k < n / 2 else 1
+                lines.append(f"{tag} {typ} 1 1 0 1 0 0 0 0 0 0 0 {i} {j} {k}")
+    return "\n".join(lines) + "\n"
+
+
+LATTICE_SCALARS = ("rho", "e", "h", "p", "cs", "epsp", "divv")
+LATTICE_ARRAYS = {"s": 6, "vhalf": 3}
+
+
+def lattice_expected(tags: np.ndarray) -> dict[str, np.ndarray]:
+    """Field values as a function of atom ID (exactly representable inputs,
+    but irrational-looking outputs: every bit matters)."""
+    t = tags.astype(np.float64)
+    out = {
+        "mass": 1.0 + 0.25 * np.sqrt(t),
+        "rho": 1.0 + np.sqrt(t) / 7.0,
+        "e": np.cbrt(t) / 3.0 - 0.5,
+        "h": 1.2 + 0.01 * np.log(t),
+        "p": np.sqrt(t + 0.5),
+        "cs": 2.0 + 1.0 / t,
+        "epsp": 0.001 * np.sqrt(2.0 * t),
+        "divv": -np.sqrt(3.0 * t) / 17.0,
+        "active": (tags % 3 != 0).astype(np.int32),
+    }
+    out["s"] = np.stack([np.sqrt(t + k) * (-1.0) ** k / 11.0 for k in range(6)], axis=1)
+    out["vhalf"] = np.stack([np.sqrt(t + 10 + k) / 13.0 for k in range(3)], axis=1)
+    return out
+
+
+def lattice_data_path(n: int) -> str:
+    """The lattice data file, written atomically under a name that every MPI
+    rank computes alike (read_data reads it on rank 0)."""
+    path = os.path.join(tempfile.gettempdir(), f"magi-lattice-{n}.data")
+    text = lattice_data_file(n)
+    if not os.path.exists(path) or open(path).read() != text:
+        fd, tmp = tempfile.mkstemp(dir=os.path.dirname(path), suffix=".part")
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    return path
+
+
+def build_lattice(lmp, n: int = 6) -> None:
+    """Create the lattice and fill every field from lattice_expected()."""
+    lmp.commands_string(LATTICE_SETUP)
+    lmp.command(f"read_data {lattice_data_path(n)}")
+    lmp.command(f"region half block 0 {n} 0 {n} 0 {n / 2 - 0.5}")  # = type 2
+    fill_lattice(lmp)
+
+
+def fill_lattice(lmp) -> None:
+    tags = lmp.numpy.extract_atom("id")[: lmp.extract_global("nlocal")]
+    want = lattice_expected(tags)
+    lmp.numpy.extract_atom("rmass")[: len(tags)] = want["mass"]
+    for name in LATTICE_SCALARS + tuple(LATTICE_ARRAYS) + ("active",):
+        extract_atom(lmp, name)[:] = want[name]
+
+
+def snapshot(lmp, ghosts: bool = False) -> dict[str, np.ndarray]:
+    """All fields of owned (and optionally ghost) atoms, keyed by name."""
+    n = lmp.extract_global("nlocal") + (lmp.extract_global("nghost") if ghosts else 0)
+    snap = {
+        "id": np.array(lmp.numpy.extract_atom("id", nelem=n)[:n]),
+        "type": np.array(lmp.numpy.extract_atom("type", nelem=n)[:n]),
+        "mass": np.array(lmp.numpy.extract_atom("rmass", nelem=n)[:n]),
+        "x": np.array(lmp.numpy.extract_atom("x", nelem=n)[:n]),
+        "v": np.array(lmp.numpy.extract_atom("v", nelem=n)[:n]),
+    }
+    for name in ("rho", "drho", "e", "de", "h", "s", "vhalf", "vgrad", "p", "cs", "epsp", "divv", "active"):
+        snap[name] = np.array(extract_atom(lmp, name, ghosts=ghosts))
+    return snap
+
+
+def sort_by_id(snap: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+    order = np.argsort(snap["id"], kind="stable")
+    return {k: v[order] for k, v in snap.items()}

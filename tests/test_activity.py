@@ -11,51 +11,17 @@ import re
 import numpy as np
 import pytest
 
+import scenes
 from conftest import lammps_error, run_lmp
-
-# a quarter of a small copper block hitting a wide aluminium plate at rest
-# (rho = rho0, e = 0: P = 0), mm-us-mg units, h = 2 dx
-SCENE = """
-units lj
-dimension 3
-boundary s s s
-atom_style magi
-atom_modify map array
-lattice sc 64 origin 0.5 0.5 0.5
-region box block 0 {L1} 0 {L1} 0 2.5 units box
-create_box 2 box
-region plate block 0 {L} 0 {L} 0 0.75 units box
-region proj block 0 0.75 0 0.75 0.75 1.5 units box
-create_atoms 2 region plate
-create_atoms 1 region proj
-reset_atoms id sort yes
-magi/set type 1 mass $(8.93*0.25^3) rho 8.93 e 0 h 0.5
-magi/set type 2 mass $(2.70*0.25^3) rho 2.70 e 0 h 0.5
-group proj type 1
-velocity proj set 0 0 {vz} units box
-pair_style magi
-pair_coeff 1 1 eos mie-gruneisen rho0 8.93 c0 3.94 s 1.49 gamma 2.0 strength elastic-plastic shear 46.0 yield 0.45
-pair_coeff 2 2 eos mie-gruneisen rho0 2.70 c0 5.35 s 1.34 gamma 2.0 strength elastic-plastic shear 26.0 yield 0.55
-fix walls all magi/mirror xlo 0.0 ylo 0.0
-fix step all magi/leapfrog cfl 0.3 {act}
-compute g all magi/global
-thermo_style custom step time c_g[3] f_step[4]
-thermo_modify norm no
-thermo 1
-compute q all property/atom rho e p cs sxx syy szz sxy sxz syz epsp
-"""
-
-FINAL = """
-run {n}
-write_dump all custom dump.final id x y z vx vy vz c_q[*] modify sort id format float %.17g
-"""
+from magisph import io
+from scenes import FINAL
 
 
 def run_scene(tmp_path, act, n=4, np_=1, L=6.0, vz=-5.55, tail=None):
     tmp_path.mkdir(parents=True, exist_ok=True)
-    script = SCENE.format(L=L, L1=L + 1, vz=vz, act=act) + (tail or FINAL.format(n=n))
-    proc = run_lmp(script, tmp_path, np_=np_)
-    x = np.loadtxt(tmp_path / "dump.final", skiprows=9)
+    script = scenes.impact(act, L=L, vz=vz) + (tail or FINAL.format(n=n))
+    run_lmp(script, tmp_path, np_=np_)
+    x = io.dump_array(tmp_path / "dump.final")
     log = (tmp_path / "log.lammps").read_text()
     return x, log
 
@@ -161,13 +127,7 @@ def test_bad_activity_input(args, message):
     assert re.search(message, err), err
 
 
-GAS = """
-units lj
-dimension 3
-boundary p p p
-atom_style magi
-atom_modify map array
-lattice sc 1.0 origin 0.5 0.5 0.5
+GAS = scenes.header(boundary="p p p") + """lattice sc 1.0 origin 0.5 0.5 0.5
 region box block 0 10 0 10 0 10 units box
 create_box 1 box
 create_atoms 1 box
@@ -194,7 +154,7 @@ def test_exact_for_a_gas_under_mpi(tmp_path):
         d = tmp_path / act.replace(" ", "_")
         d.mkdir()
         run_lmp(GAS.format(act=act), d, np_=2)
-        out[act] = np.loadtxt(d / "dump.final", skiprows=9)
+        out[act] = io.dump_array(d / "dump.final")
     assert np.array_equal(out["activity off"], out["activity on"])
     assert np.any(out["activity on"][:, 4:7] != 0.0)
 
@@ -203,9 +163,9 @@ def test_exact_for_a_gas_under_mpi(tmp_path):
 
 def run_near(tmp_path, act, n, np_=1):
     tmp_path.mkdir(parents=True, exist_ok=True)
-    script = SCENE.format(L=6.0, L1=7.0, vz=-5.55, act=act + " neighbors near") + FINAL.format(n=n)
+    script = scenes.impact(act + " neighbors near") + FINAL.format(n=n)
     run_lmp(script, tmp_path, np_=np_)
-    return np.loadtxt(tmp_path / "dump.final", skiprows=9), (tmp_path / "log.lammps").read_text()
+    return io.dump_array(tmp_path / "dump.final"), (tmp_path / "log.lammps").read_text()
 
 
 def near_account(log):

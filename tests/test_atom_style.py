@@ -10,9 +10,9 @@ import subprocess
 import numpy as np
 import pytest
 
-from magisph import env, extract_atom, field_names
+from magisph import env, extract_atom, field_names, io
 
-import lattice
+import scenes
 from conftest import bits, lammps_error, run_lmp
 
 ALL_FIELDS = ["rho", "drho", "e", "de", "h", "s", "vhalf", "rhoh", "eh", "sh", "voff", "rhooff",
@@ -34,7 +34,8 @@ def assert_same(a: dict, b: dict, names) -> None:
 def test_plugin_autoloads_in_lmp(tmp_path):
     out = run_lmp("plugin list\natom_style magi\n", tmp_path).stdout
     assert "magi/set" in out
-    assert re.search(r"Loaded \d+ plugins from .*build", out)
+    # from the plugin folder (build/ of the repo unless MAGISPH_PLUGIN_DIR moves it)
+    assert re.search(rf"Loaded \d+ plugins from {re.escape(str(env.plugin_dir()))}\n", out)
 
 
 def test_plugin_load_command_in_lmp(tmp_path):
@@ -53,7 +54,7 @@ def test_atom_style_unknown_without_plugin(tmp_path):
 
 
 def test_plugin_in_python_session(lmp):
-    lattice.build(lmp, n=3)
+    scenes.build_lattice(lmp, n=3)
     assert lmp.extract_global("natoms") == 27
     assert set(field_names(lmp)) == set(ALL_FIELDS)
     assert lmp.extract_setting("molecule_flag") == 0
@@ -63,23 +64,23 @@ def test_second_python_instance_after_close():
     """Each new instance gets the styles again (the loader's list is global)."""
     for _ in range(2):
         lmp = env.lammps_instance()
-        lattice.build(lmp, n=2)
+        scenes.build_lattice(lmp, n=2)
         lmp.command("magi/set group all rho 2.0")
         assert np.all(extract_atom(lmp, "rho") == 2.0)
         lmp.close()
 
 
 def test_clear_keeps_atom_style(lmp):
-    lattice.build(lmp, n=2)
+    scenes.build_lattice(lmp, n=2)
     lmp.command("clear")
-    lattice.build(lmp, n=2)
+    scenes.build_lattice(lmp, n=2)
     assert np.all(extract_atom(lmp, "rho") > 1.0)
 
 
 # ---------------------------------------------------------------- set / extract
 
 def test_magi_set_constants_and_variables(lmp):
-    lattice.build(lmp, n=4)
+    scenes.build_lattice(lmp, n=4)
     lmp.commands_string("""
         variable r atom 1.0+0.5*id
         magi/set group all rho v_r e 0.25 sxy -3.5 vhz 2.0 active 0
@@ -103,7 +104,7 @@ def test_magi_set_constants_and_variables(lmp):
 
 
 def test_extract_views_are_writable(lmp):
-    lattice.build(lmp, n=3)
+    scenes.build_lattice(lmp, n=3)
     extract_atom(lmp, "s")[:, 0] = 7.0
     lmp.command("compute q all property/atom sxx")
     lmp.command("run 0")
@@ -113,7 +114,7 @@ def test_extract_views_are_writable(lmp):
 # ---------------------------------------------------------------- output
 
 def test_compute_property_atom_and_dump_custom(lmp, tmp_path):
-    lattice.build(lmp, n=3)
+    scenes.build_lattice(lmp, n=3)
     names = ["rho", "e", "h", "sxx", "syy", "szz", "sxy", "sxz", "syz", "vhx", "vhy", "vhz",
              "p", "cs", "epsp", "divv", "active"]
     dump = tmp_path / "fields.dump"
@@ -124,9 +125,9 @@ def test_compute_property_atom_and_dump_custom(lmp, tmp_path):
         run 0
     """)
     lmp.command("undump d")
-    rows = np.loadtxt(dump, skiprows=9)
+    rows = io.dump_array(dump)
     tags = rows[:, 0].astype(int)
-    want = lattice.expected(tags)
+    want = scenes.lattice_expected(tags)
     assert np.array_equal(rows[:, 1], want["mass"])
     col = 2
     for name in names:
@@ -143,22 +144,22 @@ def test_compute_property_atom_and_dump_custom(lmp, tmp_path):
 # ---------------------------------------------------------------- round trips
 
 def test_restart_round_trip_bit_for_bit(lmp, tmp_path):
-    lattice.build(lmp, n=5)
+    scenes.build_lattice(lmp, n=5)
     lmp.command("velocity all create 1.0 4928459 dist gaussian")
-    before = lattice.sort_by_id(lattice.snapshot(lmp))
+    before = scenes.sort_by_id(scenes.snapshot(lmp))
     lmp.command(f"write_restart {tmp_path / 'state.restart'}")
     lmp.command("clear")
     lmp.command(f"read_restart {tmp_path / 'state.restart'}")
-    after = lattice.sort_by_id(lattice.snapshot(lmp))
+    after = scenes.sort_by_id(scenes.snapshot(lmp))
     # everything but the pair-summed rates and the mid-step values
     keep = ["id", "type", "mass", "x", "v", "rho", "e", "h", "s", "p", "cs", "epsp", "divv", "active"]
     assert_same(before, after, keep)
 
 
 def test_data_round_trip_bit_for_bit(lmp, tmp_path):
-    lattice.build(lmp, n=5)
+    scenes.build_lattice(lmp, n=5)
     lmp.command("velocity all create 1.0 4928459 dist gaussian")
-    before = lattice.sort_by_id(lattice.snapshot(lmp))
+    before = scenes.sort_by_id(scenes.snapshot(lmp))
     data1 = tmp_path / "one.data"
     lmp.command(f"write_data {data1}")
     text = data1.read_text()
@@ -166,7 +167,7 @@ def test_data_round_trip_bit_for_bit(lmp, tmp_path):
     lmp.command("clear")
     lmp.commands_string("atom_style magi\natom_modify map array\n")
     lmp.command(f"read_data {data1}")
-    after = lattice.sort_by_id(lattice.snapshot(lmp))
+    after = scenes.sort_by_id(scenes.snapshot(lmp))
     # every field a data file carries comes back bit for bit
     assert_same(before, after, ["id", "type", "mass", "x", "v", "rho", "e", "h", "s", "epsp"])
     # the rest is run-time state: derived again when a run starts
@@ -202,7 +203,7 @@ BAD_INPUT = [
 
 @pytest.mark.parametrize("commands,message", BAD_INPUT, ids=[c[-1] for c, _ in BAD_INPUT])
 def test_bad_input_gives_clear_error(commands, message):
-    err = lammps_error(commands, setup=lambda inst: lattice.build(inst, n=2))
+    err = lammps_error(commands, setup=lambda inst: scenes.build_lattice(inst, n=2))
     assert re.search(message, err), err
 
 
@@ -215,7 +216,7 @@ def test_magi_set_needs_magi_atom_style():
 @pytest.mark.parametrize("column,value,name", [(2, "0.0", "mass"), (3, "-1.0", "rho"), (5, "0.0", "h")])
 def test_read_data_rejects_bad_values(tmp_path, column, value, name):
     inst = env.lammps_instance()
-    lattice.build(inst, n=2)
+    scenes.build_lattice(inst, n=2)
     data = tmp_path / "good.data"
     inst.command(f"write_data {data}")
     inst.close()
@@ -231,6 +232,6 @@ def test_read_data_rejects_bad_values(tmp_path, column, value, name):
 
 
 def test_extract_unknown_field(lmp):
-    lattice.build(lmp, n=2)
+    scenes.build_lattice(lmp, n=2)
     with pytest.raises(KeyError, match="unknown atom_style magi field 'bogus'; known fields: rho"):
         extract_atom(lmp, "bogus")

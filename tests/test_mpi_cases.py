@@ -11,9 +11,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+import scenes
 from conftest import run_lmp
-from magisph import cli
-import test_activity as scenes
+from magisph import cli, io
 
 CASES = {
     # case: (overrides, unused, tolerance relative to each column's largest value)
@@ -22,15 +22,10 @@ CASES = {
 }
 
 
-def read_text_dump(path):
-    """Rows of a one-frame custom dump, sorted by atom ID (full precision)."""
-    a = np.loadtxt(path, skiprows=9)
-    return a[np.argsort(a[:, 0])]
-
-
 def final_by_initial_position(outdir, case, cols):
-    first = read_text_dump(outdir / f"dump.{case}.0")
-    last = read_text_dump(outdir / f"dump.{case}.final")
+    # rows sorted by atom ID (full precision)
+    first = io.dump_array(outdir / f"dump.{case}.0")
+    last = io.dump_array(outdir / f"dump.{case}.final")
     assert np.array_equal(first[:, 0], last[:, 0])
     x0 = first[:, 2:5]
     key = np.lexsort(np.round(x0 / np.abs(x0).max() * 1e5).T)
@@ -62,7 +57,7 @@ def test_volume_form_and_artificial_stress_serial_equals_2_ranks(tmp_path):
     agree to round-off (ghosts compute R and 1/rho from the fields they
     receive)."""
     pair = "pair_style magi density continuity/volume artificial-stress 1.0 4"
-    script = scenes.SCENE.format(L=6.0, L1=7.0, vz=-5.55, act="activity off").replace("pair_style magi\n", pair + "\n")
+    script = scenes.impact("activity off").replace("pair_style magi\n", pair + "\n")
     assert pair in script
     tail = scenes.FINAL.format(n=30)
     states = {}
@@ -70,7 +65,7 @@ def test_volume_form_and_artificial_stress_serial_equals_2_ranks(tmp_path):
         out = tmp_path / f"np{np_}"
         out.mkdir()
         run_lmp(script + tail, out, np_=np_)
-        states[np_] = np.loadtxt(out / "dump.final", skiprows=9)
+        states[np_] = io.dump_array(out / "dump.final")
     a, b = states[1], states[2]
     scale = np.abs(a).max(axis=0)
     assert np.max(np.abs(a - b) / np.where(scale > 0, scale, 1.0)) < 1e-10
@@ -78,5 +73,5 @@ def test_volume_form_and_artificial_stress_serial_equals_2_ranks(tmp_path):
     plain = tmp_path / "plain"
     plain.mkdir()
     run_lmp(script.replace(" artificial-stress 1.0 4", "") + tail, plain)
-    c = np.loadtxt(plain / "dump.final", skiprows=9)
+    c = io.dump_array(plain / "dump.final")
     assert np.abs(c[:, 4:7] - a[:, 4:7]).max() > 1e-6

@@ -60,7 +60,7 @@ def test_random_valid_parameters_run(eos, strength, visc, density, hfac, cfl, sc
     rho = rho0 * (1.0 + 0.01 * rng.uniform(-1.0, 1.0, len(x)))
     lmp = env.lammps_instance()
     try:
-        scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, mass=rho0, rho=rho, e=1.0, h=hfac, v=v,
+        scenes.load(lmp, scenes.header(boundary="p p p"), x=x, mass=rho0, rho=rho, e=1.0, h=hfac, v=v,
                     box=((0, n), (0, n), (0, n)))
         lmp.commands_string(f"""
             pair_style magi density {density} {visc}

@@ -59,7 +59,7 @@ import numpy as np
 import pytest
 
 from conftest import mpirun_cmd
-from magisph import env
+from magisph import env, io
 
 EXAMPLES = env.REPO_ROOT / "examples"
 
@@ -201,15 +201,6 @@ def run_script(script: str, cwd: Path, overrides: dict[str, str], np_: int = 1):
     return (cwd / "log.lammps").read_text()
 
 
-def read_dump(path: Path) -> np.ndarray:
-    a = np.atleast_2d(np.loadtxt(path, skiprows=9))
-    return a[np.argsort(a[:, 0])]
-
-
-def dump_step(path: Path) -> int:
-    return int(path.read_text().splitlines()[1])
-
-
 def compare(ref: np.ndarray, got: np.ndarray) -> dict[str, float]:
     """Largest difference of each column relative to the scale of its
     quantity (SCALE_GROUPS). A quantity that is zero throughout must match
@@ -249,7 +240,7 @@ def run_case(case: str, tmp_path: Path, time_reset: bool = False) -> dict[str, f
                          ref_dir, overrides)
     restart_file = ref_dir / f"restart.{nrestart}.magi"
     assert restart_file.exists(), sorted(p.name for p in ref_dir.iterdir())
-    nsteps = dump_step(ref_dir / "restart_check.dump")
+    nsteps = io.read_dump(ref_dir / "restart_check.dump").step
     assert nsteps - nrestart >= nrestart // 2, (nsteps, nrestart)
     assert re.search(rf"reached tstop \S+ at step {nsteps}\n", ref_log)
 
@@ -266,9 +257,9 @@ def run_case(case: str, tmp_path: Path, time_reset: bool = False) -> dict[str, f
     # the same settings: materials and pair settings from the file, the
     # fixes from the example
     assert account(cont_log, 0) == account(ref_log, 0)
-    ref = read_dump(ref_dir / "restart_check.dump")
-    got = read_dump(cont_dir / "restart_check.dump")
-    assert dump_step(cont_dir / "restart_check.dump") == nsteps, "tstop reached at another step"
+    ref = io.dump_array(ref_dir / "restart_check.dump")
+    got = io.dump_array(cont_dir / "restart_check.dump")
+    assert io.read_dump(cont_dir / "restart_check.dump").step == nsteps, "tstop reached at another step"
     err = compare(ref, got)
     idx = {name: k for k, name in enumerate(COLUMNS)}
     if not np.any(ref[:, [idx[c] for c in SCALE_GROUPS["s"][:6]]]):

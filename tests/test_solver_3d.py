@@ -6,22 +6,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from magisph import env
+from magisph import env, io
+from magisph.materials import ALUMINIUM_TESTS, COPPER_TESTS
 
 import scenes
 from conftest import lammps_error, run_lmp
-
-CU = "eos mie-gruneisen rho0 8.93 c0 3.94 s 1.49 gamma 2.0 strength elastic-plastic shear 46.0 yield 0.45"
-AL = "eos mie-gruneisen rho0 2.70 c0 5.35 s 1.34 gamma 2.0 strength elastic-plastic shear 26.0 yield 0.55"
-
-
-def lattice(n, dx, origin=(0.0, 0.0, 0.0), dim=3):
-    """Simple cubic (or square) lattice, n = (nx, ny, nz), cell centres."""
-    idx = np.stack(np.meshgrid(*[np.arange(k) for k in n], indexing="ij"), -1).reshape(-1, 3)
-    x = (idx + 0.5) * dx + np.asarray(origin)
-    if dim == 2:
-        x[:, 2] = 0.0
-    return x
+from scenes import AL, CU
+from scenes import cubic_lattice as lattice
 
 
 def globals_(lmp):
@@ -37,10 +28,10 @@ def impact_scene(lmp, cfl=0.3):
     proj = lattice((4, 4, 3), dx, origin=(0.5, 0.5, 0.85))
     x = np.vstack([plate, proj])
     types = np.r_[np.full(len(plate), 2), np.full(len(proj), 1)]
-    rho = np.where(types == 1, 8.93, 2.70)
+    rho = np.where(types == 1, COPPER_TESTS.rho0, ALUMINIUM_TESTS.rho0)
     v = np.zeros_like(x)
     v[types == 1, 2] = -5.55
-    scenes.load(lmp, scenes.HEADER_3D.format(b="s s s"), x=x, types=types, mass=rho * dx ** 3,
+    scenes.load(lmp, scenes.header(boundary="s s s"), x=x, types=types, mass=rho * dx ** 3,
                 rho=rho, h=h, v=v, box=((0, 2), (0, 2), (0, 2)))
     lmp.commands_string(f"""
         pair_style magi
@@ -76,7 +67,7 @@ def gas_wave_energy_error(cfl):
     v = np.zeros_like(x)
     v[:, 0] = 0.1 * np.sin(2 * np.pi * x[:, 0] / n)
     lmp = env.lammps_instance()
-    scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.2, v=v,
+    scenes.load(lmp, scenes.header(boundary="p p p"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.2, v=v,
                 box=((0, n), (0, n), (0, n)))
     lmp.commands_string(f"""
         pair_style magi viscosity 0.5 1.0 0.1
@@ -118,7 +109,7 @@ def test_jaumann_objectivity_in_rigid_rotation():
     v[:, 1] = w * (x[:, 0] - c[0])
     s0 = np.array([0.02, -0.005, -0.015, 0.01, 0.004, -0.006])
     lmp = env.lammps_instance()
-    scenes.load(lmp, scenes.HEADER_3D.format(b="s s s"), x=x, mass=1.0, rho=1.0, h=h, v=v, s=s0,
+    scenes.load(lmp, scenes.header(boundary="s s s"), x=x, mass=1.0, rho=1.0, h=h, v=v, s=s0,
                 box=((0, n), (0, n), (0, n)))
     lmp.commands_string(f"""
         pair_style magi viscosity off
@@ -152,7 +143,7 @@ def test_uniaxial_strain_yields_at_y0():
     v = np.zeros_like(x)
     v[:, 0] = rate * (x[:, 0] - n / 2)
     lmp = env.lammps_instance()
-    scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, mass=1.0, rho=1.0, h=2.0, v=v,
+    scenes.load(lmp, scenes.header(boundary="p p p"), x=x, mass=1.0, rho=1.0, h=2.0, v=v,
                 box=((0, n), (0, n), (0, n)))
     lmp.commands_string(f"""
         pair_style magi viscosity off
@@ -214,7 +205,7 @@ def blast_commands(full: bool, pair: str = "") -> str:
 def load_blast(lmp, full, pair=""):
     x, e, v, box = blast_2d(full)
     b = "s s p" if full else "fs fs p"
-    scenes.load(lmp, scenes.HEADER_3D.format(b=b).replace("dimension 3", "dimension 2"), x=x,
+    scenes.load(lmp, scenes.header(dimension=2, boundary=b), x=x,
                 mass=1.0, rho=1.0, e=e, h=1.5, v=v, box=box)
     lmp.commands_string(blast_commands(full, pair))
 
@@ -260,7 +251,7 @@ def dump_script(tmp_path, nsteps, restart=None, read=None, every=None):
     x, e, v, box = blast_2d(False)
     if read is None:
         scenes.write_data(tmp_path / "blast.data", x=x, mass=1.0, rho=1.0, e=e, h=1.5, v=v, box=box)
-        head = scenes.HEADER_3D.format(b="fs fs p").replace("dimension 3", "dimension 2")
+        head = scenes.header(dimension=2, boundary="fs fs p")
         head += f"\nread_data {tmp_path / 'blast.data'}\n" + blast_commands(False)
     else:
         head = f"read_restart {read}\nfix walls all magi/mirror xlo EDGE ylo EDGE\n" \
@@ -279,10 +270,6 @@ def every_file(tmp_path):
     return tmp_path / "periodic.*.restart"
 
 
-def read_dump(path):
-    return np.loadtxt(path, skiprows=9)
-
-
 @pytest.mark.parametrize("nprocs", [2, 4])
 def test_mpi_matches_serial(tmp_path, nprocs):
     """Atoms migrate between ranks (the blast pushes them out) and ghosts
@@ -295,7 +282,7 @@ def test_mpi_matches_serial(tmp_path, nprocs):
     run_lmp(dump_script(ref_dir, 60), ref_dir)
     out = run_lmp(dump_script(par_dir, 60), par_dir, np_=nprocs).stdout
     assert f"{nprocs} by 1 by 1" in out or f"1 by {nprocs} by 1" in out or "2 by 2 by 1" in out
-    a, b = read_dump(ref_dir / "final.dump"), read_dump(par_dir / "final.dump")
+    a, b = io.dump_array(ref_dir / "final.dump"), io.dump_array(par_dir / "final.dump")
     assert a.shape == b.shape
     scale = np.abs(a).max(axis=0) + 1e-300
     assert np.all(np.abs(a - b).max(axis=0) <= 1e-9 * scale)
@@ -311,7 +298,7 @@ def test_restart_continues_exactly(tmp_path):
     run_lmp(dump_script(two, 30, restart=two / "half.restart"), two)
     (two / "final.dump").unlink()
     run_lmp(dump_script(two, 30, read=two / "half.restart"), two)
-    a, b = read_dump(one / "final.dump"), read_dump(two / "final.dump")
+    a, b = io.dump_array(one / "final.dump"), io.dump_array(two / "final.dump")
     scale = np.abs(a).max(axis=0) + 1e-300
     assert np.all(np.abs(a - b).max(axis=0) <= 1e-10 * scale)
     log = (two / "log.lammps").read_text()
@@ -326,7 +313,7 @@ def test_periodic_restart_mid_run_continues_exactly(tmp_path):
     two.mkdir()
     run_lmp(dump_script(one, 60, every=20), one)
     run_lmp(dump_script(two, 20, read=one / "periodic.40.restart"), two)
-    a, b = read_dump(one / "final.dump"), read_dump(two / "final.dump")
+    a, b = io.dump_array(one / "final.dump"), io.dump_array(two / "final.dump")
     scale = np.abs(a).max(axis=0) + 1e-300
     assert np.all(np.abs(a - b).max(axis=0) <= 1e-10 * scale)
 
@@ -335,7 +322,7 @@ def test_periodic_restart_mid_run_continues_exactly(tmp_path):
 
 def small_set(lmp):
     x = lattice((3, 3, 3), 1.0)
-    scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, types=np.r_[np.ones(26, int), 2],
+    scenes.load(lmp, scenes.header(boundary="p p p"), x=x, types=np.r_[np.ones(26, int), 2],
                 mass=1.0, rho=1.0, e=1.0, h=1.0, box=((0, 3), (0, 3), (0, 3)))
 
 
@@ -421,7 +408,7 @@ def test_newton_off_equals_newton_on():
     def run(newton):
         lmp = env.lammps_instance()
         x, e, v, box = blast_2d(True)
-        scenes.load(lmp, f"newton {newton}\n" + scenes.HEADER_3D.format(b="s s p").replace("dimension 3", "dimension 2"),
+        scenes.load(lmp, f"newton {newton}\n" + scenes.header(dimension=2, boundary="s s p"),
                     x=x, mass=1.0, rho=1.0, e=e, h=1.5, v=v, box=box)
         lmp.commands_string(blast_commands(True))
         lmp.command("run 20")
@@ -441,7 +428,7 @@ def test_summation_density_on_lattice_and_with_mirrors():
     n, dx = 10, 1.0
     x = lattice((n, n, 1), dx, dim=2)
     lmp = env.lammps_instance()
-    scenes.load(lmp, scenes.HEADER_3D.format(b="fs fs p").replace("dimension 3", "dimension 2"), x=x,
+    scenes.load(lmp, scenes.header(dimension=2, boundary="fs fs p"), x=x,
                 mass=1.0, rho=1.0, e=0.0, h=2.0, box=((0, n + 2.0), (0, n + 2.0), (-0.5, 0.5)))
     lmp.commands_string("""
         pair_style magi density summation viscosity off
@@ -465,7 +452,7 @@ def test_atoms_leaving_a_fixed_box_are_removed_and_counted():
     v = np.zeros_like(x)
     v[x[:, 0] > 3, 0] = 5.0       # the right column flies out through xhi
     lmp = env.lammps_instance()
-    scenes.load(lmp, scenes.HEADER_3D.format(b="f f p").replace("dimension 3", "dimension 2"), x=x,
+    scenes.load(lmp, scenes.header(dimension=2, boundary="f f p"), x=x,
                 mass=1.0, rho=1.0, e=0.01, h=1.0, v=v, box=((0, 4.5), (0, 4.0), (-0.5, 0.5)))
     lmp.commands_string("""
         pair_style magi
@@ -487,7 +474,7 @@ def test_density_forms_agree_on_uniform_density():
         v = np.zeros_like(x)
         v[:, 0] = 0.2 * np.sin(2 * np.pi * x[:, 0] / 8)
         lmp = env.lammps_instance()
-        scenes.load(lmp, scenes.HEADER_3D.format(b="p p p"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.2, v=v,
+        scenes.load(lmp, scenes.header(boundary="p p p"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.2, v=v,
                     box=((0, 8), (0, 8), (0, 8)))
         lmp.commands_string(f"""
             pair_style magi density {form}
@@ -515,7 +502,7 @@ def cold_implosion_energy_error(signal):
     v = np.zeros_like(x)
     v[:, 0], v[:, 1] = -x[:, 0] / r, -x[:, 1] / r
     lmp = env.lammps_instance()
-    scenes.load(lmp, scenes.HEADER_3D.format(b="fs fs p").replace("dimension 3", "dimension 2"), x=x,
+    scenes.load(lmp, scenes.header(dimension=2, boundary="fs fs p"), x=x,
                 mass=1.0, rho=1.0, e=0.0, h=1.0, v=v, box=((0, 32), (0, 32), (-0.5, 0.5)))
     lmp.commands_string(f"""
         pair_style magi

@@ -1,5 +1,5 @@
-"""Stability suite, small versions of the scenes of
-examples/stability/stability.py (docs/stability.md): each runs to its end
+"""Stability suite, small versions of the scenes of magisph.stability
+(examples/stability/stability.py, docs/stability.md): each runs to its end
 time through the suite's own driver, which checks every few steps that every
 field is finite, rho > 0, c >= 0, the conserved momentum components stay to
 round-off (1e-10 of max|v| times the mass), the total energy within the
@@ -8,16 +8,12 @@ the physics each scene shows, with the numbers the full scenes gave."""
 
 from __future__ import annotations
 
-import sys
-from pathlib import Path
-
 import numpy as np
 import pytest
 
+import scenes
 from conftest import run_lmp
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "examples" / "stability"))
-import stability  # noqa: E402
+from magisph import env, extract_atom, io, stability
 
 
 def run(name, history=False, **changes):
@@ -62,14 +58,9 @@ def test_coincident_pair_moving_apart():
 def test_only_two_particles_at_one_position():
     # nothing else in the box: the pair has no neighbour that gives it a
     # force; its step is the CFL step of its own sound speed, it stays put
-    lmp = stability.env.lammps_instance()
+    lmp = env.lammps_instance()
     try:
-        lmp.commands_string("""
-            units lj
-            dimension 3
-            boundary f f f
-            atom_style magi
-            atom_modify map array
+        lmp.commands_string(scenes.header(boundary="f f f") + """
             region box block -2 2 -2 2 -2 2 units box
             create_box 1 box
             create_atoms 1 single 0.1 0.2 0.3 units box
@@ -81,7 +72,7 @@ def test_only_two_particles_at_one_position():
             run 1000
         """)
         x = lmp.numpy.extract_atom("x")[:2]
-        fields = {k: stability.extract_atom(lmp, k) for k in ("rho", "e", "cs", "p")}
+        fields = {k: extract_atom(lmp, k) for k in ("rho", "e", "cs", "p")}
         assert np.all(np.isfinite(x)) and all(np.all(np.isfinite(a)) for a in fields.values())
         assert np.allclose(x, [[0.1, 0.2, 0.3]] * 2, atol=1e-14, rtol=0)
         assert np.allclose(fields["rho"], 1.0) and np.allclose(fields["e"], 2.5)
@@ -274,6 +265,6 @@ def test_artificial_stress_comes_back_from_a_restart_file(tmp_path):
     run_lmp(cont, tmp_path / "b")
     log = (tmp_path / "b" / "log.lammps").read_text()
     assert "artificial stress: eps 1 n 4" in log, log[-3000:]
-    a = np.loadtxt(tmp_path / "a" / "dump.final", skiprows=9)
-    b = np.loadtxt(tmp_path / "b" / "dump.final", skiprows=9)
+    a = io.dump_array(tmp_path / "a" / "dump.final")
+    b = io.dump_array(tmp_path / "b" / "dump.final")
     assert np.abs(a - b).max() < 1e-12 * np.abs(a).max()

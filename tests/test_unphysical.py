@@ -9,16 +9,10 @@ import re
 
 import pytest
 
+import scenes
 from conftest import run_lmp
-import test_activity as scenes
 
-GAS = """
-units lj
-dimension 3
-boundary p p p
-atom_style magi
-atom_modify map array
-lattice sc 1.0 origin 0.5 0.5 0.5
+GAS = scenes.header(boundary="p p p") + """lattice sc 1.0 origin 0.5 0.5 0.5
 region box block 0 6 0 6 0 6 units box
 create_box 1 box
 create_atoms 1 box
@@ -52,7 +46,7 @@ def test_thin_plate_impact_blow_up_is_named(tmp_path):
     naming the atom, not a NaN later. (At cfl 0.3 the scene runs: before
     the expanded branch's thermal pressure fell with density it blew up at
     step 27, docs/stability.md.)"""
-    script = scenes.SCENE.format(L=6.0, L1=7.0, vz=-5.55, act="activity off") + "run 40\n"
+    script = scenes.impact("activity off") + "run 40\n"
     script = script.replace("magi/leapfrog cfl 0.3", "magi/leapfrog cfl 1.0")
     proc = run_lmp(script, tmp_path, check=False)
     out = proc.stdout + proc.stderr
