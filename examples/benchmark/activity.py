@@ -7,7 +7,8 @@ active set (neighbors near); one rank, same process settings:
 hvi    : the report's copper disk at 5.55 km/s on an aluminium bumper, but
          with a bumper of radius 30 mm (5.4 disk radii) so that most of it
          is still at rest at t = 1 us; quarter domain, dx = 0.4 mm, h = 2 dx,
-         the report's Hugoniots, G and Y0, Steinberg's Gamma0.
+         the report's Hugoniots, G and Y0, Steinberg's Gamma0
+         (magisph.materials COPPER_HVI, ALUMINIUM_HVI).
 taylor : examples/taylor/in.taylor (dx = 0.38 mm) to t = 2 us, while the
          elastic precursor has crossed half the rod; the rod flies at
          221 m/s, so "at rest" is vref = (0, 0, -221 m/s).
@@ -34,14 +35,14 @@ import json
 import os
 import re
 import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
-from magisph import cli, env  # noqa: E402
+from magisph import env, io
+from magisph.materials import ALUMINIUM_HVI, COPPER_HVI, num
+
+REPO = env.REPO_ROOT
 
 HVI = """
 # Cu disk on a wide Al bumper, quarter domain (mm, us, mg: g/cc, km/s, GPa)
@@ -61,14 +62,14 @@ region disk cylinder z 0 0 5.59 0 3.45 units box
 create_atoms 2 region bumper
 create_atoms 1 region disk
 reset_atoms id sort yes
-magi/set type 1 mass $(8.93*v_dx^3) rho 8.93 e 0 h $(2*v_dx)
-magi/set type 2 mass $(2.70*v_dx^3) rho 2.70 e 0 h $(2*v_dx)
+""" + f"""magi/set type 1 mass $({num(COPPER_HVI.rho0)}*v_dx^3) rho {num(COPPER_HVI.rho0)} e 0 h $(2*v_dx)
+magi/set type 2 mass $({num(ALUMINIUM_HVI.rho0)}*v_dx^3) rho {num(ALUMINIUM_HVI.rho0)} e 0 h $(2*v_dx)
 group disk type 1
 velocity disk set 0 0 -5.55 units box
 pair_style magi
-pair_coeff 1 1 eos mie-gruneisen rho0 8.93 c0 3.9 s 1.5 gamma 2.02 strength elastic-plastic shear 46 yield 0.45
-pair_coeff 2 2 eos mie-gruneisen rho0 2.70 c0 5.3 s 1.5 gamma 1.97 strength elastic-plastic shear 25 yield 0.55
-fix walls all magi/mirror xlo 0.0 ylo 0.0
+pair_coeff 1 1 {COPPER_HVI.pair_coeff()}
+pair_coeff 2 2 {ALUMINIUM_HVI.pair_coeff()}
+""" + """fix walls all magi/mirror xlo 0.0 ylo 0.0
 fix step all magi/leapfrog cfl 0.3 tstop ${T} activity ${act}
 # skin: the disk moves 0.08 mm per step, so a skin of 0.2 dx would rebuild
 # the lists every step (a cost activity cannot skip)
@@ -132,8 +133,8 @@ def run(scene: str, variant: str, outdir: Path, nprocs: int = 1, balance: int = 
     cpu = float(re.findall(r"([\d.]+)% CPU use", log)[0]) / 100.0
     sect = {k: cpu * float(v) for k, v in re.findall(r"^(Pair|Neigh)\s+\|\s+\S+\s+\|\s+(\S+)", log, re.M)[:2]}
     builds = int(re.findall(r"Neighbor list builds = (\d+)", log)[-1])
-    x = np.loadtxt(outdir / "dump.final", skiprows=9)
-    return {"scene": scene, "variant": variant, "cpu_s": cli.cpu_seconds(outdir / "log.lammps"),
+    x = io.dump_array(outdir / "dump.final")
+    return {"scene": scene, "variant": variant, "cpu_s": io.cpu_seconds(outdir / "log.lammps"),
             "pairs_computed": p[0], "pairs_skipped": p[1], "updates_done": u[0], "updates_skipped": u[1],
             "steps": steps, "natoms": len(x), "state": x, "pair_s": sect.get("Pair"),
             "neigh_s": sect.get("Neigh"), "builds": builds}

@@ -36,6 +36,8 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 from mpi4py import MPI
 
 from magisph import env
+from magisph.materials import ARMCO_IRON_BENCH as IRON
+from magisph.materials import num
 
 GAS_LATTICE = """
 units lj
@@ -75,8 +77,9 @@ fix 1 all setforce NULL 0.0 0.0
 fix step all magi/leapfrog cfl 0.3 dtmax 0.05
 """
 
-# ARMCO iron in SI units: rho0 7890 kg/m^3, bulk sound speed 4569 m/s,
-# G = 81.8 GPa, Y0 = 0.35 GPa (see docs/performance.md for sources)
+# ARMCO iron in SI units (magisph.materials.ARMCO_IRON_BENCH): rho0 7890
+# kg/m^3, bulk sound speed 4569 m/s, G = 81.8 GPa, Y0 = 0.35 GPa (see
+# docs/performance.md for sources)
 ROD = """
 units si
 dimension 3
@@ -98,13 +101,13 @@ def solid_stock(support):
     d = support * 0.00038
     return ROD.format(style="atom_style smd\ncomm_modify vel yes", skin=0.1 * d) + f"""
 set group all volume {0.00038 ** 3}
-set group all smd/mass/density 7890
+set group all smd/mass/density {num(IRON.rho0)}
 set group all diameter {d}
 set group all smd/contact/radius {0.00019}
 pair_style smd/ulsph *DENSITY_CONTINUITY *VELOCITY_GRADIENT *NO_GRADIENT_CORRECTION
-pair_coeff 1 1 *COMMON 7890 4569 0.5 1.0 0.0 &
+pair_coeff 1 1 *COMMON {num(IRON.rho0)} {num(IRON.c0)} 0.5 1.0 0.0 &
            *EOS_LINEAR &
-           *STRENGTH_LINEAR_PLASTIC 81.8e9 0.35e9 0.0 &
+           *STRENGTH_LINEAR_PLASTIC {num(IRON.G)} {num(IRON.Y0)} 0.0 &
            *END
 fix integration_fix all smd/integrate_ulsph
 timestep 1e-8
@@ -114,14 +117,14 @@ timestep 1e-8
 def solid_magi(support, strength=True, viscosity=True, wallheat=False, astress=False):
     d = support * 0.00038
     visc = "viscosity 0.5 1.0 0.1" if viscosity else "viscosity off"
-    st = "strength elastic-plastic shear 81.8e9 yield 0.35e9" if strength else "strength none"
+    st = IRON.strength("elastic-plastic" if strength else "none")
     heat = "wallheat 0.5 1.0" if wallheat else ""
     if astress:
         visc += " artificial-stress 1.0 4"
     return ROD.format(style="atom_style magi", skin=0.1 * d) + f"""
-magi/set group all mass {7890 * 0.00038 ** 3} rho 7890 e 0 h {d / 2}
+magi/set group all mass {IRON.rho0 * 0.00038 ** 3} rho {num(IRON.rho0)} e 0 h {d / 2}
 pair_style magi density continuity {visc}
-pair_coeff 1 1 eos linear rho0 7890 c0 4569 {st}
+pair_coeff 1 1 {IRON.eos("linear")} {st}
 fix step all magi/leapfrog cfl 0.3 dtmax 1e-8 {heat}
 """
 

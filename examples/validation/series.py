@@ -15,13 +15,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 
-REPO = Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(REPO / "python"))
+from magisph import cli, env
 
-from magisph import cli  # noqa: E402
+REPO = env.REPO_ROOT
 
 # case -> the runs of its series (overrides of the input's index variables,
 # ranks), the metric that is its error against the reference, and a label.
