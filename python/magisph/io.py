@@ -23,6 +23,7 @@ keeps such rows and needs only numpy.
 
 from __future__ import annotations
 
+import itertools
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -82,57 +83,59 @@ def _parse_rows(rows: list[str], ncols: int) -> np.ndarray:
 
 
 def iter_dump(path, sort: bool = True) -> Iterator[Frame]:
-    """The frames of a text dump of dump custom, in file order; rows sorted
-    by atom ID if sort (and the dump has an id column)."""
-    lines = Path(path).read_text().splitlines()
-    i, n = 0, len(lines)
+    """The frames of a text dump of dump custom, in file order (read one
+    frame at a time); rows sorted by atom ID if sort (and the dump has an
+    id column)."""
     step = natoms = None
     time = units = tilt = None
     box, boundary = None, ()
-    while i < n:
-        line = lines[i]
-        if not line.strip():
-            i += 1
-            continue
-        if not line.startswith("ITEM:"):
-            raise ValueError(f"{path}:{i + 1}: expected an ITEM: line, got {line[:60]!r}")
-        item = line[5:].strip()
-        if item == "UNITS":
-            units = lines[i + 1].strip()
-            i += 2
-        elif item == "TIME":
-            time = float(lines[i + 1])
-            i += 2
-        elif item == "TIMESTEP":
-            step = int(lines[i + 1])
-            i += 2
-        elif item == "NUMBER OF ATOMS":
-            natoms = int(lines[i + 1])
-            i += 2
-        elif item.startswith("BOX BOUNDS"):
-            words = item.split()[2:]
-            if "abc" in words:
-                raise ValueError(f"{path}: general triclinic boxes (BOX BOUNDS abc origin) are not supported")
-            rows = np.array([[float(w) for w in lines[i + 1 + k].split()] for k in range(3)])
-            triclinic = words[:3] == ["xy", "xz", "yz"]
-            box = rows[:, :2].copy()
-            tilt = rows[:, 2].copy() if triclinic else None
-            boundary = tuple(words[3:] if triclinic else words)
-            i += 4
-        elif item.startswith("ATOMS"):
-            if step is None or natoms is None or box is None:
-                raise ValueError(f"{path}:{i + 1}: ATOMS before the frame's TIMESTEP, NUMBER OF ATOMS, BOX BOUNDS")
-            names = item.split()[1:]
-            table = _parse_rows(lines[i + 1:i + 1 + natoms], len(names))
-            if len(table) != natoms:
-                raise ValueError(f"{path}: frame at step {step} has {len(table)} of its {natoms} atoms")
-            frame = Frame(step, natoms, box, boundary, names, table, time, units, tilt)
-            yield frame.sorted_by_id() if sort else frame
-            i += 1 + natoms
-            step = natoms = time = None
-            box, tilt = None, None
-        else:
-            raise ValueError(f"{path}:{i + 1}: unknown dump item {item!r}")
+    with open(path) as fh:
+        lineno = 0
+
+        def value() -> str:
+            nonlocal lineno
+            lineno += 1
+            return next(fh)
+
+        for line in fh:
+            lineno += 1
+            if not line.strip():
+                continue
+            if not line.startswith("ITEM:"):
+                raise ValueError(f"{path}:{lineno}: expected an ITEM: line, got {line[:60]!r}")
+            item = line[5:].strip()
+            if item == "UNITS":
+                units = value().strip()
+            elif item == "TIME":
+                time = float(value())
+            elif item == "TIMESTEP":
+                step = int(value())
+            elif item == "NUMBER OF ATOMS":
+                natoms = int(value())
+            elif item.startswith("BOX BOUNDS"):
+                words = item.split()[2:]
+                if "abc" in words:
+                    raise ValueError(f"{path}: general triclinic boxes (BOX BOUNDS abc origin) are not supported")
+                rows = np.array([[float(w) for w in value().split()] for _ in range(3)])
+                triclinic = words[:3] == ["xy", "xz", "yz"]
+                box = rows[:, :2].copy()
+                tilt = rows[:, 2].copy() if triclinic else None
+                boundary = tuple(words[3:] if triclinic else words)
+            elif item.startswith("ATOMS"):
+                if step is None or natoms is None or box is None:
+                    raise ValueError(f"{path}:{lineno}: ATOMS before the frame's TIMESTEP, NUMBER OF ATOMS, "
+                                     "BOX BOUNDS")
+                names = item.split()[1:]
+                rows = list(itertools.islice(fh, natoms))
+                lineno += len(rows)
+                if len(rows) != natoms:
+                    raise ValueError(f"{path}: frame at step {step} has {len(rows)} of its {natoms} atoms")
+                frame = Frame(step, natoms, box, boundary, names, _parse_rows(rows, len(names)), time, units, tilt)
+                yield frame.sorted_by_id() if sort else frame
+                step = natoms = time = None
+                box, tilt = None, None
+            else:
+                raise ValueError(f"{path}:{lineno}: unknown dump item {item!r}")
 
 
 def read_dump_frames(path, sort: bool = True) -> list[Frame]:
