@@ -10,6 +10,7 @@
 
 #include "compute_magi_account.h"
 
+#include "account.h"
 #include "error.h"
 #include "fix_magi_leapfrog.h"
 #include "modify.h"
@@ -23,7 +24,7 @@ ComputeMagiAccount::ComputeMagiAccount(LAMMPS *lmp, int narg, char **arg) :
   if (narg != 3) error->all(FLERR, "compute magi/account takes no arguments beyond the group");
   if (igroup != 0) error->all(FLERR, "compute magi/account counts the whole scene: use group all");
   vector_flag = 1;
-  size_vector = FixMagiLeapfrog::ACC_SIZE;
+  size_vector = MagiAccount::SIZE;
   extvector = 0;
   vector = new double[size_vector];
   for (int k = 0; k < size_vector; k++) vector[k] = 0.0;
@@ -44,5 +45,6 @@ void ComputeMagiAccount::init()
 void ComputeMagiAccount::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  fix->account(vector);
+  const MagiAccount a = fix->account();
+  for (int k = 0; k < size_vector; k++) vector[k] = a.v[k];
 }

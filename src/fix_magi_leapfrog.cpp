@@ -28,15 +28,18 @@
 
 #include "fix_magi_leapfrog.h"
 
+#include "account.h"
 #include "activity/activity.h"
 #include "atom.h"
 #include "atom_vec_magi.h"
 #include "comm.h"
+#include "continuation.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_magi_mirror.h"
 #include "force.h"
 #include "group.h"
+#include "lost_atoms.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "output.h"
@@ -63,8 +66,8 @@ static constexpr double BIG = magi::CflLaw::NO_LIMIT;
 
 FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
     Fix(lmp, narg, arg), centred(1), tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0),
-    rates_valid(0), account_flag(1), nupdate(0), nupdate_skipped(0), near_builds0(0), pair(nullptr),
-    mirror(nullptr), avec(nullptr)
+    rates_valid(0), account_flag(1), nupdate(0), nupdate_skipped(0), near_builds0(0), continuation(lmp),
+    pair(nullptr), mirror(nullptr), avec(nullptr)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -124,33 +127,8 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
         iarg += 2;
         continue;
       }
-      if (strcmp(arg[iarg + 1], "on") != 0)
-        error->all(FLERR, "fix magi/leapfrog: activity {} must be on or off", arg[iarg + 1]);
       act_on = true;
-      iarg += 2;
-      while (iarg < narg) {
-        if (strcmp(arg[iarg], "vref") == 0) {
-          if (iarg + 4 > narg) error->all(FLERR, "fix magi/leapfrog: activity vref needs vx vy vz");
-          for (int k = 0; k < 3; k++) act.vref[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
-          iarg += 4;
-        } else if (strcmp(arg[iarg], "threshold") == 0) {
-          if (iarg + 2 > narg) error->all(FLERR, "fix magi/leapfrog: activity threshold needs a value");
-          act.threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-          if (!(act.threshold >= 0.0 && act.threshold < 1.0))
-            error->all(FLERR, "fix magi/leapfrog: activity threshold = {} must be in [0, 1)", arg[iarg + 1]);
-          iarg += 2;
-        } else if (strcmp(arg[iarg], "neighbors") == 0) {
-          if (iarg + 2 > narg) error->all(FLERR, "fix magi/leapfrog: activity neighbors needs near or all");
-          if (strcmp(arg[iarg + 1], "near") == 0)
-            act.near = true;
-          else if (strcmp(arg[iarg + 1], "all") == 0)
-            act.near = false;
-          else
-            error->all(FLERR, "fix magi/leapfrog: activity neighbors {} must be near or all", arg[iarg + 1]);
-          iarg += 2;
-        } else
-          break;
-      }
+      act = MagiActivity::parse(lmp, narg, arg, iarg);
     } else if (key == "account") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog account", error);
       account_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
@@ -245,26 +223,8 @@ void FixMagiLeapfrog::setup_pre_exchange()
       for (int i = 0; i < atom->nlocal; i++) avec->active[i] = 1;
   };
   if (rates_valid) classify();
-  apply_offsets(1.0);
+  continuation.apply(1.0, groupbit, pair->materials());
   if (!rates_valid) classify();
-}
-
-void FixMagiLeapfrog::apply_offsets(double sign)
-{
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  double **v = atom->v;
-  const MagiMaterials &mat = pair->materials();
-  for (int i = 0; i < nlocal; i++) {
-    if (mask[i] & groupbit) {
-      for (int k = 0; k < 3; k++) v[i][k] += sign * avec->voff[i][k];
-      avec->rho[i] += sign * avec->rhooff[i];
-      avec->e[i] += sign * avec->eoff[i];
-      for (int k = 0; k < 6; k++) avec->s[i][k] += sign * avec->soff[i][k];
-    }
-    avec->divv[i] += sign * avec->divvoff[i];
-    mat.update_eos(i);
-  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -283,7 +243,7 @@ void FixMagiLeapfrog::pre_force(int /*vflag*/)
 
 void FixMagiLeapfrog::setup(int /*vflag*/)
 {
-  apply_offsets(-1.0);
+  continuation.apply(-1.0, groupbit, pair->materials());
   const bool fresh = !rates_valid;
   // a fresh start has no divergence yet: take it from the setup force
   if (fresh && law.heat) update_divergence();
@@ -400,14 +360,14 @@ void FixMagiLeapfrog::final_integrate()
 
   double **voff = avec->voff, **soff = avec->soff;
   double *rhooff = avec->rhooff, *eoff = avec->eoff;
-  // The offsets matter only where a later setup can follow: the last step
-  // of the run, a step that writes a restart file, the step that reaches
-  // tstop. (A run stopped by fix halt or a time limit continues with the
-  // offsets of the last such step: O(dt^2) away from exact.)
-  const bigint step = update->ntimestep;
-  const bool keep = step == update->laststep ||
-      (output->restart_flag && step == output->next_restart) ||
-      (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12));
+  // the offsets of the predicted state (continuation.h), where a later
+  // setup can follow
+  const bool keep = continuation.keep(tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12));
+  // the corrected value of a field, and its offset from the predicted one
+  auto set = [keep](double &value, double corrected, double &offset) {
+    if (keep) offset = value - corrected;
+    value = corrected;
+  };
 
   int *active = avec->active;
   MagiActivity *act = activity.get();
@@ -423,22 +383,12 @@ void FixMagiLeapfrog::final_integrate()
         if (!act->significant(i, dt)) {
           // finish the step with zero rates (for an atom that drifted in
           // initial_integrate this changes nothing)
-          for (int k = 0; k < 3; k++) {
-            if (keep) voff[i][k] = v[i][k] - vhalf[i][k];
-            v[i][k] = vhalf[i][k];
-          }
+          for (int k = 0; k < 3; k++) set(v[i][k], vhalf[i][k], voff[i][k]);
           if (centred) {
-            if (advance_rho) {
-              if (keep) rhooff[i] = rho[i] - rhoh[i];
-              rho[i] = rhoh[i];
-            }
-            if (keep) eoff[i] = e[i] - eh[i];
-            e[i] = eh[i];
+            if (advance_rho) set(rho[i], rhoh[i], rhooff[i]);
+            set(e[i], eh[i], eoff[i]);
             if (strength)
-              for (int k = 0; k < 6; k++) {
-                if (keep) soff[i][k] = s[i][k] - sh[i][k];
-                s[i][k] = sh[i][k];
-              }
+              for (int k = 0; k < 6; k++) set(s[i][k], sh[i][k], soff[i][k]);
           }
           continue;
         }
@@ -446,23 +396,13 @@ void FixMagiLeapfrog::final_integrate()
       } else if (!active[i] && act->significant(i, dt))
         act->activate(i);
     }
-    for (int k = 0; k < 3; k++) {
-      const double vnew = vhalf[i][k] + dth * f[i][k] * im;
-      if (keep) voff[i][k] = v[i][k] - vnew;
-      v[i][k] = vnew;
-    }
+    for (int k = 0; k < 3; k++) set(v[i][k], vhalf[i][k] + dth * f[i][k] * im, voff[i][k]);
     if (!centred) {
       if (act && !active[i] && act->departed(i)) act->activate(i);
       continue;
     }
-    if (advance_rho) {
-      const double rnew = rhoh[i] + dth * drho[i];
-      if (keep) rhooff[i] = rho[i] - rnew;
-      rho[i] = rnew;
-    }
-    const double enew = eh[i] + dth * de[i];
-    if (keep) eoff[i] = e[i] - enew;
-    e[i] = enew;
+    if (advance_rho) set(rho[i], rhoh[i] + dth * drho[i], rhooff[i]);
+    set(e[i], eh[i] + dth * de[i], eoff[i]);
     if (strength) {
       double ds[6], pred[6];
       mat.stress_rate(i, s[i], ds);
@@ -620,45 +560,21 @@ void FixMagiLeapfrog::set_dt(double dt)
   output->reset_dt();
 }
 
+/* ---------------------------------------------------------------------- */
+
 /* ----------------------------------------------------------------------
    remove atoms that left a fixed (non-periodic, non-shrink-wrapped) box
-   before LAMMPS would lose them in the exchange
+   before LAMMPS would lose them in the exchange (lost_atoms.h)
 ------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::pre_exchange()
 {
-  int fixed[3];
-  for (int d = 0; d < 3; d++)
-    fixed[d] = !domain->periodicity[d] && domain->boundary[d][0] != 2 && domain->boundary[d][1] != 2;
-  if (!fixed[0] && !fixed[1] && !fixed[2]) return;
-
-  double **x = atom->x;
-  int nlocal = atom->nlocal;
-  const double *lo = domain->boxlo, *hi = domain->boxhi;
-  int ndel = 0;
-  for (int i = nlocal - 1; i >= 0; i--) {
-    bool out = false;
-    for (int d = 0; d < domain->dimension; d++)
-      if (fixed[d] && (x[i][d] < lo[d] || x[i][d] >= hi[d])) out = true;
-    if (!out) continue;
-    atom->avec->copy(nlocal - 1, i, 1);
-    nlocal--;
-    ndel++;
-  }
-  bigint nd = ndel, alldel = 0;
-  MPI_Allreduce(&nd, &alldel, 1, MPI_LMP_BIGINT, MPI_SUM, world);
-  if (alldel == 0) return;
-  atom->nlocal = nlocal;
-  atom->natoms -= alldel;
-  nlost += alldel;
-  if (atom->map_style != Atom::MAP_NONE) {
-    atom->nghost = 0;
-    atom->map_init();
-    atom->map_set();
-  }
+  const bigint n = magi_remove_atoms_outside_box(lmp);
+  if (n == 0) return;
+  nlost += n;
   if (comm->me == 0)
-    utils::logmesg(lmp, "fix magi/leapfrog: removed {} atoms that left the box at step {} ({} in all)\n",
-                   alldel, update->ntimestep, nlost);
+    utils::logmesg(lmp, "fix magi/leapfrog: removed {} atoms that left the box at step {} ({} in all)\n", n,
+                   update->ntimestep, nlost);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -671,70 +587,19 @@ void FixMagiLeapfrog::post_run()
 }
 
 /* ----------------------------------------------------------------------
-   the scene's account of this run (indices ACC_*), totals over all ranks;
-   the times are LAMMPS's timers
+   the scene's account of this run (account.h), totals over all ranks; the
+   times are LAMMPS's timers
 ------------------------------------------------------------------------- */
 
-void FixMagiLeapfrog::account(double *values) const
+MagiAccount FixMagiLeapfrog::account() const
 {
-  bigint loc[5] = {pair->pairs_computed(), pair->pairs_skipped(), nupdate, nupdate_skipped,
-                   static_cast<bigint>(activity ? activity->near_atoms() : 0)},
-         all[5];
-  MPI_Allreduce(loc, all, 5, MPI_LMP_BIGINT, MPI_SUM, world);
-  values[ACC_PAIRS] = static_cast<double>(all[0]);
-  values[ACC_PAIRS_SKIPPED] = static_cast<double>(all[1]);
-  values[ACC_UPDATES] = static_cast<double>(all[2] - all[3]);
-  values[ACC_UPDATES_SKIPPED] = static_cast<double>(all[3]);
-  values[ACC_ACTIVE] = static_cast<double>(activity ? activity->count_active() : atom->natoms);
-  values[ACC_NEAR_ATOMS] = static_cast<double>(all[4]);
-  values[ACC_NEAR_BUILDS] = static_cast<double>(activity ? activity->near_builds() - near_builds0 : 0);
-  values[ACC_TIME] = timer->get_wall(Timer::TOTAL);
-  values[ACC_PAIR] = timer->get_wall(Timer::PAIR);
-  values[ACC_NEIGH] = timer->get_wall(Timer::NEIGH);
-  values[ACC_COMM] = timer->get_wall(Timer::COMM);
-  values[ACC_MODIFY] = timer->get_wall(Timer::MODIFY);
-  values[ACC_OUTPUT] = timer->get_wall(Timer::OUTPUT);
+  return MagiAccount::collect(lmp, *pair, activity.get(), nupdate, nupdate_skipped, near_builds0);
 }
-
-/* ----------------------------------------------------------------------
-   the account in words after a run: which physics was on, what activity
-   skipped, where the time went
-------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::print_account()
 {
-  double a[ACC_SIZE];
-  account(a);
-  if (comm->me != 0) return;
-  auto pct = [](double x, double y) { return y > 0.0 ? 100.0 * x / y : 0.0; };
-  auto big = [](double x) { return static_cast<bigint>(x); };
-  std::string out = "fix magi/leapfrog: scene account of this run\n";
-  out += pair->describe();
-  if (activity) {
-    const auto &s = activity->settings();
-    out += fmt::format("  activity: on, vref ({} {} {}), threshold {}{}\n", s.vref[0], s.vref[1], s.vref[2],
-                       s.threshold, s.threshold > 0.0 ? " (not exact)" : " (exact)");
-    if (s.near)
-      out += fmt::format("  neighbor lists: near the active set, {} of {} atoms listed now; {} builds\n",
-                         big(a[ACC_NEAR_ATOMS]), atom->natoms, big(a[ACC_NEAR_BUILDS]));
-  } else
-    out += "  activity: off\n";
-  const double npairs = a[ACC_PAIRS] + a[ACC_PAIRS_SKIPPED];
-  out += fmt::format("  pair interactions (neighbor-list pairs): {} computed, {} skipped ({:.1f} %)\n",
-                     big(a[ACC_PAIRS]), big(a[ACC_PAIRS_SKIPPED]), pct(a[ACC_PAIRS_SKIPPED], npairs));
-  const double nupd = a[ACC_UPDATES] + a[ACC_UPDATES_SKIPPED];
-  out += fmt::format("  atom updates: {} done, {} skipped ({:.1f} %); active now {} of {}\n", big(a[ACC_UPDATES]),
-                     big(a[ACC_UPDATES_SKIPPED]), pct(a[ACC_UPDATES_SKIPPED], nupd), big(a[ACC_ACTIVE]),
-                     atom->natoms);
-  const double total = a[ACC_TIME];
-  if (total > 0.0) {
-    const double tp = a[ACC_PAIR], tn = a[ACC_NEIGH], tc = a[ACC_COMM], tm = a[ACC_MODIFY], to = a[ACC_OUTPUT];
-    out += fmt::format("  time: pair {:.1f} %, neighbor {:.1f} %, comm {:.1f} %, integrate and fixes "
-                       "{:.1f} %, output {:.1f} %, other {:.1f} % of {:.4g} s\n",
-                       pct(tp, total), pct(tn, total), pct(tc, total), pct(tm, total), pct(to, total),
-                       pct(total - tp - tn - tc - tm - to, total), total);
-  }
-  utils::logmesg(lmp, out);
+  const MagiAccount a = account();
+  if (comm->me == 0) utils::logmesg(lmp, a.text(pair->describe(), activity.get(), atom->natoms));
 }
 
 /* ---------------------------------------------------------------------- */

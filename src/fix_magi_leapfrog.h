@@ -9,6 +9,8 @@
 #ifndef LMP_FIX_MAGI_LEAPFROG_H
 #define LMP_FIX_MAGI_LEAPFROG_H
 
+#include "account.h"
+#include "continuation.h"
 #include "fix.h"
 
 #include "physics/timestep.h"
@@ -44,9 +46,7 @@ class FixMagiLeapfrog : public Fix {
   double memory_usage() override;
 
   // the scene's cost account of this run (compute magi/account)
-  enum { ACC_PAIRS, ACC_PAIRS_SKIPPED, ACC_UPDATES, ACC_UPDATES_SKIPPED, ACC_ACTIVE, ACC_NEAR_ATOMS,
-         ACC_NEAR_BUILDS, ACC_TIME, ACC_PAIR, ACC_NEIGH, ACC_COMM, ACC_MODIFY, ACC_OUTPUT, ACC_SIZE };
-  void account(double *values) const;
+  MagiAccount account() const;
 
  private:
   magi::CflLaw law;            // the time-step limit (cfl and signal from the keywords)
@@ -60,6 +60,7 @@ class FixMagiLeapfrog : public Fix {
   bigint nupdate, nupdate_skipped;    // atom updates in this run, and those skipped
   bigint near_builds0;         // the activity unit's near-list builds at this run's setup
 
+  MagiContinuation continuation;                  // the offsets of exact continuation
   std::unique_ptr<class MagiActivity> activity;    // null: activity off
   class PairMagi *pair;
   class FixMagiMirror *mirror;
@@ -69,7 +70,6 @@ class FixMagiLeapfrog : public Fix {
   double cfl_step();
   void set_dt(double dt);
   void update_divergence();
-  void apply_offsets(double sign);
   void print_account();
   void check_state();
 };

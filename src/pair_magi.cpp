@@ -32,12 +32,10 @@ using namespace LAMMPS_NS;
 using namespace magi;
 
 static constexpr double BIG_Y = 1.0e300;
-// first word of the restart settings: this layout (with wall heating)
-static constexpr int RESTART_TAG = 0x4d414732;
 
 /* ---------------------------------------------------------------------- */
 
-PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp)
+PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp), set(lmp)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -46,7 +44,6 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp)
   comm_reverse = 0;
 
   material = std::make_unique<MagiMaterials>(lmp);
-  default_settings();
   dimension = 3;
   avec = nullptr;
   selection = nullptr;
@@ -87,27 +84,6 @@ void PairMagi::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   the defaults of pair_style magi (the report's viscosity)
-------------------------------------------------------------------------- */
-
-void PairMagi::default_settings()
-{
-  density = CONTINUITY;
-  viscosity = 1;
-  wallheat = 0;
-  terms.kernel = nullptr;
-  terms.alpha = 0.5;
-  terms.beta = 1.0;
-  terms.eps_visc = 0.1;
-  terms.g1 = 0.5;
-  terms.g2 = 1.0;
-  terms.eps_heat = 0.1;
-  terms.astress_eps = 0.0;
-  terms.astress_n = 4;
-  kernel_dim = 0;
-}
-
-/* ----------------------------------------------------------------------
    pair_style magi [density continuity|continuity/volume|summation]
                    [viscosity alpha beta eps | viscosity off]
                    [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic]
@@ -119,104 +95,7 @@ void PairMagi::settings(int narg, char **arg)
   // allocated here already so that a type without pair_coeff gets the
   // named error of init_style() rather than a generic one
   if (!allocated && domain->box_exist) allocate();
-  default_settings();
-
-  auto number = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
-  int iarg = 0;
-  while (iarg < narg) {
-    const std::string key = arg[iarg];
-    if (key == "density") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi density", error);
-      const std::string mode = arg[iarg + 1];
-      if (mode == "continuity")
-        density = CONTINUITY;
-      else if (mode == "continuity/volume")
-        density = CONTINUITY_VOLUME;
-      else if (mode == "summation")
-        density = SUMMATION;
-      else
-        error->all(FLERR,
-                   "pair_style magi: unknown density form {}; use continuity, continuity/volume "
-                   "or summation",
-                   mode);
-      iarg += 2;
-    } else if (key == "viscosity") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi viscosity", error);
-      if (strcmp(arg[iarg + 1], "off") == 0) {
-        viscosity = 0;
-        iarg += 2;
-        continue;
-      }
-      if (iarg + 4 > narg) error->all(FLERR, "pair_style magi viscosity needs alpha beta eps, or off");
-      viscosity = 1;
-      terms.alpha = number(iarg + 1);
-      terms.beta = number(iarg + 2);
-      terms.eps_visc = number(iarg + 3);
-      if (terms.alpha < 0.0) error->all(FLERR, "pair_style magi viscosity alpha = {} must be >= 0", terms.alpha);
-      if (terms.beta < 0.0) error->all(FLERR, "pair_style magi viscosity beta = {} must be >= 0", terms.beta);
-      if (terms.eps_visc <= 0.0)
-        error->all(FLERR, "pair_style magi viscosity eps = {} must be > 0", terms.eps_visc);
-      iarg += 4;
-    } else if (key == "wallheat") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi wallheat", error);
-      if (strcmp(arg[iarg + 1], "off") == 0) {
-        wallheat = 0;
-        iarg += 2;
-        continue;
-      }
-      if (iarg + 3 > narg) error->all(FLERR, "pair_style magi wallheat needs g1 g2, or off");
-      wallheat = 1;
-      terms.g1 = number(iarg + 1);
-      terms.g2 = number(iarg + 2);
-      if (terms.g1 < 0.0) error->all(FLERR, "pair_style magi: wallheat g1 = {} must be >= 0", terms.g1);
-      if (terms.g2 < 0.0) error->all(FLERR, "pair_style magi: wallheat g2 = {} must be >= 0", terms.g2);
-      iarg += 3;
-      if (iarg < narg && strcmp(arg[iarg], "eps") == 0) {
-        if (iarg + 2 > narg) error->all(FLERR, "pair_style magi: wallheat eps needs a value");
-        terms.eps_heat = number(iarg + 1);
-        if (!(terms.eps_heat > 0.0))
-          error->all(FLERR, "pair_style magi: wallheat eps = {} must be > 0", terms.eps_heat);
-        iarg += 2;
-      }
-    } else if (key == "dimension") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi dimension", error);
-      const std::string d = arg[iarg + 1];
-      if (d != "1" && d != "auto")
-        error->all(FLERR,
-                   "pair_style magi: dimension {} not supported; use 1 (particles on a line "
-                   "in a 2d box) or auto (the run's dimension)",
-                   d);
-      kernel_dim = d == "1" ? 1 : 0;
-      iarg += 2;
-    } else if (key == "artificial-stress") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi artificial-stress", error);
-      if (strcmp(arg[iarg + 1], "off") == 0) {
-        terms.astress_eps = 0.0;
-        iarg += 2;
-        continue;
-      }
-      if (iarg + 3 > narg) error->all(FLERR, "pair_style magi artificial-stress needs eps n, or off");
-      terms.astress_eps = number(iarg + 1);
-      terms.astress_n = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
-      if (terms.astress_eps <= 0.0 || terms.astress_eps > 1.0)
-        error->all(FLERR, "pair_style magi artificial-stress eps = {} must be in (0, 1] (Gray et al.: 0.3)",
-                   terms.astress_eps);
-      if (terms.astress_n < 1 || terms.astress_n > 12)
-        error->all(FLERR, "pair_style magi artificial-stress n = {} must be an integer in 1..12 (Gray et al.: 4)",
-                   terms.astress_n);
-      iarg += 3;
-    } else if (key == "kernel") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi kernel", error);
-      if (strcmp(arg[iarg + 1], "cubic") != 0)
-        error->all(FLERR, "pair_style magi: unknown kernel {}; available: cubic", arg[iarg + 1]);
-      iarg += 2;
-    } else {
-      error->all(FLERR,
-                 "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, "
-                 "wallheat, dimension, kernel, artificial-stress",
-                 key);
-    }
-  }
+  set.parse(narg, arg);
 }
 
 /* ----------------------------------------------------------------------
@@ -257,7 +136,7 @@ void PairMagi::init_style()
   if (domain->dimension == 2 && domain->zperiodic == 0)
     error->all(FLERR, "pair_style magi in 2d needs a periodic z dimension");
   dimension = domain->dimension;
-  if (kernel_dim == 1) {
+  if (set.kernel_dim == 1) {
     // 1-D SPH: particles on one line along x of a 2d box, 1-D kernel
     if (dimension != 2) error->all(FLERR, "pair_style magi dimension 1 needs a 2d box (dimension 2)");
     if (domain->yperiodic) error->all(FLERR, "pair_style magi dimension 1 needs a non-periodic y boundary");
@@ -274,7 +153,7 @@ void PairMagi::init_style()
     dimension = 1;
   }
   kernel = std::make_unique<CubicSpline>(dimension);
-  terms.kernel = kernel.get();
+  set.terms.kernel = kernel.get();
 
   // the rates need the velocities of ghost atoms
   comm->ghost_velocity = 1;
@@ -331,7 +210,7 @@ double PairMagi::init_one(int i, int j)
 // doubles per atom of the state forward communication
 int PairMagi::forward_size() const
 {
-  return 4 + (material->count_strength() ? 6 : 0) + (wallheat ? 1 : 0);
+  return 4 + (material->count_strength() ? 6 : 0) + (set.wallheat ? 1 : 0);
 }
 
 // doubles per atom of the reverse communications: the velocity gradient
@@ -339,7 +218,7 @@ int PairMagi::forward_size() const
 int PairMagi::reverse_size() const
 {
   int n = material->count_strength() ? 9 : 0;
-  if (density == SUMMATION) n = std::max(n, 1);
+  if (set.density == SUMMATION) n = std::max(n, 1);
   return n;
 }
 
@@ -369,7 +248,7 @@ void PairMagi::compute(int eflag, int vflag)
   comm_stage = COMM_STATE;
   comm->forward_comm(this);
 
-  if (density == SUMMATION) {
+  if (set.density == SUMMATION) {
     const bool m = !mirror.empty();
     if (force->newton_pair)
       m ? sum_density<1, 1>() : sum_density<1, 0>();
@@ -397,11 +276,11 @@ void PairMagi::eval_dispatch()
   const int m = mirror.empty() ? 0 : 1;
   // 2: the stress path with the artificial stress (also for a scene without
   // strength: its tensile pressure clumps particles too)
-  const int s = terms.astress_eps > 0.0 ? 2 : (material->count_strength() ? 1 : 0);
+  const int s = set.terms.astress_eps > 0.0 ? 2 : (material->count_strength() ? 1 : 0);
   // 3 x 2 x 2 x 3 x 2 x 2 instantiations: every switch is decided once per
   // call, so physics that a scene does not use costs nothing in the loop
 #define MAGI_EVAL(D, V, H, S, N, M) \
-  if (density == D && viscosity == V && wallheat == H && s == S && n == N && m == M) \
+  if (set.density == D && set.viscosity == V && set.wallheat == H && s == S && n == N && m == M) \
     return eval<D, V, H, S, N, M>();
 #define MAGI_EVAL_NM(D, V, H, S) \
   MAGI_EVAL(D, V, H, S, 0, 0) MAGI_EVAL(D, V, H, S, 0, 1) MAGI_EVAL(D, V, H, S, 1, 0) MAGI_EVAL(D, V, H, S, 1, 1)
@@ -434,7 +313,7 @@ void PairMagi::eval()
   double **s = avec->s, **vgrad = avec->vgrad;
   [[maybe_unused]] const int *type = atom->type;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  const PairTerms &pt = terms;
+  const PairTerms &pt = set.terms;
   const double reach = mirror_reach();
   // activity: a pair of two atoms outside the updated set is skipped (both
   // at rest, zero stress, P = 0, away from moving images: exactly zero)
@@ -623,7 +502,7 @@ int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
     buf[m++] = avec->cs[j];
     if (strength)
       for (int c = 0; c < 6; c++) buf[m++] = avec->s[j][c];
-    if (wallheat) buf[m++] = avec->divv[j];
+    if (set.wallheat) buf[m++] = avec->divv[j];
   }
   return m;
 }
@@ -639,7 +518,7 @@ void PairMagi::unpack_forward_comm(int n, int first, double *buf)
     avec->cs[i] = buf[m++];
     if (strength)
       for (int c = 0; c < 6; c++) avec->s[i][c] = buf[m++];
-    if (wallheat) avec->divv[i] = buf[m++];
+    if (set.wallheat) avec->divv[i] = buf[m++];
   }
 }
 
@@ -673,41 +552,12 @@ void PairMagi::unpack_reverse_comm(int n, int *list, double *buf)
 
 void PairMagi::write_restart_settings(FILE *fp)
 {
-  const int ival[6] = {RESTART_TAG, static_cast<int>(density), viscosity, kernel_dim, terms.astress_n, wallheat};
-  const double dval[7] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps,
-                          terms.g1,    terms.g2,   terms.eps_heat};
-  fwrite(ival, sizeof(int), 6, fp);
-  fwrite(dval, sizeof(double), 7, fp);
+  set.write_restart(fp);
 }
 
 void PairMagi::read_restart_settings(FILE *fp)
 {
-  int ival[6];
-  double dval[7];
-  if (comm->me == 0) utils::sfread(FLERR, ival, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(ival, 1, MPI_INT, 0, world);
-  if (ival[0] != RESTART_TAG)
-    error->all(FLERR,
-               "pair_style magi: the restart file's pair settings are of an older MAGI-SPH (wall "
-               "heating was a fix magi/leapfrog keyword); re-run from the input script");
-  if (comm->me == 0) {
-    utils::sfread(FLERR, ival + 1, sizeof(int), 5, fp, nullptr, error);
-    utils::sfread(FLERR, dval, sizeof(double), 7, fp, nullptr, error);
-  }
-  MPI_Bcast(ival, 6, MPI_INT, 0, world);
-  MPI_Bcast(dval, 7, MPI_DOUBLE, 0, world);
-  density = static_cast<DensityForm>(ival[1]);
-  viscosity = ival[2];
-  kernel_dim = ival[3];
-  terms.astress_n = ival[4];
-  wallheat = ival[5];
-  terms.alpha = dval[0];
-  terms.beta = dval[1];
-  terms.eps_visc = dval[2];
-  terms.astress_eps = dval[3];
-  terms.g1 = dval[4];
-  terms.g2 = dval[5];
-  terms.eps_heat = dval[6];
+  set.read_restart(fp);
 }
 
 void PairMagi::write_restart(FILE *fp)
@@ -727,19 +577,11 @@ void PairMagi::read_restart(FILE *fp)
 
 std::string PairMagi::describe() const
 {
-  const char *dens = density == CONTINUITY ? "continuity (eq. 24)"
-      : density == CONTINUITY_VOLUME       ? "continuity/volume (eq. 19)"
-                                           : "summation (eq. 23)";
-  std::string out = material->describe();
-  out += fmt::format("  kernel: cubic B-spline, {}-d\n  density: {}\n", dimension, dens);
-  out += viscosity ? fmt::format("  viscosity: alpha {} beta {} eps {}\n", terms.alpha, terms.beta, terms.eps_visc)
-                   : std::string("  viscosity: off\n");
-  out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", terms.g1, terms.g2, terms.eps_heat)
-                  : std::string("  wall heating: off\n");
+  std::string out = material->describe() + set.describe(dimension);
   const int ns = material->count_strength();
   out += ns ? fmt::format("  strength: on for {} type(s)\n", ns)
             : std::string("  strength: off (no deviatoric stress work)\n");
-  out += terms.astress_eps > 0.0 ? fmt::format("  artificial stress: eps {} n {}\n", terms.astress_eps, terms.astress_n)
+  out += set.terms.astress_eps > 0.0 ? fmt::format("  artificial stress: eps {} n {}\n", set.terms.astress_eps, set.terms.astress_n)
                                  : std::string("  artificial stress: off\n");
   out += fmt::format("  mirror planes: {}\n", mirror.size());
   return out;

@@ -11,6 +11,7 @@
 
 #include "material.h"
 #include "pair.h"
+#include "pair_settings.h"
 
 #include "physics/kernel.h"
 #include "physics/mirror.h"
@@ -51,11 +52,14 @@ class PairMagi : public Pair {
 
   // --- what the other MAGI styles read ---
   const MagiMaterials &materials() const { return *material; }
-  magi::DensityForm density_form() const { return density; }
+  magi::DensityForm density_form() const { return set.density; }
   // alpha and beta of the viscosity, 0 when it is off
-  double visc_alpha() const { return viscosity ? terms.alpha : 0.0; }
-  double visc_beta() const { return viscosity ? terms.beta : 0.0; }
-  WallHeating wall_heating() const { return {wallheat != 0, terms.g1, terms.g2, terms.eps_heat}; }
+  double visc_alpha() const { return set.viscosity ? set.terms.alpha : 0.0; }
+  double visc_beta() const { return set.viscosity ? set.terms.beta : 0.0; }
+  WallHeating wall_heating() const
+  {
+    return {set.wallheat != 0, set.terms.g1, set.terms.g2, set.terms.eps_heat};
+  }
   // the planes of fix magi/mirror (their one owner, which sets them at
   // every init) and how far from a plane a particle sees its images
   void set_planes(const std::vector<magi::Plane> &p) { mirror.planes = p; }
@@ -69,11 +73,8 @@ class PairMagi : public Pair {
   std::string describe() const;
 
  protected:
-  magi::DensityForm density;
-  int viscosity, wallheat;
-  magi::PairTerms terms;
-  int dimension;     // of the kernel: the run's, or 1
-  int kernel_dim;    // 0 = the run's dimension, 1 = 1-D
+  MagiPairSettings set;    // the pair_style keywords
+  int dimension;           // of the kernel: the run's, or 1
   std::unique_ptr<magi::CubicSpline> kernel;
   std::unique_ptr<MagiMaterials> material;
   std::vector<double> hmax;    // largest per-atom h of each type
@@ -91,7 +92,6 @@ class PairMagi : public Pair {
   enum { COMM_STATE, COMM_RHO };
 
   void allocate();
-  void default_settings();
   template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR> void eval();
   template <int NEWTON, int MIRROR> void sum_density();
   void eval_dispatch();

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 using namespace LAMMPS_NS;
 
@@ -26,6 +27,44 @@ MagiActivity::MagiActivity(LAMMPS *lmp, Fix *fix, const Settings &s) :
     Pointers(lmp), set(s), owner(fix), pair(nullptr), avec(nullptr), near(lmp), rebuild(0),
     stage(COMM_FLAGS)
 {
+}
+
+/* ----------------------------------------------------------------------
+   activity on [vref vx vy vz] [threshold eps] [neighbors near|all]
+   iarg: at "activity" on entry, after the last activity word on return
+------------------------------------------------------------------------- */
+
+MagiActivity::Settings MagiActivity::parse(LAMMPS *lmp, int narg, char **arg, int &iarg)
+{
+  Error *error = lmp->error;
+  Settings act;
+  if (strcmp(arg[iarg + 1], "on") != 0)
+    error->all(FLERR, "fix magi/leapfrog: activity {} must be on or off", arg[iarg + 1]);
+  iarg += 2;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "vref") == 0) {
+      if (iarg + 4 > narg) error->all(FLERR, "fix magi/leapfrog: activity vref needs vx vy vz");
+      for (int k = 0; k < 3; k++) act.vref[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
+      iarg += 4;
+    } else if (strcmp(arg[iarg], "threshold") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "fix magi/leapfrog: activity threshold needs a value");
+      act.threshold = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(act.threshold >= 0.0 && act.threshold < 1.0))
+        error->all(FLERR, "fix magi/leapfrog: activity threshold = {} must be in [0, 1)", arg[iarg + 1]);
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "neighbors") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "fix magi/leapfrog: activity neighbors needs near or all");
+      if (strcmp(arg[iarg + 1], "near") == 0)
+        act.near = true;
+      else if (strcmp(arg[iarg + 1], "all") == 0)
+        act.near = false;
+      else
+        error->all(FLERR, "fix magi/leapfrog: activity neighbors {} must be near or all", arg[iarg + 1]);
+      iarg += 2;
+    } else
+      break;
+  }
+  return act;
 }
 
 /* ---------------------------------------------------------------------- */

@@ -27,6 +27,9 @@ class MagiActivity : protected Pointers, public MagiSelection {
     double threshold = 0.0;              // relative change per step that activates (0: any)
     bool near = false;                   // neighbors near: lists near the active set only
   };
+  // the words of "activity on ..." from iarg (at "activity"); iarg ends
+  // after them
+  static Settings parse(class LAMMPS *, int narg, char **arg, int &iarg);
   // owner: the fix that carries the unit's communication
   MagiActivity(class LAMMPS *, class Fix *owner, const Settings &);
 

@@ -1,0 +1,200 @@
+/* ----------------------------------------------------------------------
+   MAGI-SPH: the settings of pair_style magi (see pair_settings.h).
+------------------------------------------------------------------------- */
+
+#include "pair_settings.h"
+
+#include "comm.h"
+#include "error.h"
+
+#include <cstring>
+
+using namespace LAMMPS_NS;
+using namespace magi;
+
+// first word of the restart settings: this layout (with wall heating)
+static constexpr int RESTART_TAG = 0x4d414732;
+
+/* ---------------------------------------------------------------------- */
+
+void MagiPairSettings::reset()
+{
+  density = CONTINUITY;
+  viscosity = 1;
+  wallheat = 0;
+  kernel_dim = 0;
+  terms.kernel = nullptr;
+  terms.alpha = 0.5;
+  terms.beta = 1.0;
+  terms.eps_visc = 0.1;
+  terms.g1 = 0.5;
+  terms.g2 = 1.0;
+  terms.eps_heat = 0.1;
+  terms.astress_eps = 0.0;
+  terms.astress_n = 4;
+}
+
+/* ----------------------------------------------------------------------
+   pair_style magi [density continuity|continuity/volume|summation]
+                   [viscosity alpha beta eps | viscosity off]
+                   [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic]
+                   [artificial-stress eps n | artificial-stress off] [dimension 1|auto]
+------------------------------------------------------------------------- */
+
+void MagiPairSettings::parse(int narg, char **arg)
+{
+  reset();
+
+  auto number = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
+  int iarg = 0;
+  while (iarg < narg) {
+    const std::string key = arg[iarg];
+    if (key == "density") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi density", error);
+      const std::string mode = arg[iarg + 1];
+      if (mode == "continuity")
+        density = CONTINUITY;
+      else if (mode == "continuity/volume")
+        density = CONTINUITY_VOLUME;
+      else if (mode == "summation")
+        density = SUMMATION;
+      else
+        error->all(FLERR,
+                   "pair_style magi: unknown density form {}; use continuity, continuity/volume "
+                   "or summation",
+                   mode);
+      iarg += 2;
+    } else if (key == "viscosity") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi viscosity", error);
+      if (strcmp(arg[iarg + 1], "off") == 0) {
+        viscosity = 0;
+        iarg += 2;
+        continue;
+      }
+      if (iarg + 4 > narg) error->all(FLERR, "pair_style magi viscosity needs alpha beta eps, or off");
+      viscosity = 1;
+      terms.alpha = number(iarg + 1);
+      terms.beta = number(iarg + 2);
+      terms.eps_visc = number(iarg + 3);
+      if (terms.alpha < 0.0) error->all(FLERR, "pair_style magi viscosity alpha = {} must be >= 0", terms.alpha);
+      if (terms.beta < 0.0) error->all(FLERR, "pair_style magi viscosity beta = {} must be >= 0", terms.beta);
+      if (terms.eps_visc <= 0.0)
+        error->all(FLERR, "pair_style magi viscosity eps = {} must be > 0", terms.eps_visc);
+      iarg += 4;
+    } else if (key == "wallheat") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi wallheat", error);
+      if (strcmp(arg[iarg + 1], "off") == 0) {
+        wallheat = 0;
+        iarg += 2;
+        continue;
+      }
+      if (iarg + 3 > narg) error->all(FLERR, "pair_style magi wallheat needs g1 g2, or off");
+      wallheat = 1;
+      terms.g1 = number(iarg + 1);
+      terms.g2 = number(iarg + 2);
+      if (terms.g1 < 0.0) error->all(FLERR, "pair_style magi: wallheat g1 = {} must be >= 0", terms.g1);
+      if (terms.g2 < 0.0) error->all(FLERR, "pair_style magi: wallheat g2 = {} must be >= 0", terms.g2);
+      iarg += 3;
+      if (iarg < narg && strcmp(arg[iarg], "eps") == 0) {
+        if (iarg + 2 > narg) error->all(FLERR, "pair_style magi: wallheat eps needs a value");
+        terms.eps_heat = number(iarg + 1);
+        if (!(terms.eps_heat > 0.0))
+          error->all(FLERR, "pair_style magi: wallheat eps = {} must be > 0", terms.eps_heat);
+        iarg += 2;
+      }
+    } else if (key == "dimension") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi dimension", error);
+      const std::string d = arg[iarg + 1];
+      if (d != "1" && d != "auto")
+        error->all(FLERR,
+                   "pair_style magi: dimension {} not supported; use 1 (particles on a line "
+                   "in a 2d box) or auto (the run's dimension)",
+                   d);
+      kernel_dim = d == "1" ? 1 : 0;
+      iarg += 2;
+    } else if (key == "artificial-stress") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi artificial-stress", error);
+      if (strcmp(arg[iarg + 1], "off") == 0) {
+        terms.astress_eps = 0.0;
+        iarg += 2;
+        continue;
+      }
+      if (iarg + 3 > narg) error->all(FLERR, "pair_style magi artificial-stress needs eps n, or off");
+      terms.astress_eps = number(iarg + 1);
+      terms.astress_n = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
+      if (terms.astress_eps <= 0.0 || terms.astress_eps > 1.0)
+        error->all(FLERR, "pair_style magi artificial-stress eps = {} must be in (0, 1] (Gray et al.: 0.3)",
+                   terms.astress_eps);
+      if (terms.astress_n < 1 || terms.astress_n > 12)
+        error->all(FLERR, "pair_style magi artificial-stress n = {} must be an integer in 1..12 (Gray et al.: 4)",
+                   terms.astress_n);
+      iarg += 3;
+    } else if (key == "kernel") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi kernel", error);
+      if (strcmp(arg[iarg + 1], "cubic") != 0)
+        error->all(FLERR, "pair_style magi: unknown kernel {}; available: cubic", arg[iarg + 1]);
+      iarg += 2;
+    } else {
+      error->all(FLERR,
+                 "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, "
+                 "wallheat, dimension, kernel, artificial-stress",
+                 key);
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   restart: a tag, then the switches and the constants
+------------------------------------------------------------------------- */
+
+void MagiPairSettings::write_restart(FILE *fp) const
+{
+  const int ival[6] = {RESTART_TAG, static_cast<int>(density), viscosity, kernel_dim, terms.astress_n, wallheat};
+  const double dval[7] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps,
+                          terms.g1,    terms.g2,   terms.eps_heat};
+  fwrite(ival, sizeof(int), 6, fp);
+  fwrite(dval, sizeof(double), 7, fp);
+}
+
+void MagiPairSettings::read_restart(FILE *fp)
+{
+  int ival[6];
+  double dval[7];
+  if (comm->me == 0) utils::sfread(FLERR, ival, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(ival, 1, MPI_INT, 0, world);
+  if (ival[0] != RESTART_TAG)
+    error->all(FLERR,
+               "pair_style magi: the restart file's pair settings are of an older MAGI-SPH (wall "
+               "heating was a fix magi/leapfrog keyword); re-run from the input script");
+  if (comm->me == 0) {
+    utils::sfread(FLERR, ival + 1, sizeof(int), 5, fp, nullptr, error);
+    utils::sfread(FLERR, dval, sizeof(double), 7, fp, nullptr, error);
+  }
+  MPI_Bcast(ival, 6, MPI_INT, 0, world);
+  MPI_Bcast(dval, 7, MPI_DOUBLE, 0, world);
+  density = static_cast<DensityForm>(ival[1]);
+  viscosity = ival[2];
+  kernel_dim = ival[3];
+  terms.astress_n = ival[4];
+  wallheat = ival[5];
+  terms.alpha = dval[0];
+  terms.beta = dval[1];
+  terms.eps_visc = dval[2];
+  terms.astress_eps = dval[3];
+  terms.g1 = dval[4];
+  terms.g2 = dval[5];
+  terms.eps_heat = dval[6];
+}
+
+std::string MagiPairSettings::describe(int dimension) const
+{
+  const char *dens = density == CONTINUITY ? "continuity (eq. 24)"
+      : density == CONTINUITY_VOLUME       ? "continuity/volume (eq. 19)"
+                                           : "summation (eq. 23)";
+  std::string out = fmt::format("  kernel: cubic B-spline, {}-d\n  density: {}\n", dimension, dens);
+  out += viscosity ? fmt::format("  viscosity: alpha {} beta {} eps {}\n", terms.alpha, terms.beta, terms.eps_visc)
+                   : std::string("  viscosity: off\n");
+  out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", terms.g1, terms.g2, terms.eps_heat)
+                  : std::string("  wall heating: off\n");
+  return out;
+}
