@@ -91,7 +91,10 @@ pair_coeff 2 2 {AL}
 """ + """fix walls all magi/mirror xlo 0.0 ylo 0.0
 fix step all magi/leapfrog cfl 0.3 {act}
 compute g all magi/global
-thermo_style custom step time c_g[3] f_step[4]
+# the scene's cost account as numbers (pairs computed and skipped, updates
+# done and skipped, listed atoms, near-list builds: compute magi/account)
+compute acc all magi/account
+thermo_style custom step time c_g[3] f_step[4] c_acc[1] c_acc[2] c_acc[3] c_acc[4] c_acc[6] c_acc[7]
 thermo_modify norm no
 thermo 1
 compute q all property/atom rho e p cs sxx syy szz sxy sxz syz epsp

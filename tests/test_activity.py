@@ -26,11 +26,17 @@ def run_scene(tmp_path, act, n=4, np_=1, L=6.0, vz=-5.55, tail=None):
     return x, log
 
 
+def last_row(log):
+    """The last thermo row of a log (its last run) as a dict of numbers."""
+    block = io.parse_log(log)[-1]
+    return {name: col[-1] for name, col in block.items()}
+
+
 def account(log):
-    """Pairs computed/skipped and updates done/skipped of the last account."""
-    p = re.findall(r"pair interactions \(neighbor-list pairs\): (\d+) computed, (\d+) skipped", log)[-1]
-    u = re.findall(r"atom updates: (\d+) done, (\d+) skipped", log)[-1]
-    return [int(v) for v in p + u]
+    """Pairs computed/skipped and updates done/skipped at the end of the
+    last run (compute magi/account in the scene's thermo output)."""
+    row = last_row(log)
+    return [int(row[f"c_acc[{k}]"]) for k in (1, 2, 3, 4)]
 
 
 def test_exact_at_threshold_zero(tmp_path):
@@ -42,8 +48,12 @@ def test_exact_at_threshold_zero(tmp_path):
     assert skip > 0.3 * (comp + skip), account(log)
     assert uskip > 0.3 * (done + uskip), account(log)
     # the number of active atoms is a thermo output and grows from the block
-    nact = [int(float(m)) for m in re.findall(r"^\s+\d+\s+\S+\s+\S+\s+(\S+)\s*$", log, re.M)]
+    nact = io.parse_log(log)[-1]["f_step[4]"]
     assert nact[0] < nact[-1] < 24 * 24 * 3 + 27
+    # the account fix magi/leapfrog prints after the run has the same numbers
+    printed = re.findall(r"pair interactions \(neighbor-list pairs\): (\d+) computed, (\d+) skipped", log)[-1] + \
+        re.findall(r"atom updates: (\d+) done, (\d+) skipped", log)[-1]
+    assert [int(v) for v in printed] == [comp, skip, done, uskip]
 
 
 def test_exact_under_mpi(tmp_path):
@@ -169,8 +179,10 @@ def run_near(tmp_path, act, n, np_=1):
 
 
 def near_account(log):
-    m = re.findall(r"neighbor lists: near the active set, (\d+) of (\d+) atoms listed now; (\d+) builds", log)[-1]
-    return [int(v) for v in m]
+    """Atoms listed now, atoms, near-list builds of the last run."""
+    row = last_row(log)
+    natoms = int(re.findall(r"^Loop time of \S+ on \d+ procs for \d+ steps with (\d+) atoms", log, re.M)[-1])
+    return int(row["c_acc[6]"]), natoms, int(row["c_acc[7]"])
 
 
 @pytest.mark.parametrize("np_", [1, 2])

@@ -182,11 +182,17 @@ def read_particles(path, columns=(), names=None, frame: int = -1) -> dict:
 # ------------------------------------------------------------------ logs
 
 def read_log(path) -> list[dict[str, np.ndarray]]:
-    """The thermo blocks of a LAMMPS log, one dict per run: the header line
-    (first word Step) names the columns, each following line with that many
-    numbers is a row, until "Loop time" or a line of that many words that
-    are not all numbers. Other lines (warnings, messages of fixes) inside a
-    block are skipped. A log cut off inside a run gives its rows so far."""
+    """The thermo blocks of a LAMMPS log file (parse_log)."""
+    return parse_log(Path(path).read_text())
+
+
+def parse_log(text: str) -> list[dict[str, np.ndarray]]:
+    """The thermo blocks of a LAMMPS log's text, one dict per run: the
+    header line (first word Step) names the columns, each following line
+    with that many numbers is a row, until "Loop time" or a line of that
+    many words that are not all numbers. Other lines (warnings, messages of
+    fixes) inside a block are skipped. A log cut off inside a run gives its
+    rows so far."""
     blocks, cols, rows = [], None, []
 
     def close():
@@ -194,7 +200,7 @@ def read_log(path) -> list[dict[str, np.ndarray]]:
             a = np.array(rows, dtype=np.float64).reshape(len(rows), len(cols))
             blocks.append({name: a[:, k] for k, name in enumerate(cols)})
 
-    for line in Path(path).read_text().splitlines():
+    for line in text.splitlines():
         words = line.split()
         if words[:1] == ["Step"]:
             close()
