@@ -233,14 +233,21 @@ class _Stub(types.ModuleType):
 
 
 @contextlib.contextmanager
-def stubbed(names):
-    """Import with these modules stubbed, sys.path and sys.modules restored
-    afterwards (the script under ROOT must not pick up, or leave behind,
-    another tree's magisph, and importing mpi4py would start MPI)."""
-    saved_path, saved = list(sys.path), {n: sys.modules.get(n) for n in names}
-    for n in names:
+def tree_package(root: Path, stubs=()):
+    """Import with ROOT's own magisph package (ROOT/python first on
+    sys.path, any other tree's magisph modules set aside) and the modules
+    in stubs stubbed (importing mpi4py would start MPI); sys.path and
+    sys.modules are restored afterwards, so the script under ROOT neither
+    picks up nor leaves behind another tree's magisph."""
+    saved_path = list(sys.path)
+    mine = lambda n: n == "magisph" or n.startswith("magisph.")
+    saved = {n: m for n, m in sys.modules.items() if mine(n) or n in stubs}
+    for n in saved:
+        del sys.modules[n]
+    sys.path.insert(0, str(root / "python"))
+    for n in stubs:
         sys.modules[n] = _Stub(n)
-    for n in names:
+    for n in stubs:
         if "." in n:
             parent, child = n.rsplit(".", 1)
             setattr(sys.modules[parent], child, sys.modules[n])
@@ -248,15 +255,13 @@ def stubbed(names):
         yield
     finally:
         sys.path[:] = saved_path
-        for n, m in saved.items():
-            if m is None:
-                sys.modules.pop(n, None)
-            else:
-                sys.modules[n] = m
+        for n in [n for n in sys.modules if mine(n) or n in stubs]:
+            del sys.modules[n]
+        sys.modules.update(saved)
 
 
-def load_script(path: Path, name: str, stubs=()):
-    with stubbed(stubs):
+def load_script(path: Path, name: str, root: Path, stubs=()):
+    with tree_package(root, stubs):
         spec = importlib.util.spec_from_file_location(name, path)
         mod = importlib.util.module_from_spec(spec)
         spec.loader.exec_module(mod)
@@ -312,7 +317,7 @@ class RecordingLammps:
 
 def stability_cases(root: Path) -> dict[str, str]:
     path = root / "examples" / "stability" / "stability.py"
-    mod = load_script(path, "_snapshot_stability", ("magisph", "magisph.env", "magisph.atom"))
+    mod = load_script(path, "_snapshot_stability", root, ("mpi4py", "mpi4py.MPI"))
     out = {}
     for name, scene in mod.SCENES.items():
         spec = dict(scene)
@@ -337,7 +342,7 @@ BENCH_WARMUP, BENCH_STEPS = 10, 10
 
 def bench_cases(root: Path) -> dict[str, str]:
     path = root / "examples" / "benchmark" / "bench.py"
-    mod = load_script(path, "_snapshot_bench", ("mpi4py", "mpi4py.MPI", "magisph", "magisph.env"))
+    mod = load_script(path, "_snapshot_bench", root, ("mpi4py", "mpi4py.MPI"))
     setups = {"gas": mod.GAS_MAGI, "solid2": mod.solid_magi(2), "solid4": mod.solid_magi(4)}
     slug = {"hydro only (no strength, no viscosity)": "hydro", "+ viscosity": "viscosity",
             "+ strength": "strength", "+ wall heating": "wallheat", "+ artificial stress": "astress"}
