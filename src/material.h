@@ -44,6 +44,8 @@ class MagiMaterials : protected Pointers {
   bool defined(int type) const { return eos[type] != nullptr; }
   // pair_coeff h of the type (0: the atoms' own h)
   double h(int type) const { return htype[type]; }
+  // the pair_coeff words of the type, for messages
+  const std::string &words_of(int type) const { return words[type]; }
   double reference_density(int type) const { return eos[type]->reference_density(); }
   bool has_strength(int type) const { return strength[type] != nullptr; }
   int count_strength() const { return nstrength; }

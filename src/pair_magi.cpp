@@ -22,6 +22,7 @@
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
+#include "setup_checks.h"
 #include "update.h"
 
 #include <algorithm>
@@ -31,11 +32,10 @@
 using namespace LAMMPS_NS;
 using namespace magi;
 
-static constexpr double BIG_Y = 1.0e300;
 
 /* ---------------------------------------------------------------------- */
 
-PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp), set(lmp)
+PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp), set(lmp), records(lmp)
 {
   single_enable = 0;
   restartinfo = 1;
@@ -48,8 +48,6 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp), set(lmp)
   avec = nullptr;
   selection = nullptr;
   comm_stage = COMM_STATE;
-  work = accum = astress = nullptr;
-  nmax_work = nmax_astress = 0;
   npair_computed = npair_skipped = 0;
 }
 
@@ -57,9 +55,6 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp), set(lmp)
 
 PairMagi::~PairMagi()
 {
-  memory->destroy(work);
-  memory->destroy(accum);
-  memory->destroy(astress);
   if (allocated) {
     memory->destroy(setflag);
     memory->destroy(cutsq);
@@ -128,6 +123,10 @@ void PairMagi::init_style()
 {
   avec = dynamic_cast<AtomVecMagi *>(atom->avec);
   if (!avec) error->all(FLERR, "pair_style magi requires atom_style magi, not {}", atom->get_style());
+  // every atom's material is the pair's: no sub-style of a hybrid
+  if (force->pair != this)
+    error->all(FLERR, "pair_style magi cannot be a sub-style of pair_style {}: use pair_style magi alone",
+               force->pair_style);
   if (force->ftm2v != 1.0)
     error->all(FLERR,
                "pair_style magi: units {} not supported; use units with force = mass * "
@@ -138,18 +137,7 @@ void PairMagi::init_style()
   dimension = domain->dimension;
   if (set.kernel_dim == 1) {
     // 1-D SPH: particles on one line along x of a 2d box, 1-D kernel
-    if (dimension != 2) error->all(FLERR, "pair_style magi dimension 1 needs a 2d box (dimension 2)");
-    if (domain->yperiodic) error->all(FLERR, "pair_style magi dimension 1 needs a non-periodic y boundary");
-    double ymin = BIG_Y, ymax = -BIG_Y, all[2];
-    for (int i = 0; i < atom->nlocal; i++) {
-      ymin = std::min(ymin, atom->x[i][1]);
-      ymax = std::max(ymax, atom->x[i][1]);
-    }
-    double loc[2] = {ymin, -ymax};
-    MPI_Allreduce(loc, all, 2, MPI_DOUBLE, MPI_MIN, world);
-    if (atom->natoms > 0 && all[0] != -all[1])
-      error->all(FLERR, "pair_style magi dimension 1: all atoms must have the same y (found {} to {})",
-                 all[0], -all[1]);
+    magi_check_line(lmp);
     dimension = 1;
   }
   kernel = std::make_unique<CubicSpline>(dimension);
@@ -163,24 +151,15 @@ void PairMagi::init_style()
   material->init();
 
   // smoothing lengths: pair_coeff h overrides the per-atom values of a type
-  double *h = avec->h, *rho = avec->rho, *rmass = atom->rmass;
-  int *type = atom->type;
+  double *h = avec->h;
+  const int *type = atom->type;
   std::vector<double> hloc(ntypes + 1, 0.0);
-  for (int i = 0; i < atom->nlocal; i++) {
-    const int t = type[i];
-    if (material->h(t) > 0.0) h[i] = material->h(t);
-    if (!(h[i] > 0.0))
-      error->one(FLERR, "pair_style magi: atom {} has smoothing length h = {}; set it with magi/set or pair_coeff h",
-                 atom->tag[i], h[i]);
-    if (!(rho[i] > 0.0))
-      error->one(FLERR, "pair_style magi: atom {} has density rho = {}; set it with magi/set", atom->tag[i],
-                 rho[i]);
-    if (!(rmass[i] > 0.0))
-      error->one(FLERR, "pair_style magi: atom {} has mass = {}; set it with magi/set or set mass",
-                 atom->tag[i], rmass[i]);
-    hloc[t] = std::max(hloc[t], h[i]);
-  }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (material->h(type[i]) > 0.0) h[i] = material->h(type[i]);
+  magi_check_atoms(lmp, *material, set.terms);
+  for (int i = 0; i < atom->nlocal; i++) hloc[type[i]] = std::max(hloc[type[i]], h[i]);
   MPI_Allreduce(hloc.data(), hmax.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  magi_check_integrator(lmp);
 
   // fix magi/mirror sets the planes in its init(), which follows this one;
   // a fix that was removed leaves nothing behind
@@ -214,17 +193,61 @@ int PairMagi::forward_size() const
 }
 
 // doubles per atom of the reverse communications: the velocity gradient
-// (strength), summation density's partial sums
+// (strength), summation density's partial sums, the neighbor counts
 int PairMagi::reverse_size() const
 {
-  int n = material->count_strength() ? 9 : 0;
-  if (set.density == SUMMATION) n = std::max(n, 1);
-  return n;
+  // at least 1: the neighbor count of the setup check
+  return std::max(material->count_strength() ? 9 : 0, 1);
 }
+
+/* ----------------------------------------------------------------------
+   before a run's setup force (the integrator has set P and c): the checks
+   that need the planes and the neighbor lists
+------------------------------------------------------------------------- */
 
 void PairMagi::setup()
 {
   npair_computed = npair_skipped = 0;
+  if (!planes_read.empty() && mirror.empty())
+    error->all(FLERR,
+               "pair_style magi: the run of the restart file had {} mirror plane(s) and this one has "
+               "none: re-issue fix magi/mirror",
+               planes_read.size());
+  magi_check_states(lmp, *material);
+  // with the activity unit's own lists there is no LAMMPS list to count on
+  if (!selection || !selection->own_lists()) {
+    count_neighbors();
+    magi_check_neighbors(lmp, nneigh, dimension);
+  }
+}
+
+/* ----------------------------------------------------------------------
+   neighbors within the kernel support of every owned atom (images not
+   counted), from the half list; ghosts' counts go to their owners
+------------------------------------------------------------------------- */
+
+void PairMagi::count_neighbors()
+{
+  double **x = atom->x;
+  const double *h = avec->h;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  nneigh.assign(atom->nmax, 0.0);
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = list->firstneigh[i][jj] & NEIGHMASK;
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double hij = 0.5 * (h[i] + h[j]);
+      if (dx * dx + dy * dy + dz * dz >= 4.0 * hij * hij) continue;
+      nneigh[i] += 1.0;
+      if (j < nall && (force->newton_pair || j < nlocal)) nneigh[j] += 1.0;
+    }
+  }
+  if (force->newton_pair) {
+    comm_stage = COMM_COUNT;
+    comm->reverse_comm(this, 1);
+    comm_stage = COMM_STATE;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -305,13 +328,6 @@ void PairMagi::eval_dispatch()
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR>
 void PairMagi::eval()
 {
-  double **x = atom->x, **v = atom->v, **f = atom->f;
-  const double *rmass = atom->rmass;
-  const double *rho = avec->rho, *e = avec->e, *h = avec->h, *p = avec->p, *cs = avec->cs;
-  const double *divv = avec->divv;
-  double *drho = avec->drho, *de = avec->de;
-  double **s = avec->s, **vgrad = avec->vgrad;
-  [[maybe_unused]] const int *type = atom->type;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const PairTerms &pt = set.terms;
   const double reach = mirror_reach();
@@ -321,41 +337,14 @@ void PairMagi::eval()
   const bool own = selection && selection->own_lists();
   bigint ncomp = 0, nskip = 0;
 
-  // One contiguous record per atom (locals and ghosts) with everything the
-  // pair sums read, and one with everything they accumulate: a neighbor
-  // costs two cache-line regions instead of a dozen arrays, and the
-  // per-atom factors (V, P/rho^2, S/rho^2, 1/h, xi) are computed once per
-  // atom instead of once per pair.
-  if (STRENGTH == 2 && atom->nmax > nmax_astress) {
-    nmax_astress = atom->nmax;
-    memory->destroy(astress);
-    memory->create(astress, nmax_astress, asr::SIZE, "pair:astress");
-  }
-  if (atom->nmax > nmax_work) {
-    nmax_work = atom->nmax;
-    memory->destroy(work);
-    memory->destroy(accum);
-    memory->create(work, nmax_work, rec::SIZE, "pair:work");
-    memory->create(accum, nmax_work, acc::SIZE, "pair:accum");
-  }
-  const int nacc = NEWTON ? nall : nlocal;
   // with own lists only the atoms they hold are read or written (the rest
   // of the records is stale and never looked at); else every atom
+  const int nacc = NEWTON ? nall : nlocal;
   const int ntouch = own ? static_cast<int>(selection->touched().size()) : nall;
   const int *touch = own ? selection->touched().data() : nullptr;
-  for (int t = 0; t < ntouch; t++) {
-    const int i = touch ? touch[t] : t;
-    fill_record<HEAT, STRENGTH>(pt, work[i], x[i], v[i], rmass[i], rho[i], p[i], cs[i], e[i], h[i], divv[i],
-                                STRENGTH ? s[i] : nullptr, upd ? upd[i] : 1.0);
-    if (STRENGTH == 2)
-      fill_astress(pt, astress[i], s[i], p[i], rho[i], rmass[i], material->reference_density(type[i]), h[i]);
-  }
-  const int nacc_cols = STRENGTH ? acc::L + 9 : acc::L;
-  for (int t = 0; t < ntouch; t++) {
-    const int i = touch ? touch[t] : t;
-    if (i >= nacc) break;    // ascending: the ghosts come last
-    for (int k = 0; k < nacc_cols; k++) accum[i][k] = 0.0;
-  }
+  records.prepare<HEAT, STRENGTH>(pt, *material, upd, ntouch, touch, nacc);
+  double **work = records.work, **accum = records.accum, **astress = records.astress;
+  const int nacc_cols = MagiPairRecords::columns(STRENGTH);
 
   MagiHalfList hl;
   if (own)
@@ -419,17 +408,7 @@ void PairMagi::eval()
   }
   npair_computed += ncomp;
   npair_skipped += nskip;
-
-  for (int t = 0; t < ntouch; t++) {
-    const int i = touch ? touch[t] : t;
-    if (i >= nacc) break;
-    const double *a = accum[i];
-    for (int k = 0; k < 3; k++) f[i][k] += a[acc::F + k];
-    drho[i] += a[acc::DRHO];
-    de[i] += a[acc::DE];
-    if (STRENGTH)
-      for (int k = 0; k < 9; k++) vgrad[i][k] += a[acc::L + k];
-  }
+  records.scatter<STRENGTH>(ntouch, touch, nacc);
 }
 
 /* ----------------------------------------------------------------------
@@ -526,7 +505,9 @@ int PairMagi::pack_reverse_comm(int n, int first, double *buf)
 {
   int m = 0;
   for (int i = first; i < first + n; i++) {
-    if (comm_stage == COMM_RHO)
+    if (comm_stage == COMM_COUNT)
+      buf[m++] = nneigh[i];
+    else if (comm_stage == COMM_RHO)
       buf[m++] = avec->rho[i];
     else
       for (int c = 0; c < 9; c++) buf[m++] = avec->vgrad[i][c];
@@ -539,7 +520,9 @@ void PairMagi::unpack_reverse_comm(int n, int *list, double *buf)
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
-    if (comm_stage == COMM_RHO)
+    if (comm_stage == COMM_COUNT)
+      nneigh[j] += buf[m++];
+    else if (comm_stage == COMM_RHO)
       avec->rho[j] += buf[m++];
     else
       for (int c = 0; c < 9; c++) avec->vgrad[j][c] += buf[m++];
@@ -564,6 +547,14 @@ void PairMagi::write_restart(FILE *fp)
 {
   write_restart_settings(fp);
   material->write_restart(fp);
+  // the mirror planes, so that a continuation without them is noticed
+  const int n = mirror.size();
+  fwrite(&n, sizeof(int), 1, fp);
+  for (const auto &pl : mirror.planes) {
+    const int iv[2] = {pl.axis, pl.side};
+    fwrite(iv, sizeof(int), 2, fp);
+    fwrite(&pl.coord, sizeof(double), 1, fp);
+  }
 }
 
 void PairMagi::read_restart(FILE *fp)
@@ -571,6 +562,21 @@ void PairMagi::read_restart(FILE *fp)
   read_restart_settings(fp);
   if (!allocated) allocate();
   material->read_restart(fp);
+  int n = 0;
+  if (comm->me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
+  MPI_Bcast(&n, 1, MPI_INT, 0, world);
+  planes_read.resize(n);
+  for (auto &pl : planes_read) {
+    int iv[2];
+    if (comm->me == 0) {
+      utils::sfread(FLERR, iv, sizeof(int), 2, fp, nullptr, error);
+      utils::sfread(FLERR, &pl.coord, sizeof(double), 1, fp, nullptr, error);
+    }
+    MPI_Bcast(iv, 2, MPI_INT, 0, world);
+    MPI_Bcast(&pl.coord, 1, MPI_DOUBLE, 0, world);
+    pl.axis = iv[0];
+    pl.side = iv[1];
+  }
 }
 
 /* ---------------------------------------------------------------------- */
@@ -591,6 +597,5 @@ std::string PairMagi::describe() const
 
 double PairMagi::memory_usage()
 {
-  return Pair::memory_usage() + static_cast<double>(nmax_work) * (rec::SIZE + acc::SIZE) * sizeof(double) +
-      static_cast<double>(nmax_astress) * asr::SIZE * sizeof(double);
+  return Pair::memory_usage() + records.memory_usage();
 }

@@ -11,6 +11,7 @@
 
 #include "material.h"
 #include "pair.h"
+#include "pair_records.h"
 #include "pair_settings.h"
 
 #include "physics/kernel.h"
@@ -64,6 +65,8 @@ class PairMagi : public Pair {
   // every init) and how far from a plane a particle sees its images
   void set_planes(const std::vector<magi::Plane> &p) { mirror.planes = p; }
   const magi::MirrorPlanes &mirror_planes() const { return mirror; }
+  // the planes of the run a restart file came from (empty otherwise)
+  const std::vector<magi::Plane> &restart_planes() const { return planes_read; }
   double mirror_reach() const;
   // neighbor-list pairs since the last setup: visited with an updated atom,
   // and skipped because neither atom was in the updated set
@@ -79,17 +82,17 @@ class PairMagi : public Pair {
   std::unique_ptr<MagiMaterials> material;
   std::vector<double> hmax;    // largest per-atom h of each type
   magi::MirrorPlanes mirror;
+  std::vector<magi::Plane> planes_read;    // from a restart file
+  std::vector<double> nneigh;              // neighbors within 2h per atom (setup check)
   // the activity unit, when fix magi/leapfrog has activity on (else null):
   // the updated set, and maybe the half list
   const class MagiSelection *selection;
   bigint npair_computed, npair_skipped;
 
   class AtomVecMagi *avec;
-  // per-atom records the pair sums read and accumulate (physics/sph_pair.h)
-  double **work, **accum, **astress;
-  int nmax_work, nmax_astress;
+  MagiPairRecords records;    // what the pair sums read and accumulate
   int comm_stage;    // what pack/unpack (forward/reverse) moves
-  enum { COMM_STATE, COMM_RHO };
+  enum { COMM_STATE, COMM_RHO, COMM_COUNT };
 
   void allocate();
   template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR> void eval();
@@ -97,6 +100,7 @@ class PairMagi : public Pair {
   void eval_dispatch();
   int forward_size() const;
   int reverse_size() const;
+  void count_neighbors();
 };
 
 }    // namespace LAMMPS_NS

@@ -1,0 +1,115 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MAGI-SPH: the per-atom records the pair sums read and accumulate
+   (layout: physics/sph_pair.h). One contiguous record per atom (locals and
+   ghosts) with everything the pair terms read, and one with everything
+   they add: a neighbor costs two cache-line regions instead of a dozen
+   arrays, and the per-atom factors (V, P/rho^2, S/rho^2, 1/h, xi) are
+   computed once per atom instead of once per pair.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MAGI_PAIR_RECORDS_H
+#define LMP_MAGI_PAIR_RECORDS_H
+
+#include "atom.h"
+#include "atom_vec_magi.h"
+#include "material.h"
+#include "memory.h"
+#include "pointers.h"
+
+#include "physics/sph_pair.h"
+
+namespace LAMMPS_NS {
+
+class MagiPairRecords : protected Pointers {
+ public:
+  explicit MagiPairRecords(class LAMMPS *lmp) : Pointers(lmp) {}
+  ~MagiPairRecords() override
+  {
+    memory->destroy(work);
+    memory->destroy(accum);
+    memory->destroy(astress);
+  }
+
+  double **work = nullptr;       // what the pair terms read (rec::)
+  double **accum = nullptr;      // what they add (acc::)
+  double **astress = nullptr;    // the artificial-stress records (asr::)
+
+  // Fill the records of the atoms touch[0..ntouch) (touch null: atoms
+  // 0..ntouch), and zero the accumulators of those below nacc (touch
+  // ascends: ghosts last). upd: the updated set (null: every atom).
+  template <int HEAT, int STRENGTH>
+  void prepare(const magi::PairTerms &t, const MagiMaterials &mat, const double *upd, int ntouch,
+               const int *touch, int nacc)
+  {
+    grow(STRENGTH == 2);
+    auto avec = static_cast<AtomVecMagi *>(atom->avec);
+    double **x = atom->x, **v = atom->v, **s = avec->s;
+    const double *rmass = atom->rmass, *rho = avec->rho, *p = avec->p, *cs = avec->cs, *e = avec->e;
+    const double *h = avec->h, *divv = avec->divv;
+    for (int k = 0; k < ntouch; k++) {
+      const int i = touch ? touch[k] : k;
+      magi::fill_record<HEAT, STRENGTH>(t, work[i], x[i], v[i], rmass[i], rho[i], p[i], cs[i], e[i], h[i],
+                                        divv[i], STRENGTH ? s[i] : nullptr, upd ? upd[i] : 1.0);
+      if (STRENGTH == 2)
+        magi::fill_astress(t, astress[i], s[i], p[i], rho[i], rmass[i], mat.reference_density(atom->type[i]),
+                           h[i]);
+    }
+    const int ncols = columns(STRENGTH);
+    for (int k = 0; k < ntouch; k++) {
+      const int i = touch ? touch[k] : k;
+      if (i >= nacc) break;
+      for (int c = 0; c < ncols; c++) accum[i][c] = 0.0;
+    }
+  }
+
+  // Add the accumulators of the atoms touched below nacc to the force,
+  // density and energy rates and the velocity gradient.
+  template <int STRENGTH> void scatter(int ntouch, const int *touch, int nacc)
+  {
+    auto avec = static_cast<AtomVecMagi *>(atom->avec);
+    double **f = atom->f, **vgrad = avec->vgrad;
+    double *drho = avec->drho, *de = avec->de;
+    for (int k = 0; k < ntouch; k++) {
+      const int i = touch ? touch[k] : k;
+      if (i >= nacc) break;
+      const double *a = accum[i];
+      for (int c = 0; c < 3; c++) f[i][c] += a[magi::acc::F + c];
+      drho[i] += a[magi::acc::DRHO];
+      de[i] += a[magi::acc::DE];
+      if (STRENGTH)
+        for (int c = 0; c < 9; c++) vgrad[i][c] += a[magi::acc::L + c];
+    }
+  }
+
+  // accumulator columns in use: the velocity gradient only with strength
+  static constexpr int columns(int strength) { return strength ? magi::acc::L + 9 : magi::acc::L; }
+
+  double memory_usage() const
+  {
+    return static_cast<double>(nmax_work) * (magi::rec::SIZE + magi::acc::SIZE) * sizeof(double) +
+        static_cast<double>(nmax_astress) * magi::asr::SIZE * sizeof(double);
+  }
+
+ private:
+  int nmax_work = 0, nmax_astress = 0;
+
+  void grow(bool with_astress)
+  {
+    if (with_astress && atom->nmax > nmax_astress) {
+      nmax_astress = atom->nmax;
+      memory->destroy(astress);
+      memory->create(astress, nmax_astress, magi::asr::SIZE, "pair:astress");
+    }
+    if (atom->nmax > nmax_work) {
+      nmax_work = atom->nmax;
+      memory->destroy(work);
+      memory->destroy(accum);
+      memory->create(work, nmax_work, magi::rec::SIZE, "pair:work");
+      memory->create(accum, nmax_work, magi::acc::SIZE, "pair:accum");
+    }
+  }
+};
+
+}    // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,142 @@
+/* ----------------------------------------------------------------------
+   MAGI-SPH: checks of a scene before it runs (see setup_checks.h).
+------------------------------------------------------------------------- */
+
+#include "setup_checks.h"
+
+#include "atom.h"
+#include "atom_vec_magi.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix.h"
+#include "lammps.h"
+#include "material.h"
+#include "modify.h"
+
+#include "physics/sph_pair.h"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace LAMMPS_NS;
+
+/* ---------------------------------------------------------------------- */
+
+void LAMMPS_NS::magi_check_integrator(LAMMPS *lmp)
+{
+  Modify *modify = lmp->modify;
+  if (!modify->get_fix_by_style("^magi/leapfrog$").empty()) return;
+  for (const auto &f : modify->get_fix_list())
+    if (f->time_integrate)
+      lmp->error->all(FLERR,
+                      "pair_style magi: fix {} ({}) moves atoms but leaves density, energy and stress "
+                      "unintegrated: use fix magi/leapfrog",
+                      f->id, f->style);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void LAMMPS_NS::magi_check_line(LAMMPS *lmp)
+{
+  Atom *atom = lmp->atom;
+  Domain *domain = lmp->domain;
+  if (domain->dimension != 2) lmp->error->all(FLERR, "pair_style magi dimension 1 needs a 2d box (dimension 2)");
+  if (domain->yperiodic) lmp->error->all(FLERR, "pair_style magi dimension 1 needs a non-periodic y boundary");
+  double ymin = 1.0e300, ymax = -1.0e300, all[2];
+  for (int i = 0; i < atom->nlocal; i++) {
+    ymin = std::min(ymin, atom->x[i][1]);
+    ymax = std::max(ymax, atom->x[i][1]);
+  }
+  double loc[2] = {ymin, -ymax};
+  MPI_Allreduce(loc, all, 2, MPI_DOUBLE, MPI_MIN, lmp->world);
+  if (atom->natoms > 0 && all[0] != -all[1])
+    lmp->error->all(FLERR, "pair_style magi dimension 1: all atoms must have the same y (found {} to {})", all[0],
+                    -all[1]);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void LAMMPS_NS::magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const magi::PairTerms &terms)
+{
+  Atom *atom = lmp->atom;
+  auto avec = static_cast<AtomVecMagi *>(atom->avec);
+  const double support = magi::CubicSpline::support;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double h = avec->h[i];
+    if (!(h > 0.0))
+      lmp->error->one(FLERR, "pair_style magi: atom {} has smoothing length h = {}; set it with magi/set or pair_coeff h",
+                      atom->tag[i], h);
+    if (!(avec->rho[i] > 0.0))
+      lmp->error->one(FLERR, "pair_style magi: atom {} has density rho = {}; set it with magi/set", atom->tag[i],
+                      avec->rho[i]);
+    if (!(atom->rmass[i] > 0.0))
+      lmp->error->one(FLERR, "pair_style magi: atom {} has mass = {}; set it with magi/set or set mass",
+                      atom->tag[i], atom->rmass[i]);
+    if (!std::isfinite(support * support * h * h))
+      lmp->error->one(FLERR, "pair_style magi: atom {} has h = {}: its kernel support (2h)^2 overflows",
+                      atom->tag[i], h);
+    if (terms.astress_eps > 0.0) {
+      double as[magi::asr::SIZE];
+      const double zero[6] = {0, 0, 0, 0, 0, 0};
+      const int t = atom->type[i];
+      magi::fill_astress(terms, as, zero, 0.0, avec->rho[i], atom->rmass[i], mat.reference_density(t), h);
+      if (!(as[magi::asr::DP] < support * h))
+        lmp->error->one(FLERR,
+                        "pair_style magi artificial-stress: atom {} (type {}) has spacing (m/rho0)^(1/d) = "
+                        "{:.6g} >= 2h = {:.6g}: W(spacing) = 0; raise h",
+                        atom->tag[i], t, as[magi::asr::DP], support * h);
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void LAMMPS_NS::magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dimension)
+{
+  Atom *atom = lmp->atom;
+  const int ntypes = atom->ntypes;
+  // per type: atoms, neighbors, atoms with a neighbor
+  std::vector<double> loc(3 * (ntypes + 1), 0.0), all(3 * (ntypes + 1), 0.0);
+  for (int i = 0; i < atom->nlocal; i++) {
+    const int t = atom->type[i];
+    loc[3 * t] += 1.0;
+    loc[3 * t + 1] += count[i];
+    loc[3 * t + 2] += count[i] > 0.0 ? 1.0 : 0.0;
+  }
+  MPI_Allreduce(loc.data(), all.data(), 3 * (ntypes + 1), MPI_DOUBLE, MPI_SUM, lmp->world);
+  const double needs = dimension == 1 ? 1.0 : dimension == 2 ? 4.0 : 13.0;
+  auto avec = static_cast<AtomVecMagi *>(atom->avec);
+  double hloc = 0.0, hall = 0.0;
+  for (int i = 0; i < atom->nlocal; i++) hloc = std::max(hloc, avec->h[i]);
+  MPI_Allreduce(&hloc, &hall, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
+  for (int t = 1; t <= ntypes; t++) {
+    const double n = all[3 * t], mean = n > 0.0 ? all[3 * t + 1] / n : 0.0;
+    if (n < 2.0) continue;    // a lone particle is isolated by design
+    if (all[3 * t + 2] == 0.0)
+      lmp->error->all(FLERR,
+                      "pair_style magi: none of the {} atoms of type {} has a neighbor within 2h (largest "
+                      "h {}): h is far below the particle spacing",
+                      static_cast<long>(n), t, hall);
+    if (mean < needs && lmp->comm->me == 0)
+      lmp->error->warning(FLERR,
+                          "pair_style magi: atoms of type {} have {:.3g} neighbors within 2h on average; "
+                          "the {}-d kernel needs {} or more (h = spacing gives {}): raise h",
+                          t, mean, dimension, needs, 2.0 * needs);
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void LAMMPS_NS::magi_check_states(LAMMPS *lmp, const MagiMaterials &mat)
+{
+  Atom *atom = lmp->atom;
+  auto avec = static_cast<AtomVecMagi *>(atom->avec);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (!std::isfinite(avec->p[i]) || !std::isfinite(avec->cs[i]))
+      lmp->error->one(FLERR,
+                      "pair_style magi: atom {} (type {}) has pressure {} and sound speed {} at rho {} and e {}: "
+                      "its material ({}) overflows there; check the input values",
+                      atom->tag[i], atom->type[i], avec->p[i], avec->cs[i], avec->rho[i], avec->e[i],
+                      mat.words_of(atom->type[i]));
+}

@@ -1,0 +1,50 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MAGI-SPH: checks of a scene before it runs. pair_style magi calls them
+   at init and setup, so that an input that cannot give correct physics
+   stops with an error naming the input (or warns), instead of running
+   silently wrong or failing later with a message about a symptom.
+------------------------------------------------------------------------- */
+
+#ifndef LMP_MAGI_SETUP_CHECKS_H
+#define LMP_MAGI_SETUP_CHECKS_H
+
+#include <vector>
+
+namespace magi {
+struct PairTerms;
+}
+
+namespace LAMMPS_NS {
+
+class LAMMPS;
+class MagiMaterials;
+
+// pair_style magi dimension 1: a 2d box with non-periodic y and every atom
+// on one line along x.
+void magi_check_line(LAMMPS *lmp);
+
+// Per atom: positive h, density and mass; a smoothing length whose support
+// squared overflows; with the artificial stress, a particle spacing
+// (m/rho0)^(1/d) at or beyond the support 2h (W(dp) = 0: the term divides
+// by it).
+void magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const magi::PairTerms &terms);
+
+// A fix that moves the atoms (fix nve, ...) without fix magi/leapfrog
+// leaves density, energy and stress unintegrated: error naming it.
+void magi_check_integrator(LAMMPS *lmp);
+
+// Neighbors within the kernel support, per owned atom (count): an atom
+// type none of whose atoms has a neighbor is an error (h far below the
+// spacing); a type whose mean is below what the kernel needs in this
+// dimension (half the count of a lattice at h = spacing: 1, 4, 13) is
+// warned about.
+void magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dimension);
+
+// Pressure and sound speed finite for every owned atom (a value that
+// overflows at input, e.g. e 1e300 or c0 1e300): error naming the atom,
+// its state and its material.
+void magi_check_states(LAMMPS *lmp, const MagiMaterials &mat);
+
+}    // namespace LAMMPS_NS
+
+#endif
