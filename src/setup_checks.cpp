@@ -83,8 +83,8 @@ void LAMMPS_NS::magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const ma
       magi::fill_astress(terms, as, zero, 0.0, avec->rho[i], atom->rmass[i], mat.reference_density(t), h);
       if (!(as[magi::asr::DP] < support * h))
         lmp->error->one(FLERR,
-                        "pair_style magi artificial-stress: atom {} (type {}) has spacing (m/rho0)^(1/d) = "
-                        "{:.6g} >= 2h = {:.6g}: W(spacing) = 0; raise h",
+                        "artificial-stress: atom {} (type {}) has spacing {:.6g} >= 2h = {:.6g}: W = 0 there "
+                        "(spacing (m/rho0)^(1/d)); raise h",
                         atom->tag[i], t, as[magi::asr::DP], support * h);
     }
   }
@@ -132,11 +132,25 @@ void LAMMPS_NS::magi_check_states(LAMMPS *lmp, const MagiMaterials &mat)
 {
   Atom *atom = lmp->atom;
   auto avec = static_cast<AtomVecMagi *>(atom->avec);
-  for (int i = 0; i < atom->nlocal; i++)
-    if (!std::isfinite(avec->p[i]) || !std::isfinite(avec->cs[i]))
+  double **v = atom->v;
+  for (int i = 0; i < atom->nlocal; i++) {
+    const double c = avec->cs[i];
+    if (!std::isfinite(avec->p[i]) || !std::isfinite(c))
       lmp->error->one(FLERR,
                       "pair_style magi: atom {} (type {}) has pressure {} and sound speed {} at rho {} and e {}: "
                       "its material ({}) overflows there; check the input values",
-                      atom->tag[i], atom->type[i], avec->p[i], avec->cs[i], avec->rho[i], avec->e[i],
+                      atom->tag[i], atom->type[i], avec->p[i], c, avec->rho[i], avec->e[i],
                       mat.words_of(atom->type[i]));
+    // the sums square speeds and multiply them with pressures: a speed whose
+    // fourth power overflows gives infinities a step later
+    const double v2 = v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2];
+    if (!std::isfinite(c * c * c * c))
+      lmp->error->one(FLERR,
+                      "pair_style magi: atom {} (type {}) has sound speed {} at rho {} and e {}: too large for the "
+                      "sums (its 4th power overflows); check e and the material",
+                      atom->tag[i], atom->type[i], c, avec->rho[i], avec->e[i]);
+    if (!std::isfinite(v2 * v2))
+      lmp->error->one(FLERR, "pair_style magi: atom {} has speed {}: too large for the sums (its 4th power overflows)",
+                      atom->tag[i], std::sqrt(v2));
+  }
 }

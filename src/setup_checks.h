@@ -40,9 +40,10 @@ void magi_check_integrator(LAMMPS *lmp);
 // warned about.
 void magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dimension);
 
-// Pressure and sound speed finite for every owned atom (a value that
-// overflows at input, e.g. e 1e300 or c0 1e300): error naming the atom,
-// its state and its material.
+// Pressure and sound speed finite for every owned atom, and sound speed
+// and speed small enough that the sums' products do not overflow (a value
+// that overflows at input, e.g. e 1e300 or c0 1e300): error naming the
+// atom, its state and its material.
 void magi_check_states(LAMMPS *lmp, const MagiMaterials &mat);
 
 }    // namespace LAMMPS_NS

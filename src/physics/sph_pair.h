@@ -16,6 +16,15 @@
 
 #include <cmath>
 
+// The pair loop calls sph_pair() from several places of several loop
+// instantiations; inlined into each, the compiler keeps its values in
+// registers across the terms (out of line it costs 5-20 % of a step).
+#if defined(__GNUC__) || defined(__clang__)
+#define MAGI_HOT_INLINE inline __attribute__((always_inline))
+#else
+#define MAGI_HOT_INLINE inline
+#endif
+
 namespace magi {
 
 // How the density evolves: eq. (24) (mass weights), eq. (19) (volume
@@ -62,7 +71,7 @@ inline void tdot(const double *t, const double *g, double *out)
 // Fill the record w of a particle from its state. s may be null without
 // strength. act: 1 if the particle is in the updated set.
 template <int HEAT, int STRENGTH>
-inline void fill_record(const PairTerms &t, double *w, const double *x, const double *v, double m,
+MAGI_HOT_INLINE void fill_record(const PairTerms &t, double *w, const double *x, const double *v, double m,
                         double rho, double p, double c, double e, double h, double divv,
                         const double *s, double act)
 {
@@ -106,7 +115,7 @@ inline void fill_astress(const PairTerms &t, double *as, const double *s, double
 // minus the force on a; the energy rates balance the work of the force
 // (conservation to round-off, tests/cpp/test_sph_pair.cpp).
 template <int DENS, int VISC, int HEAT, int STRENGTH>
-inline void sph_pair(const PairTerms &t, const double *a, const double *b, double rsq, double hij,
+MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double *b, double rsq, double hij,
                      double *ca, double *cb, const double *ra, const double *rb)
 {
   const CubicSpline &kern = *t.kernel;
