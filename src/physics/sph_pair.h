@@ -18,7 +18,8 @@
 
 // The pair loop calls sph_pair() from several places of several loop
 // instantiations; inlined into each, the compiler keeps its values in
-// registers across the terms (out of line it costs 5-20 % of a step).
+// registers across the terms (out of line, shared by the instantiations,
+// it cost about 5 % of a benchmark step).
 #if defined(__GNUC__) || defined(__clang__)
 #define MAGI_HOT_INLINE inline __attribute__((always_inline))
 #else
