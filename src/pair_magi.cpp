@@ -214,8 +214,9 @@ void PairMagi::setup()
                "none: re-issue fix magi/mirror",
                planes_read.size());
   magi_check_states(lmp, *material);
-  // with the activity unit's own lists there is no LAMMPS list to count on
-  if (!selection || !selection->own_lists()) {
+  // with the activity unit's own lists there is no LAMMPS list to count
+  // on; a run of 0 steps only evaluates (isolated atoms there are by design)
+  if ((!selection || !selection->own_lists()) && update->nsteps > 0) {
     count_neighbors();
     magi_check_neighbors(lmp, nneigh, dimension);
   }

@@ -33,7 +33,8 @@ void magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const magi::PairTer
 // leaves density, energy and stress unintegrated: error naming it.
 void magi_check_integrator(LAMMPS *lmp);
 
-// Neighbors within the kernel support, per owned atom (count): an atom
+// Neighbors within the kernel support, per owned atom (count), checked for
+// runs of more than 0 steps (run 0 may evaluate isolated atoms): an atom
 // type none of whose atoms has a neighbor is an error (h far below the
 // spacing); a type whose mean is below what the kernel needs in this
 // dimension (half the count of a lattice at h = spacing: 1, 4, 13) is

@@ -30,8 +30,9 @@ magi/set group all mass 1.0 rho 1.0 e 1.0 h {h}
 """
 
 
-def scene(h=1.2, pair="pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4", fix="fix step all magi/leapfrog"):
-    return LATTICE.format(h=h) + pair + "\n" + fix + "\nrun 0\n"
+def scene(h=1.2, pair="pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4", fix="fix step all magi/leapfrog",
+          run=1):
+    return LATTICE.format(h=h) + pair + "\n" + fix + f"\nrun {run}\n"
 
 
 REFUSED = [
@@ -78,3 +79,8 @@ def test_too_few_neighbors_is_warned(tmp_path):
 
 def test_a_good_scene_gives_no_warning(tmp_path):
     assert warnings_of(scene(h=1.2), tmp_path) == []
+
+
+def test_run_0_may_evaluate_isolated_atoms(tmp_path):
+    # one atom per state, as an EOS table is made: no neighbors by design
+    assert warnings_of(scene(h=0.1, run=0), tmp_path) == []

@@ -120,45 +120,13 @@ def run_series(case: str, outroot: Path, datadir: Path, reuse: bool = False) -> 
 
 
 def plot(datadir: Path, out: Path) -> None:
-    import matplotlib
+    from magisph import plots
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(11, 5.5))
-    for path in sorted(datadir.glob("series_*.json")):
-        s = json.loads(path.read_text())
-        if not SERIES.get(s["case"], {}).get("plot", True):
-            continue
-        rows = [r for r in s["rows"] if s["metric"] in r]
-        if not rows:
-            continue
-        t = [r["cpu_s"] for r in rows]
-        err = [abs(r[s["metric"]]) for r in rows]
-        line, = ax.loglog(t, err, "o-", label=f"{s['case']}: |{s['metric']}| ({s['reference']})")
-        for r, ti, ei in zip(rows, t, err):
-            ax.annotate(f"{r['natoms']}", (ti, ei), textcoords="offset points", xytext=(4, 4), fontsize=7,
-                        color=line.get_color())
-        spec = SERIES.get(s["case"], {})
-        for key, ref in spec.get("extra_metrics", []):
-            ex = [r for r in rows if key in r]
-            ax.loglog([r["cpu_s"] for r in ex], [abs(r[key]) for r in ex], "^:", color=line.get_color(),
-                      label=f"{s['case']}: |{key}| ({ref})")
-        if "stock_metric" in spec:
-            st = [r for r in s["rows"] if spec["stock_metric"] in r and spec["stock_cost"] in r]
-            if st:
-                ax.loglog([r[spec["stock_cost"]] for r in st], [abs(r[spec["stock_metric"]]) for r in st], "s--",
-                          color=line.get_color(), alpha=0.6, label=f"{s['case']}: {spec['stock_label']} (stock)")
-    ax.set_xlabel("cost: core-seconds (LAMMPS loop time x % CPU x ranks; 2-core AMD EPYC VM)")
-    ax.set_ylabel("relative error against the reference")
-    ax.set_title("Accuracy against cost across resolutions (labels: particles)")
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
-    fig.tight_layout()
+    series = [json.loads(p.read_text()) for p in sorted(datadir.glob("series_*.json"))]
+    order = list(SERIES)
+    series.sort(key=lambda s: order.index(s["case"]) if s["case"] in order else len(order))
     out.parent.mkdir(parents=True, exist_ok=True)
-    # the legend sits outside the axes: keep it and the axis labels whole
-    fig.savefig(out, dpi=120, bbox_inches="tight")
-    plt.close(fig)
+    plots.accuracy_cost_figure(series, SERIES, out)
     print(f"figure: {out}")
 
 

@@ -332,3 +332,79 @@ def taylor_figure(png, m: dict, last: dict, smd: dict | None, th: dict, sth: dic
     ax.legend(fontsize=8)
     fig.savefig(png, dpi=120, bbox_inches="tight")
     plt.close(fig)
+
+
+# ---------------------------------------------------------------- accuracy against cost
+
+# panel titles and what the error is, per series case
+ACCURACY_PANELS = {
+    "noh1d": "Noh 1-D: plateau vs 4",
+    "noh2d": "Noh 2-D: plateau vs 16",
+    "noh3d": "Noh 3-D (R 40, t 24): plateau vs 64",
+    "sod": "Sod: L1 density vs exact",
+    "shocktube": "LAMMPS shock tube: L1 density",
+    "taylor": "Taylor: L/L0 and D/D0 vs experiment",
+    "hvi": "HVI: free surface vs isentrope",
+    "hvi-steinberg": "HVI, Steinberg gammas: free surface",
+}
+
+
+def accuracy_cost_figure(series: list[dict], spec: dict, png, machine: str = "2-core AMD EPYC VM"):
+    """Small multiples, one panel per case: the relative error of its
+    metric against core-seconds for each resolution (labels: particles),
+    MAGI-SPH solid, the stock LAMMPS style of the same case dashed in the
+    same panel, extra metrics (Taylor's D/D0) dotted. series: the
+    docs/data/series_CASE.json contents; spec: examples/validation/series.py
+    SERIES (metric names, stock keys)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib import ticker
+
+    series = [s for s in series if spec.get(s["case"], {}).get("plot", True)
+              and any(s["metric"] in r for r in s["rows"])]
+    ncol = 4
+    nrow = (len(series) + ncol - 1) // ncol
+    fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.1 * nrow), squeeze=False)
+    for ax in axes.flat[len(series):]:
+        ax.set_visible(False)
+    for ax, s in zip(axes.flat, series):
+        sp = spec.get(s["case"], {})
+        rows = [r for r in s["rows"] if s["metric"] in r]
+        cost = [r["cpu_s"] for r in rows]
+        err = [abs(r[s["metric"]]) for r in rows]
+        # Taylor's metrics are L/L0 and D/D0: name them when there are two
+        ratio = lambda key: f"{key.split('_')[0]}/{key.split('_')[0]}0"  # noqa: E731
+        main = "MAGI-SPH" + (f", {ratio(s['metric'])}" if sp.get("extra_metrics") else "")
+        ax.loglog(cost, err, "o-", color="C0", label=main)
+        for r, c, e in zip(rows, cost, err):
+            ax.annotate(f"{r['natoms']}", (c, e), textcoords="offset points", xytext=(3, 3), fontsize=6.5,
+                        color="C0")
+        for key, ref in sp.get("extra_metrics", []):
+            ex = [r for r in rows if key in r]
+            ax.loglog([r["cpu_s"] for r in ex], [abs(r[key]) for r in ex], "^:", color="C2",
+                      label=f"MAGI-SPH, {ratio(key)}")
+        if "stock_metric" in sp:
+            st = [r for r in s["rows"] if sp["stock_metric"] in r and sp["stock_cost"] in r]
+            if st:
+                ax.loglog([r[sp["stock_cost"]] for r in st], [abs(r[sp["stock_metric"]]) for r in st], "s--",
+                          color="C3", label=sp["stock_label"])
+        ax.set_title(ACCURACY_PANELS.get(s["case"], s["case"]), fontsize=9)
+        ax.grid(True, which="both", alpha=0.3)
+        # 1-2-5 labels on both log axes, none on the minor ticks (they
+        # overlap when an axis spans less than a decade)
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_major_locator(ticker.LogLocator(base=10.0, subs=(1.0, 2.0, 5.0)))
+            axis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
+            axis.set_minor_formatter(ticker.NullFormatter())
+        ax.tick_params(labelsize=7)
+        ax.legend(fontsize=6.5, loc="best")
+    for ax in axes[:, 0]:
+        ax.set_ylabel("relative error (-)", fontsize=8)
+    for ax in axes.flat[max(0, len(series) - ncol):len(series)]:
+        ax.set_xlabel("cost (core-seconds, s)", fontsize=8)
+    fig.suptitle(f"Accuracy against cost across resolutions (labels: particles; {machine})", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
