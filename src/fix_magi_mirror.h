@@ -29,7 +29,11 @@ class FixMagiMirror : public Fix {
 
  private:
   std::vector<magi::Plane> planes;
-  std::vector<std::string> edge;    // "EDGE" planes follow the box
+  std::vector<bool> edge;    // "EDGE" planes: the box face at the first setup
+  bool placed;               // the first setup is done: planes fixed, atoms checked
+
+  void place(const class PairMagi *pair);
+  void check_atoms(bool on_plane_refused);
 };
 
 }    // namespace LAMMPS_NS
