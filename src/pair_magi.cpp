@@ -209,9 +209,7 @@ void PairMagi::setup()
 {
   npair_computed = npair_skipped = 0;
   if (!planes_read.empty() && mirror.empty())
-    error->all(FLERR,
-               "pair_style magi: the run of the restart file had {} mirror plane(s) and this one has "
-               "none: re-issue fix magi/mirror",
+    error->all(FLERR, "pair_style magi: re-issue fix magi/mirror: the restart file's run had {} mirror plane(s), this one none",
                planes_read.size());
   magi_check_states(lmp, *material);
   // with the activity unit's own lists there is no LAMMPS list to count

@@ -208,11 +208,11 @@ def test_restart_without_the_planes_stops_with_them_continues(tmp_path):
     lmp.close()
     log = tmp_path / "log.lammps"
     lmp = env.lammps_instance(quiet=False, cmdargs=["-screen", "none", "-log", str(log), "-nocite"])
-    with pytest.raises(Exception, match=r"the run of the restart file had 1 mirror plane"):
+    with pytest.raises(Exception, match=r"re-issue fix magi/mirror: the restart file's run had 1 mirror plane"):
         lmp.commands_string(f"read_restart {path}\n" + STEP + "run 10")
     lmp.close()
-    assert ("ERROR: pair_style magi: the run of the restart file had 1 mirror plane(s) and this one has none: "
-            "re-issue fix magi/mirror") in log.read_text()
+    assert ("ERROR: pair_style magi: re-issue fix magi/mirror: the restart file's run had 1 mirror plane(s), "
+            "this one none") in log.read_text()
     # with the fix re-issued: the uninterrupted run
     cont = run_state(f"read_restart {path}\nfix w all magi/mirror xlo 0.0\n" + STEP + "run 10")
     close(whole, cont)
