@@ -6,6 +6,7 @@
 
 #include "atom.h"
 #include "atom_vec_magi.h"
+#include "error.h"
 #include "lammps.h"
 
 #include <string>
@@ -43,4 +44,11 @@ const char *magi_field_names(void *handle)
   if (avec)
     for (const auto &f : avec->field_table()) names += (names.empty() ? "" : ",") + f.name;
   return names.c_str();
+}
+
+int magi_last_error_length(void *handle)
+{
+  if (!handle) return 0;
+  auto lmp = static_cast<LAMMPS *>(handle);
+  return lmp->error ? static_cast<int>(lmp->error->get_last_error().size()) : 0;
 }

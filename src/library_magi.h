@@ -2,6 +2,9 @@
    MAGI-SPH: C entry points of the plugin, for the magisph Python package.
    The stock Atom::extract() knows only LAMMPS's own per-atom names, so the
    plugin exports its own accessor for the fields of atom_style magi.
+   The stock Python module reads error messages through a 100-byte buffer,
+   which cuts most MAGI errors before their cause; the plugin tells the
+   length, so magisph can read them whole.
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_LIBRARY_MAGI_H
@@ -20,6 +23,11 @@ void *magi_extract_atom(void *handle, const char *name, int *datatype, int *cols
 // Comma-separated names accepted by magi_extract_atom(); empty if the atom
 // style is not magi. Valid as long as the LAMMPS instance.
 const char *magi_field_names(void *handle);
+
+// Length in bytes (without the terminating NUL) of the last error message
+// of LAMMPS instance HANDLE, as lammps_get_last_error_message() would copy
+// it; 0 if there is none. Does not clear the error.
+int magi_last_error_length(void *handle);
 }
 
 #endif

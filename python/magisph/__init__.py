@@ -5,5 +5,5 @@ it (:mod:`magisph.env`), reads and writes its per-atom fields from Python
 (:mod:`magisph.atom`), and drives and analyses the scenes.
 """
 
-from .env import lammps_instance, plugin_path  # noqa: F401
+from .env import LammpsError, lammps_instance, plugin_path  # noqa: F401
 from .atom import extract_atom, field_names  # noqa: F401

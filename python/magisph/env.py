@@ -40,17 +40,75 @@ def ensure_plugin_path() -> None:
     os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
 
 
+class LammpsError(Exception):
+    """An error of a LAMMPS command, with its whole message (``str(exc)``;
+    ``exc.message`` too). The stock ``lammps`` module raises a plain
+    Exception cut at 99 characters, which loses the cause of most MAGI
+    errors; instances from :func:`lammps_instance` raise this instead."""
+
+    def __init__(self, message: str):
+        super().__init__(message)
+        self.message = message
+
+
+def _last_error_length(handle) -> int | None:
+    """Length of the instance's last error message, from the plugin's
+    magi_last_error_length (None where the plugin is not loaded)."""
+    import ctypes
+
+    try:
+        fn = ctypes.CDLL(None).magi_last_error_length
+    except AttributeError:
+        return None
+    fn.restype = ctypes.c_int
+    fn.argtypes = [ctypes.c_void_p]
+    return fn(handle)
+
+
+_instance_class = None
+
+
+def lammps_class():
+    """The class of :func:`lammps_instance`'s instances: ``lammps.lammps``
+    whose command, commands_string, commands_list, file (and every other
+    call that raises LAMMPS errors) raise :class:`LammpsError` with the whole
+    message (an abort on one MPI rank stays ``lammps.core.MPIAbortException``,
+    with the whole message too). Everything else is lammps.lammps's own."""
+    global _instance_class
+    if _instance_class is None:
+        import ctypes
+
+        from lammps import lammps
+        from lammps.core import MPIAbortException
+
+        class Lammps(lammps):
+            # lammps.core.ExceptionCheck raises this property after every
+            # library call that failed; the stock one reads 100 bytes
+            @property
+            def _lammps_exception(self):
+                n = _last_error_length(self.lmp)
+                size = n + 1 if n is not None else 1 << 16
+                buf = ctypes.create_string_buffer(size)
+                kind = self.lib.lammps_get_last_error_message(self.lmp, buf, size)
+                message = buf.value.decode(errors="replace").strip()
+                return MPIAbortException(message) if kind == 2 else LammpsError(message)
+
+        _instance_class = Lammps
+    return _instance_class
+
+
 def lammps_instance(cmdargs=None, comm=None, quiet=True):
-    """A LAMMPS Python instance with the MAGI plugin auto-loaded.
+    """A LAMMPS Python instance with the MAGI plugin auto-loaded; its errors
+    raise :class:`LammpsError` with the whole message (:func:`lammps_class`).
 
     quiet: no screen output and no log file (errors still raise exceptions).
     """
     ensure_plugin_path()
-    from lammps import lammps
+    cls = lammps_class()
 
     args = list(cmdargs or [])
     if quiet:
         args = ["-screen", "none", "-log", "none", "-nocite"] + args
     if comm is not None:
-        return lammps(cmdargs=args, comm=comm)
-    return lammps(cmdargs=args)
+        return cls(cmdargs=args, comm=comm)
+    return cls(cmdargs=args)
