@@ -1,5 +1,6 @@
 /* -*- c++ -*- ----------------------------------------------------------
-   MAGI-SPH: compute magi/atom, derived per-atom quantities of the solver.
+   MAGI-SPH: compute magi/atom, derived per-atom quantities of the solver
+   and the stored fields of atom_style magi, always current when output.
 ------------------------------------------------------------------------- */
 
 #ifdef COMPUTE_CLASS
@@ -8,8 +9,10 @@
 #ifndef LMP_COMPUTE_MAGI_ATOM_H
 #define LMP_COMPUTE_MAGI_ATOM_H
 
+#include "atom_vec_magi.h"
 #include "compute.h"
 
+#include <string>
 #include <vector>
 
 namespace LAMMPS_NS {
@@ -20,15 +23,28 @@ class ComputeMagiAtom : public Compute {
   ~ComputeMagiAtom() override;
   void init() override;
   void compute_peratom() override;
+  void set_arrays(int) override;
   double memory_usage() override;
 
+  // LAMMPS reuses per-atom values while invoked_flag says they were computed
+  // on this step: a dump with dump_modify every/time, or write_dump after
+  // atoms moved between ranks, then prints other steps' or other atoms'
+  // values. The helper fix calls this whenever values or their order change.
+  void mark_stale();
+
  private:
-  enum Quantity { PRESSURE, SOUND, SIGXX, SIGYY, SIGZZ, SIGXY, SIGXZ, SIGYZ, VONMISES, EPSP };
-  std::vector<Quantity> columns;
+  enum Quantity { FIELD, SIGXX, SIGYY, SIGZZ, SIGXY, SIGXZ, SIGYZ, VONMISES };
+  struct Column {
+    Quantity q;
+    const AtomVecMagi::Field *field;    // for FIELD: the stored field
+    int col;                            //   and its column (-1: a vector)
+  };
+  std::vector<Column> columns;
+  std::string id_fresh;    // ID of the helper fix
   int nmax;
   double *vector;
   double **array;
-  double value(int i, Quantity q) const;
+  double value(int i, const Column &c) const;
 };
 
 }    // namespace LAMMPS_NS
