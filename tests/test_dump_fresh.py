@@ -11,10 +11,12 @@ helper fix when a step ends or atoms move and recomputes."""
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
-from conftest import run_lmp
+from conftest import lammps_error, run_lmp
 from magisph import io
 
 # an elastic-plastic solid, 8 x 4 x 4 atoms, periodic, with a velocity wave
@@ -119,3 +121,24 @@ run 30
     # the state changed between the dumped steps, so reused values would show
     first, last = compute_columns(frames[1]), compute_columns(frames[-2])
     assert (first != last).any()
+
+
+# bad inputs of compute magi/atom: (id, commands after the scene's box and
+# atoms, the error)
+BASE = SCENE.format(procs="* * *", columns="p").split("compute m all")[0]
+REFUSED = [
+    ("unknown keyword", BASE + "compute f all magi/atom p pressure",
+     r"compute magi/atom: unknown keyword pressure; valid are sigxx, .*vonmises and the fields of "
+     r"atom_style magi: rho, .*sxx, .*epsp"),
+    ("helper fix deleted", BASE + "compute f all magi/atom p\nunfix f_MAGI_ATOM_FRESH\nrun 0",
+     r"compute magi/atom f: its fix f_MAGI_ATOM_FRESH was deleted"),
+    ("not atom_style magi", "units lj\natom_style atomic\nregion b block 0 1 0 1 0 1\ncreate_box 1 b\n"
+     "compute f all magi/atom p",
+     r"compute magi/atom requires atom_style magi, not atomic"),
+]
+
+
+@pytest.mark.parametrize("commands,message", [r[1:] for r in REFUSED], ids=[r[0] for r in REFUSED])
+def test_refused(commands, message):
+    err = lammps_error(commands)
+    assert re.search(message, err), err
