@@ -10,7 +10,7 @@
 
 #include "atom.h"
 #include "error.h"
-#include "fix.h"
+#include "fix_magi_atom_fresh.h"
 #include "memory.h"
 #include "modify.h"
 #include "update.h"
@@ -22,47 +22,6 @@
 using namespace LAMMPS_NS;
 
 namespace {
-
-// The helper fix of one compute magi/atom: LAMMPS gives a compute no call
-// when a step ends or atoms move, a fix it does. It is told of both (end of
-// every step; atoms copied, sent, received or grown) and marks the values
-// stale, so the next dump or reduction recomputes them.
-class FixMagiAtomFresh : public Fix {
- public:
-  FixMagiAtomFresh(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg)
-  {
-    nevery = 1;
-    atom->add_callback(Atom::GROW);
-  }
-  ~FixMagiAtomFresh() override
-  {
-    if (copymode) return;
-    atom->delete_callback(id, Atom::GROW);
-  }
-  int setmask() override { return FixConst::END_OF_STEP; }
-  void end_of_step() override { stale(); }
-  void grow_arrays(int) override { stale(); }
-  void copy_arrays(int, int, int) override { stale(); }
-  void set_arrays(int) override { stale(); }
-  int pack_exchange(int, double *) override
-  {
-    stale();
-    return 0;
-  }
-  int unpack_exchange(int, double *) override
-  {
-    stale();
-    return 0;
-  }
-
-  ComputeMagiAtom *owner = nullptr;
-
- private:
-  void stale()
-  {
-    if (owner) owner->mark_stale();
-  }
-};
 
 Fix *fresh_creator(LAMMPS *lmp, int narg, char **arg)
 {
@@ -106,6 +65,7 @@ ComputeMagiAtom::ComputeMagiAtom(LAMMPS *lmp, int narg, char **arg) :
       modify->add_fix(fmt::format("{} all {}", id_fresh, FRESH_STYLE)));
   if (!fix) error->all(FLERR, "compute magi/atom {}: could not create its fix {}", id, id_fresh);
   fix->owner = this;
+  fix->on_stale = [this]() { mark_stale(); };
 }
 
 ComputeMagiAtom::~ComputeMagiAtom()
