@@ -51,6 +51,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <set>
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
@@ -78,9 +79,12 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
 
   bool act_on = false;
   MagiActivity::Settings act;
+  // a keyword given twice would silently keep the last value
+  std::set<std::string> seen;
   int iarg = 3;
   while (iarg < narg) {
     const std::string key = arg[iarg];
+    if (!seen.insert(key).second) error->all(FLERR, "fix magi/leapfrog: {} given twice", key);
     if (key == "cfl") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog cfl", error);
       law.cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
@@ -506,8 +510,10 @@ double FixMagiLeapfrog::cfl_step()
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    const double dt =
+    double dt =
         law.step(avec->h[i], avec->cs[i], speed, -avec->drho[i] / avec->rho[i], avec->divv[i]);
+    // a NaN step would lose every comparison: count it as 0, the worst
+    if (!(dt > 0.0 && dt <= BIG)) dt = 0.0;
     if (dt < local.value) {
       local.value = dt;
       imin = i;
@@ -515,8 +521,31 @@ double FixMagiLeapfrog::cfl_step()
   }
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
   double dt = global.value;
+  if (dt <= 0.0) {
+    // |v|^2 overflowing (|v| > 1e154) gives dt = h/inf = 0 exactly: the run
+    // would do all its steps with the time frozen. The atom's values go to
+    // every rank for one error->all (error->one's longer prefix would cut
+    // them out of a Python exception).
+    double bad[6] = {0, 0, 0, 0, 0, 0};    // step, tag, |v|, h, c, |v|^2 finite
+    if (comm->me == global.rank) {
+      const int i = imin;
+      const double *vi = v[i];
+      const double v2 = vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2];
+      bad[0] = law.step(avec->h[i], avec->cs[i], std::sqrt(v2), -avec->drho[i] / avec->rho[i],
+                        avec->divv[i]);
+      bad[1] = static_cast<double>(atom->tag[i]);
+      bad[2] = std::hypot(vi[0], vi[1], vi[2]);
+      bad[3] = avec->h[i];
+      bad[4] = avec->cs[i];
+      bad[5] = std::isfinite(v2) ? 1.0 : 0.0;
+    }
+    MPI_Bcast(bad, 6, MPI_DOUBLE, global.rank, world);
+    error->all(FLERR, "fix magi/leapfrog: time step {:.4g} from atom {} (|v| {:.4g}, h {:.4g}, c {:.4g}): {}",
+               bad[0], static_cast<tagint>(bad[1]), bad[2], bad[3], bad[4],
+               bad[5] != 0.0 ? "must be > 0 and finite" : "|v|^2 = inf");
+  }
   if (dt >= BIG) dt = dtmax > 0.0 ? dtmax : update->dt;    // nothing moves, no sound
-  if (!std::isfinite(dt) || dt < dtmin) {
+  if (dt < dtmin) {
     if (comm->me == global.rank && imin >= 0) {
       const int i = imin;
       error->one(FLERR,

@@ -20,6 +20,8 @@
 #include "variable.h"
 
 #include <cstring>
+#include <set>
+#include <string>
 
 using namespace LAMMPS_NS;
 
@@ -33,6 +35,12 @@ void MagiSet::command(int narg, char **arg)
   if (!avec) error->all(FLERR, "magi/set requires atom_style magi, not {}", atom->get_style());
   if (narg < 4) utils::missing_cmd_args(FLERR, "magi/set", error);
   if ((narg - 2) % 2) error->all(FLERR, "magi/set: keyword {} has no value", arg[narg - 1]);
+
+  // a keyword given twice would silently keep the last value: refused
+  // before anything is set
+  std::set<std::string> seen;
+  for (int iarg = 2; iarg < narg; iarg += 2)
+    if (!seen.insert(arg[iarg]).second) error->all(FLERR, "magi/set: {} given twice", arg[iarg]);
 
   const std::vector<int> chosen = select(arg[0], arg[1]);
   const int nlocal = atom->nlocal;

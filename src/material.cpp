@@ -7,8 +7,12 @@
 #include "comm.h"
 #include "error.h"
 
+#include "physics/kernel.h"
+
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <set>
 
 using namespace LAMMPS_NS;
 
@@ -28,6 +32,19 @@ double MagiMaterials::number(const std::vector<std::string> &args, size_t k, con
   return utils::numeric(FLERR, args[k], false, lmp);
 }
 
+// a keyword or parameter given twice would silently keep the last value
+static void once(Error *error, std::set<std::string> &seen, const std::string &what)
+{
+  if (!seen.insert(what).second) error->all(FLERR, "pair_coeff magi: {} given twice", what);
+}
+
+// a constant derived from the inputs that overflows makes every pressure
+// inf or NaN at the first step: refused here, naming the inputs
+static void finite(Error *error, double v, const std::string &what)
+{
+  if (!std::isfinite(v)) error->all(FLERR, "pair_coeff magi: {} overflows", what);
+}
+
 static double positive(Error *error, double v, const std::string &what)
 {
   if (!(v > 0.0)) error->all(FLERR, "pair_coeff magi: {} = {} must be > 0", what, v);
@@ -44,11 +61,18 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
   std::unique_ptr<magi::Strength> newstrength;
   double hval = 0.0;
 
+  std::set<std::string> seen;
   size_t k = 0;
   while (k < args.size()) {
     const std::string &key = args[k];
+    if (key == "h" || key == "eos" || key == "strength") once(error, seen, key);
     if (key == "h") {
       hval = positive(error, number(args, k + 1, "h"), "h");
+      // as the setup check of the atoms' own h (the neighbor cutoff)
+      const double support = magi::CubicSpline::support * hval;
+      if (!std::isfinite(support * support))
+        error->all(FLERR, "pair_coeff magi: h = {}: its kernel support (2h)^2 overflows",
+                   args[k + 1]);
       k += 2;
     } else if (key == "eos") {
       neweos = parse_eos(args, k);
@@ -58,7 +82,10 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
       error->all(FLERR, "pair_coeff magi: unknown keyword {}; valid keywords are h, eos, strength", key);
     }
   }
-  if (!neweos) error->all(FLERR, "pair_coeff magi: type {} needs an eos", itype);
+  // the form, as "missing argument(s)" alone does not say what is missing
+  if (!neweos)
+    error->all(FLERR, "pair_coeff magi: no eos given: "
+                      "pair_coeff I I [h H] eos STYLE ARGS [strength STYLE ARGS]");
 
   eos[itype] = std::move(neweos);
   strength[itype] = std::move(newstrength);
@@ -81,6 +108,9 @@ std::unique_ptr<magi::Eos> MagiMaterials::parse_eos(const std::vector<std::strin
   if (style == "ideal-gas") {
     const double gamma = number(args, k, "ideal-gas gamma");
     if (!(gamma > 1.0)) error->all(FLERR, "pair_coeff magi: ideal-gas gamma = {} must be > 1", gamma);
+    // c^2 = gamma (gamma - 1) e
+    finite(error, gamma * (gamma - 1.0),
+           fmt::format("eos ideal-gas gamma (gamma - 1) with gamma {:.6g}", gamma));
     k += 1;
     return std::make_unique<magi::IdealGasEos>(gamma);
   }
@@ -88,8 +118,11 @@ std::unique_ptr<magi::Eos> MagiMaterials::parse_eos(const std::vector<std::strin
     error->all(FLERR, "pair_coeff magi: unknown eos {}; available: ideal-gas, mie-gruneisen, linear", style);
   const bool mg = style == "mie-gruneisen";
   double rho0 = -1, c0 = -1, s = -1, gamma = -1;
+  std::set<std::string> seen;
   while (k < args.size() && args[k] != "strength" && args[k] != "h" && args[k] != "eos") {
     const std::string &p = args[k];
+    if (p == "rho0" || p == "c0" || (mg && (p == "s" || p == "gamma")))
+      once(error, seen, "eos " + style + " " + p);
     if (p == "rho0")
       rho0 = positive(error, number(args, k + 1, "rho0"), "rho0");
     else if (p == "c0")
@@ -107,9 +140,17 @@ std::unique_ptr<magi::Eos> MagiMaterials::parse_eos(const std::vector<std::strin
   }
   if (rho0 < 0) error->all(FLERR, "pair_coeff magi: eos {} needs rho0", style);
   if (c0 < 0) error->all(FLERR, "pair_coeff magi: eos {} needs c0", style);
+  // the bulk modulus rho0 c0^2 (linear: c0^2 times rho - rho0)
+  finite(error, c0 * c0, fmt::format("eos {} c0^2 = {:.6g}^2", style, c0));
+  finite(error, rho0 * c0 * c0, fmt::format("eos {} rho0 c0^2 = {:.6g} * {:.6g}^2", style, rho0, c0));
   if (!mg) return std::make_unique<magi::LinearEos>(rho0, c0);
   if (s < 0) error->all(FLERR, "pair_coeff magi: eos mie-gruneisen needs s");
   if (gamma < 0) error->all(FLERR, "pair_coeff magi: eos mie-gruneisen needs gamma");
+  // the Hugoniot's coefficients (eos.h) and the thermal term
+  const double a0 = rho0 * c0 * c0, sm1 = s - 1.0;
+  finite(error, std::fabs(a0 * (1.0 + 2.0 * sm1)) + std::fabs(a0 * (2.0 * sm1 + 3.0 * sm1 * sm1)),
+         fmt::format("eos mie-gruneisen s = {:.6g}: rho0 c0^2 (s - 1)^2", s));
+  finite(error, gamma * rho0, fmt::format("eos mie-gruneisen gamma rho0 = {:.6g} * {:.6g}", gamma, rho0));
   return std::make_unique<magi::MieGruneisenEos>(rho0, c0, s, gamma);
 }
 
@@ -130,8 +171,11 @@ std::unique_ptr<magi::Strength> MagiMaterials::parse_strength(const std::vector<
   if (style == "elastic" || style == "elastic-plastic") {
     const bool plastic = style == "elastic-plastic";
     double shear = -1, yield = -1;
+    std::set<std::string> seen;
     while (more()) {
       const std::string &p = args[k];
+      if (p == "shear" || (plastic && p == "yield"))
+        once(error, seen, "strength " + style + " " + p);
       if (p == "shear")
         shear = positive(error, number(args, k + 1, "shear"), "shear");
       else if (plastic && p == "yield")
@@ -142,6 +186,8 @@ std::unique_ptr<magi::Strength> MagiMaterials::parse_strength(const std::vector<
       k += 2;
     }
     if (shear < 0) error->all(FLERR, "pair_coeff magi: strength {} needs shear", style);
+    finite(error, 4.0 * shear / 3.0,
+           fmt::format("strength {} 4 shear/3 with shear {:.6g}", style, shear));
     if (!plastic) return std::make_unique<magi::ElasticStrength>(shear);
     if (yield < 0) error->all(FLERR, "pair_coeff magi: strength elastic-plastic needs yield");
     return std::make_unique<magi::ElasticPlasticStrength>(shear, yield);
@@ -161,12 +207,15 @@ std::unique_ptr<magi::Strength> MagiMaterials::parse_strength(const std::vector<
                  "pair_coeff magi: unknown johnson-cook parameter {}; expected shear, a, b, n, c, m, "
                  "tmelt, troom, cv, epsdot0",
                  p);
+    if (v.count(p)) error->all(FLERR, "pair_coeff magi: strength johnson-cook {} given twice", p);
     v[p] = number(args, k + 1, p);
     k += 2;
   }
   for (const char *name : names)
     if (!v.count(name)) error->all(FLERR, "pair_coeff magi: strength johnson-cook needs {}", name);
   for (const char *name : {"shear", "a", "n", "m", "cv", "epsdot0"}) positive(error, v[name], name);
+  finite(error, 4.0 * v["shear"] / 3.0,
+         fmt::format("strength johnson-cook 4 shear/3 with shear {:.6g}", v["shear"]));
   if (v["b"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook b = {} must be >= 0", v["b"]);
   if (v["c"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook c = {} must be >= 0", v["c"]);
   if (v["tmelt"] <= v["troom"])

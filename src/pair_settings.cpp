@@ -8,6 +8,7 @@
 #include "error.h"
 
 #include <cstring>
+#include <set>
 
 using namespace LAMMPS_NS;
 using namespace magi;
@@ -46,9 +47,12 @@ void MagiPairSettings::parse(int narg, char **arg)
   reset();
 
   auto number = [&](int k) { return utils::numeric(FLERR, arg[k], false, lmp); };
+  // a keyword given twice would silently keep the last value
+  std::set<std::string> seen;
   int iarg = 0;
   while (iarg < narg) {
     const std::string key = arg[iarg];
+    if (!seen.insert(key).second) error->all(FLERR, "pair_style magi: {} given twice", key);
     if (key == "density") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi density", error);
       const std::string mode = arg[iarg + 1];

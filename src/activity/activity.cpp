@@ -18,6 +18,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <set>
+#include <string>
 
 using namespace LAMMPS_NS;
 
@@ -41,7 +43,13 @@ MagiActivity::Settings MagiActivity::parse(LAMMPS *lmp, int narg, char **arg, in
   if (strcmp(arg[iarg + 1], "on") != 0)
     error->all(FLERR, "fix magi/leapfrog: activity {} must be on or off", arg[iarg + 1]);
   iarg += 2;
+  // a keyword given twice would silently keep the last value
+  std::set<std::string> seen;
   while (iarg < narg) {
+    const bool own = strcmp(arg[iarg], "vref") == 0 || strcmp(arg[iarg], "threshold") == 0 ||
+        strcmp(arg[iarg], "neighbors") == 0;
+    if (own && !seen.insert(arg[iarg]).second)
+      error->all(FLERR, "fix magi/leapfrog: activity {} given twice", arg[iarg]);
     if (strcmp(arg[iarg], "vref") == 0) {
       if (iarg + 4 > narg) error->all(FLERR, "fix magi/leapfrog: activity vref needs vx vy vz");
       for (int k = 0; k < 3; k++) act.vref[k] = utils::numeric(FLERR, arg[iarg + 1 + k], false, lmp);
