@@ -77,7 +77,8 @@ MISSING = [
      r"pair_coeff magi: no eos given: pair_coeff I I \[h H\] eos STYLE ARGS \[strength STYLE ARGS\]"),
 ]
 
-# inf), and the constants derived from them, refused naming the input
+# constants derived from the inputs that overflow, refused at pair_coeff
+# naming the values (utils::numeric itself refuses 1e400)
 OVERFLOW = [
     ("pair_style magi\npair_coeff 1 1 eos linear rho0 1e300 c0 1e300",
      r"pair_coeff magi: eos linear c0\^2 = 1e\+300\^2 overflows"),
