@@ -101,7 +101,7 @@ void PairMagi::settings(int narg, char **arg)
 
 void PairMagi::coeff(int narg, char **arg)
 {
-  if (narg < 4) utils::missing_cmd_args(FLERR, "pair_coeff magi", error);
+  if (narg < 2) utils::missing_cmd_args(FLERR, "pair_coeff magi", error);
   if (!allocated) allocate();
 
   int ilo, ihi, jlo, jhi;

@@ -75,6 +75,11 @@ MISSING = [
      r"pair_coeff magi: no eos given: pair_coeff I I \[h H\] eos STYLE ARGS \[strength STYLE ARGS\]"),
     ("pair_style magi\npair_coeff * * strength elastic shear 1",
      r"pair_coeff magi: no eos given: pair_coeff I I \[h H\] eos STYLE ARGS \[strength STYLE ARGS\]"),
+    ("pair_style magi\npair_coeff 1 1",
+     r"pair_coeff magi: no eos given: pair_coeff I I \[h H\] eos STYLE ARGS \[strength STYLE ARGS\]"),
+    ("pair_style magi\npair_coeff * *",
+     r"pair_coeff magi: no eos given: pair_coeff I I \[h H\] eos STYLE ARGS \[strength STYLE ARGS\]"),
+    ("pair_style magi\npair_coeff 1 1 h", r"pair_coeff magi: missing value for h"),
 ]
 
 # constants derived from the inputs that overflow, refused at pair_coeff

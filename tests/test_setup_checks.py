@@ -47,7 +47,7 @@ REFUSED = [
      r"artificial-stress: atom 1 \(type 1\) has spacing 1 >= 2h = 0.9: W = 0 there"),
     ("h overflow", scene(h=1e300), r"atom 1 has h = 1e\+300: its kernel support \(2h\)\^2 overflows"),
     ("energy overflow", scene().replace("e 1.0 h", "e 1e300 h"), r"atom 1 \(type 1\) has sound speed"),
-    ("eos overflow", scene(pair="pair_style magi\npair_coeff 1 1 eos linear rho0 1e300 c0 1e300"),
+    ("eos overflow", scene(pair="pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1e150").replace("rho 1.0 e", "rho 1e300 e"),
      r"atom 1 \(type 1\) has pressure -?(inf|nan)"),
 ]
 
