@@ -82,8 +82,17 @@ def test_random_valid_parameters_run(eos, strength, visc, density, hfac, cfl, sc
         assert np.all(np.isfinite(r)) and np.all(np.isfinite(e)) and np.all(np.isfinite(c))
         assert np.all(r > 0.0)
         assert np.all(c >= 0.0)
-        # momentum: pair forces are antisymmetric, the box periodic
-        mv = np.abs(vs).sum() * rho0 + 1e-300
-        assert np.all(np.abs(p1 - p0) < 1e-12 * max(mv, 1.0))
+        # momentum: pair forces are antisymmetric, the box periodic, so the
+        # total changes by round-off only. Round-off of a sum of pair forces
+        # scales with the pair forces, not with the velocities they leave
+        # (a uniform lattice under pressure: forces of order m P/(rho h) per
+        # atom that cancel): the scale is the larger of the momentum and the
+        # pressure impulse over the run
+        t_run = lmp.extract_global("atime") + (lmp.extract_global("ntimestep") - lmp.extract_global("atimestep")) \
+            * lmp.extract_global("dt")
+        p_atom, h_atom = extract_atom(lmp, "p"), extract_atom(lmp, "h")
+        impulse = t_run * np.sum(rho0 * np.abs(p_atom) / (r * h_atom))
+        mv = np.abs(vs).sum() * rho0
+        assert np.all(np.abs(p1 - p0) < 1e-12 * max(mv, impulse, 1.0)), (p1 - p0, mv, impulse)
     finally:
         lmp.close()
