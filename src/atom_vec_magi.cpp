@@ -7,6 +7,7 @@
 
 #include "atom.h"
 #include "error.h"
+#include "label_map.h"
 
 #include <cmath>
 #include <cstring>
@@ -74,12 +75,18 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   fields_exchange.insert(fields_exchange.end(), {"magi_vhalf", "magi_rhoh", "magi_eh", "magi_sh"});
   fields_create = fields_grow;
   // Data files hold the physical state; the integrator's half-step velocity,
-  // the EOS outputs and the rates are derived when a run starts.
-  fields_data_atom = {"id", "type", "rmass", "magi_rho", "magi_e", "magi_h", "magi_s",
-                      "magi_epsp", "x"};
-  fields_data_vel = {"id", "v"};
+  // the EOS outputs and the rates are derived when a run starts. read_data
+  // reads at most 254 characters of a line (MAXLINE 256 of read_data.cpp, a
+  // fixed constant), and an exact double takes up to 24 (-1.2345678901234567e-300):
+  // the 17 numbers of an atom do not fit on one line, so the deviatoric
+  // stress travels on the Velocities line, as omega does for atom_style
+  // sphere. Longest lines (10-digit IDs): Atoms 10 + type + 8 x 25 + 3 x 5
+  // = 226 + type digits, Velocities 10 + 9 x 25 = 235.
+  fields_data_atom = {"id", "type", "rmass", "magi_rho", "magi_e", "magi_h", "magi_epsp", "x"};
+  fields_data_vel = {"id", "v", "magi_s"};
 
   setup_fields();
+  size_velocity_comm = size_velocity;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -196,7 +203,9 @@ void AtomVecMagi::create_atom_post(int ilocal)
 
 void AtomVecMagi::data_atom_post(int ilocal)
 {
-  check_atom(ilocal, "Atoms section of data file");
+  check_atom(ilocal);
+  // S comes with the Velocities section; a file without one has S = 0, as v
+  for (int k = 0; k < 6; ++k) s[ilocal][k] = 0.0;
   drho[ilocal] = de[ilocal] = 0.0;
   for (int k = 0; k < 9; ++k) vgrad[ilocal][k] = 0.0;
   vhalf[ilocal][0] = vhalf[ilocal][1] = vhalf[ilocal][2] = 0.0;
@@ -222,20 +231,38 @@ void AtomVecMagi::unpack_restart_init(int ilocal)
 }
 
 /* ----------------------------------------------------------------------
+   write_data sizes its Velocities buffer by size_velocity + 1 (the stock
+   styles carry the same fields on Velocities lines as in velocity
+   communication), which leaves no room for S; the pair communicates S
+   itself. write_data packs the Atoms section just before the Velocities
+   one, so the size is raised there for that one buffer and set back when
+   the velocities are packed.
+------------------------------------------------------------------------- */
+
+void AtomVecMagi::pack_data(double **buf)
+{
+  AtomVec::pack_data(buf);
+  if (atom->tag_enable) size_velocity = size_data_vel - 1;
+}
+
+void AtomVecMagi::pack_vel(double **buf)
+{
+  AtomVec::pack_vel(buf);
+  size_velocity = size_velocity_comm;
+}
+
+/* ----------------------------------------------------------------------
    Atoms section of write_data. The stock writer prints scalar doubles with
    16 significant digits, which does not round-trip every double; this one
    prints the shortest exact representation of every value, so read_data
-   restores the state bit for bit. Columns follow fields_data_atom.
-   Type labels (write_data ... types labels) are private to the stock
-   writer, which is then used as it is.
+   restores the state bit for bit. Columns follow fields_data_atom. (The
+   stock Velocities writer prints every double exactly already.)
 ------------------------------------------------------------------------- */
 
 void AtomVecMagi::write_data(FILE *fp, int n, double **buf)
 {
-  if (atom->types_style == Atom::LABELS) {
-    AtomVec::write_data(fp, n, buf);
-    return;
-  }
+  std::vector<std::string> labels;
+  if (atom->types_style == Atom::LABELS) labels = type_labels();
   for (int i = 0; i < n; i++) {
     utils::print(fp, "{}", ubuf(buf[i][0]).i);
     int j = 1;
@@ -244,6 +271,8 @@ void AtomVecMagi::write_data(FILE *fp, int n, double **buf)
       for (int m = 0; m < ncols; m++, j++) {
         if (mdata_atom.datatype[nn] == Atom::DOUBLE)
           utils::print(fp, " {}", buf[i][j]);
+        else if (!labels.empty() && atom->peratom[mdata_atom.index[nn]].name == "type")
+          utils::print(fp, " {}", labels[ubuf(buf[i][j]).i]);
         else
           utils::print(fp, " {}", ubuf(buf[i][j]).i);
       }
@@ -253,22 +282,50 @@ void AtomVecMagi::write_data(FILE *fp, int n, double **buf)
   }
 }
 
+/* ----------------------------------------------------------------------
+   the atom type labels by type (index 0 unused). LabelMap keeps them
+   protected (the stock AtomVec is its friend, a derived style is not);
+   its public data-file writer gives them, through a temporary file.
+------------------------------------------------------------------------- */
+
+std::vector<std::string> AtomVecMagi::type_labels()
+{
+  std::vector<std::string> labels(atom->ntypes + 1);
+  FILE *tmp = tmpfile();
+  if (!tmp) error->one(FLERR, "atom_style magi: write_data types labels: cannot open a temporary file");
+  atom->lmap->write_data(tmp);
+  rewind(tmp);
+  char line[1024];
+  bool atom_section = false;
+  while (fgets(line, sizeof(line), tmp)) {
+    const auto words = utils::split_words(line);
+    if (words.empty()) continue;
+    if (words.size() == 3 && words[1] == "Type" && words[2] == "Labels") {
+      atom_section = (words[0] == "Atom");
+    } else if (atom_section && words.size() == 2 && utils::is_integer(words[0])) {
+      const int type = utils::inumeric(FLERR, words[0], false, lmp);
+      if (type >= 1 && type <= atom->ntypes) labels[type] = words[1];
+    }
+  }
+  fclose(tmp);
+  for (int type = 1; type <= atom->ntypes; ++type)
+    if (labels[type].empty())
+      error->one(FLERR, "atom_style magi: write_data types labels: atom type {} has no label", type);
+  return labels;
+}
+
 /* ---------------------------------------------------------------------- */
 
-void AtomVecMagi::check_atom(int i, const char *where)
+void AtomVecMagi::check_atom(int i)
 {
   const std::pair<const char *, double> checks[] = {
       {"mass", atom->rmass[i]}, {"rho", rho[i]}, {"h", h[i]}, {"e", e[i]}, {"epsp", epsp[i]}};
   for (const auto &c : checks) {
     const std::string why = check_value(c.first, c.second);
     if (!why.empty())
-      error->one(FLERR, "atom_style magi: atom {} in {} has {} = {}: {}", atom->tag[i], where,
+      error->one(FLERR, "atom_style magi: data file Atoms line of atom {}: {} = {} {}", atom->tag[i],
                  c.first, c.second, why);
   }
-  for (int k = 0; k < 6; ++k)
-    if (!std::isfinite(s[i][k]))
-      error->one(FLERR, "atom_style magi: atom {} in {} has non-finite stress component {}",
-                 atom->tag[i], where, find_field("s")->components[k]);
 }
 
 /* ----------------------------------------------------------------------

@@ -66,7 +66,9 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
   void create_atom_post(int) override;
   void data_atom_post(int) override;
   void unpack_restart_init(int) override;
+  void pack_data(double **) override;
   void write_data(FILE *, int, double **) override;
+  void pack_vel(double **) override;
   int property_atom(const std::string &) override;
   void pack_property_atom(int, double *, int, int) override;
 
@@ -85,12 +87,14 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
 
  private:
   std::vector<Field> fields;
+  int size_velocity_comm = 3;    // size_velocity of communication (see pack_data)
   // flat (field, column) list in property_atom index order
   std::vector<std::pair<const Field *, int>> components;
 
   void register_field(const std::string &name, void *address, int datatype, int cols,
                       std::vector<std::string> comps = {});
-  void check_atom(int ilocal, const char *where);
+  void check_atom(int ilocal);
+  std::vector<std::string> type_labels();
 };
 
 }    // namespace LAMMPS_NS

@@ -129,7 +129,7 @@ def lattice_data_file(n: int) -> str:
             for i in range(n):
                 tag += 1
                 typ = 2 if k < n / 2 else 1
-                lines.append(f"{tag} {typ} 1 1 0 1 0 0 0 0 0 0 0 {i} {j} {k}")
+                lines.append(f"{tag} {typ} 1 1 0 1 0 {i} {j} {k}")
     return "\n".join(lines) + "\n"
 
 

@@ -228,7 +228,7 @@ def test_read_data_rejects_bad_values(tmp_path, column, value, name):
     bad = tmp_path / "bad.data"
     bad.write_text("\n".join(lines) + "\n")
     err = lammps_error(["atom_style magi", f"read_data {bad}"])
-    assert re.search(rf"atom {words[0]} in Atoms section of data file has {name} = .*must be > 0", err), err
+    assert re.search(rf"data file Atoms line of atom {words[0]}: {name} = .* must be > 0", err), err
 
 
 def test_extract_unknown_field(lmp):

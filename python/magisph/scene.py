@@ -27,25 +27,28 @@ def header(dimension: int = 3, boundary: str = "p p p", units: str = "lj", proce
     return "\n" + "\n".join(lines) + "\n"
 
 
-def write_data(path, x, *, types=None, mass, rho, e=0.0, h, v=None, box, s=None):
+def write_data(path, x, *, types=None, mass, rho, e=0.0, h, v=None, box, s=None, epsp=0.0):
     """Data file for atom_style magi. x: (n, 3); scalars or per-atom arrays.
-    Every number is written so that it reads back as the same double."""
+    Every number is written so that it reads back as the same double.
+    The layout of docs/atom_style_magi.md: Atoms lines
+    ``atom-ID atom-type mass rho e h epsp x y z``, Velocities lines
+    ``atom-ID vx vy vz sxx syy szz sxy sxz syz`` (written when v or s is given)."""
     x = np.asarray(x, dtype=float)
     n = len(x)
     b = lambda a: np.broadcast_to(np.asarray(a, dtype=float), (n,))  # noqa: E731
     types = np.ones(n, dtype=int) if types is None else np.asarray(types, dtype=int)
-    s = np.zeros((n, 6)) if s is None else np.broadcast_to(np.asarray(s, dtype=float), (n, 6))
-    mass, rho, e, h = b(mass), b(rho), b(e), b(h)
+    mass, rho, e, h, epsp = b(mass), b(rho), b(e), b(h), b(epsp)
     lines = ["magi scene", "", f"{n} atoms", f"{types.max()} atom types", "",
              f"{float(box[0][0])!r} {float(box[0][1])!r} xlo xhi", f"{float(box[1][0])!r} {float(box[1][1])!r} ylo yhi",
              f"{float(box[2][0])!r} {float(box[2][1])!r} zlo zhi", "", "Atoms # magi", ""]
+    r = lambda values: " ".join(repr(float(c)) for c in values)  # noqa: E731
     for i in range(n):
-        cols = [i + 1, types[i], mass[i], rho[i], e[i], h[i], *s[i], 0.0, *x[i]]
-        lines.append(" ".join(repr(float(c)) if k > 1 else str(c) for k, c in enumerate(cols)))
-    if v is not None:
-        v = np.broadcast_to(np.asarray(v, dtype=float), (n, 3))
+        lines.append(f"{i + 1} {types[i]} {r([mass[i], rho[i], e[i], h[i], epsp[i], *x[i]])}")
+    if v is not None or s is not None:
+        v = np.zeros((n, 3)) if v is None else np.broadcast_to(np.asarray(v, dtype=float), (n, 3))
+        s = np.zeros((n, 6)) if s is None else np.broadcast_to(np.asarray(s, dtype=float), (n, 6))
         lines += ["", "Velocities", ""]
-        lines += [f"{i + 1} {float(v[i][0])!r} {float(v[i][1])!r} {float(v[i][2])!r}" for i in range(n)]
+        lines += [f"{i + 1} {r([*v[i], *s[i]])}" for i in range(n)]
     with open(path, "w") as fh:
         fh.write("\n".join(lines) + "\n")
 
