@@ -15,7 +15,7 @@
      t^{n+1} use these and the velocity estimate v^n + dt^n a^n.
    final_integrate (after the force of step n+1):
      v^{n+1} = v^{n+1/2} + dt^n/2 a^{n+1}
-     scheme centred (default): rho^{n+1} = rho^n + dt^n (drho^n + drho^{n+1})/2,
+     scheme set.centred (default): rho^{n+1} = rho^n + dt^n (drho^n + drho^{n+1})/2,
        e and S likewise, the plastic return, the EOS: second order in dt.
      scheme report: the forward values of initial_integrate are kept, as
        eqs. (41), (43), (44) print them: first order in dt for rho, e, S.
@@ -37,6 +37,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_magi_mirror.h"
+#include "leapfrog_settings.h"
 #include "force.h"
 #include "group.h"
 #include "lost_atoms.h"
@@ -59,15 +60,11 @@ using namespace FixConst;
 static constexpr double BIG = magi::CflLaw::NO_LIMIT;
 
 /* ----------------------------------------------------------------------
-   fix ID group magi/leapfrog [cfl omega] [signal report|viscous] [scheme centred|report]
-                              [tstop T] [dtmin dt] [dtmax dt]
-                              [activity on [vref vx vy vz] [threshold eps] [neighbors near|all] | off]
-                              [account yes|no]
+   fix ID group magi/leapfrog [keywords] (leapfrog_settings.cpp)
 ------------------------------------------------------------------------- */
 
 FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), centred(1), tstop(-1.0), dtmin(0.0), dtmax(0.0), nlost(0), stopped(0),
-    rates_valid(0), account_flag(1), nupdate(0), nupdate_skipped(0), near_builds0(0), continuation(lmp),
+    Fix(lmp, narg, arg), nlost(0), stopped(0), rates_valid(0), nupdate(0), nupdate_skipped(0), near_builds0(0), continuation(lmp),
     pair(nullptr), mirror(nullptr), avec(nullptr)
 {
   time_integrate = 1;
@@ -77,77 +74,9 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extvector = 0;
 
-  bool act_on = false;
-  MagiActivity::Settings act;
-  // a keyword given twice would silently keep the last value
-  std::set<std::string> seen;
-  int iarg = 3;
-  while (iarg < narg) {
-    const std::string key = arg[iarg];
-    if (!seen.insert(key).second) error->all(FLERR, "fix magi/leapfrog: {} given twice", key);
-    if (key == "cfl") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog cfl", error);
-      law.cfl = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(law.cfl > 0.0 && law.cfl <= 1.0))
-        error->all(FLERR, "fix magi/leapfrog: cfl = {} must be in (0, 1]", arg[iarg + 1]);
-      iarg += 2;
-    } else if (key == "wallheat") {
-      // a pair term: its owner is the pair style (the message fits the
-      // 100 characters LAMMPS's Python module keeps)
-      error->all(FLERR, "fix magi/leapfrog: wallheat goes on pair_style magi: pair_style magi ... wallheat G1 G2 [eps E]");
-    } else if (key == "signal") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog signal", error);
-      if (strcmp(arg[iarg + 1], "report") == 0)
-        law.viscous = false;
-      else if (strcmp(arg[iarg + 1], "viscous") == 0)
-        law.viscous = true;
-      else
-        error->all(FLERR, "fix magi/leapfrog: unknown signal {}; use report or viscous", arg[iarg + 1]);
-      iarg += 2;
-    } else if (key == "scheme") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog scheme", error);
-      if (strcmp(arg[iarg + 1], "centred") == 0 || strcmp(arg[iarg + 1], "centered") == 0)
-        centred = 1;
-      else if (strcmp(arg[iarg + 1], "report") == 0)
-        centred = 0;
-      else
-        error->all(FLERR, "fix magi/leapfrog: unknown scheme {}; use centred or report", arg[iarg + 1]);
-      iarg += 2;
-    } else if (key == "tstop") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog tstop", error);
-      tstop = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(tstop > 0.0)) error->all(FLERR, "fix magi/leapfrog: tstop = {} must be > 0", tstop);
-      iarg += 2;
-    } else if (key == "dtmin" || key == "dtmax") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog " + key, error);
-      const double val = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-      if (!(val > 0.0)) error->all(FLERR, "fix magi/leapfrog: {} = {} must be > 0", key, val);
-      (key == "dtmin" ? dtmin : dtmax) = val;
-      iarg += 2;
-    } else if (key == "activity") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog activity", error);
-      if (strcmp(arg[iarg + 1], "off") == 0) {
-        act_on = false;
-        iarg += 2;
-        continue;
-      }
-      act_on = true;
-      act = MagiActivity::parse(lmp, narg, arg, iarg);
-    } else if (key == "account") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog account", error);
-      account_flag = utils::logical(FLERR, arg[iarg + 1], false, lmp);
-      iarg += 2;
-    } else {
-      error->all(FLERR,
-                 "fix magi/leapfrog: unknown keyword {}; valid keywords are cfl, signal, scheme, "
-                 "tstop, dtmin, dtmax, activity, account",
-                 key);
-    }
-  }
-  if (dtmax > 0.0 && dtmin > dtmax)
-    error->all(FLERR, "fix magi/leapfrog: dtmin = {} exceeds dtmax = {}", dtmin, dtmax);
-  if (act_on) {
-    activity = std::make_unique<MagiActivity>(lmp, this, act);
+  set.parse(lmp, narg, arg);
+  if (set.activity) {
+    activity = std::make_unique<MagiActivity>(lmp, this, set.act);
     // the activity unit's communication: one double per atom
     comm_forward = comm_reverse = 1;
   }
@@ -178,11 +107,11 @@ void FixMagiLeapfrog::init()
 
   // the pair's terms that limit the step
   const PairMagi::WallHeating wh = pair->wall_heating();
-  law.alpha = pair->visc_alpha();
-  law.beta = pair->visc_beta();
-  law.heat = wh.on;
-  law.g1 = wh.g1;
-  law.g2 = wh.g2;
+  set.law.alpha = pair->visc_alpha();
+  set.law.beta = pair->visc_beta();
+  set.law.heat = wh.on;
+  set.law.g1 = wh.g1;
+  set.law.g2 = wh.g2;
 
   if (activity) {
     if (groupbit != 1) error->all(FLERR, "fix magi/leapfrog activity on needs the fix to act on group all");
@@ -250,14 +179,14 @@ void FixMagiLeapfrog::setup(int /*vflag*/)
   continuation.apply(-1.0, groupbit, pair->materials());
   const bool fresh = !rates_valid;
   // a fresh start has no divergence yet: take it from the setup force
-  if (fresh && law.heat) update_divergence();
+  if (fresh && set.law.heat) update_divergence();
   rates_valid = 1;
   stopped = 0;
   nupdate = nupdate_skipped = 0;
   near_builds0 = activity ? activity->near_builds() : 0;
-  if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
+  if (set.tstop > 0.0 && simulated_time() >= set.tstop * (1.0 - 1e-12)) {
     if (comm->me == 0)
-      utils::logmesg(lmp, "fix magi/leapfrog: simulated time {} already at tstop {}\n", simulated_time(), tstop);
+      utils::logmesg(lmp, "fix magi/leapfrog: simulated time {} already at tstop {}\n", simulated_time(), set.tstop);
     timer->force_timeout();
     stopped = 1;
     return;
@@ -304,7 +233,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
         vhalf[i][k] = v[i][k];
         x[i][k] += dt * v[i][k];
       }
-      if (centred) {
+      if (set.centred) {
         rhoh[i] = rho[i];
         eh[i] = e[i];
         if (strength)
@@ -322,7 +251,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       v[i][k] = vhalf[i][k] + dth * a;    // estimate of v^{n+1} for the rates
     }
     if (mirror) mirror->constrain(i);
-    if (centred) {
+    if (set.centred) {
       rhoh[i] = rho[i] + dth * drho[i];
       eh[i] = e[i] + dth * de[i];
     }
@@ -332,12 +261,12 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       double ds[6];
       mat.stress_rate(i, s[i], ds);
       for (int k = 0; k < 6; k++) {
-        if (centred) sh[i][k] = s[i][k] + dth * ds[k];
+        if (set.centred) sh[i][k] = s[i][k] + dth * ds[k];
         s[i][k] += dt * ds[k];
       }
       // the predictor's plastic strain is not booked: the corrector's is
       double scratch = epsp[i];
-      mat.plastic_return(i, s[i], centred ? scratch : epsp[i], dt);
+      mat.plastic_return(i, s[i], set.centred ? scratch : epsp[i], dt);
     }
     mat.update_eos(i);
   }
@@ -366,9 +295,9 @@ void FixMagiLeapfrog::final_integrate()
   double *rhooff = avec->rhooff, *eoff = avec->eoff;
   // the offsets of the predicted state (continuation.h), where a later
   // setup can follow
-  const bool keep = continuation.keep(tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12));
+  const bool keep = continuation.keep(set.tstop > 0.0 && simulated_time() >= set.tstop * (1.0 - 1e-12));
   // the corrected value of a field, and its offset from the predicted one
-  auto set = [keep](double &value, double corrected, double &offset) {
+  auto correct = [keep](double &value, double corrected, double &offset) {
     if (keep) offset = value - corrected;
     value = corrected;
   };
@@ -387,12 +316,12 @@ void FixMagiLeapfrog::final_integrate()
         if (!act->significant(i, dt)) {
           // finish the step with zero rates (for an atom that drifted in
           // initial_integrate this changes nothing)
-          for (int k = 0; k < 3; k++) set(v[i][k], vhalf[i][k], voff[i][k]);
-          if (centred) {
-            if (advance_rho) set(rho[i], rhoh[i], rhooff[i]);
-            set(e[i], eh[i], eoff[i]);
+          for (int k = 0; k < 3; k++) correct(v[i][k], vhalf[i][k], voff[i][k]);
+          if (set.centred) {
+            if (advance_rho) correct(rho[i], rhoh[i], rhooff[i]);
+            correct(e[i], eh[i], eoff[i]);
             if (strength)
-              for (int k = 0; k < 6; k++) set(s[i][k], sh[i][k], soff[i][k]);
+              for (int k = 0; k < 6; k++) correct(s[i][k], sh[i][k], soff[i][k]);
           }
           continue;
         }
@@ -400,13 +329,13 @@ void FixMagiLeapfrog::final_integrate()
       } else if (!active[i] && act->significant(i, dt))
         act->activate(i);
     }
-    for (int k = 0; k < 3; k++) set(v[i][k], vhalf[i][k] + dth * f[i][k] * im, voff[i][k]);
-    if (!centred) {
+    for (int k = 0; k < 3; k++) correct(v[i][k], vhalf[i][k] + dth * f[i][k] * im, voff[i][k]);
+    if (!set.centred) {
       if (act && !active[i] && act->departed(i)) act->activate(i);
       continue;
     }
-    if (advance_rho) set(rho[i], rhoh[i] + dth * drho[i], rhooff[i]);
-    set(e[i], eh[i] + dth * de[i], eoff[i]);
+    if (advance_rho) correct(rho[i], rhoh[i] + dth * drho[i], rhooff[i]);
+    correct(e[i], eh[i] + dth * de[i], eoff[i]);
     if (strength) {
       double ds[6], pred[6];
       mat.stress_rate(i, s[i], ds);
@@ -424,7 +353,7 @@ void FixMagiLeapfrog::final_integrate()
     if (act && !active[i] && act->departed(i)) act->activate(i);
   }
   // the divergence feeds only the wall heating of the next step
-  if (law.heat) update_divergence();
+  if (set.law.heat) update_divergence();
   check_state();
 }
 
@@ -483,9 +412,9 @@ void FixMagiLeapfrog::end_of_step()
   // book the elapsed time every step, not only when dt changes: a restart
   // file written now stores the clock LAMMPS restarts from
   update->update_time();
-  if (tstop > 0.0 && simulated_time() >= tstop * (1.0 - 1e-12)) {
+  if (set.tstop > 0.0 && simulated_time() >= set.tstop * (1.0 - 1e-12)) {
     if (comm->me == 0)
-      utils::logmesg(lmp, "fix magi/leapfrog: reached tstop {} at step {}\n", tstop, update->ntimestep);
+      utils::logmesg(lmp, "fix magi/leapfrog: reached tstop {} at step {}\n", set.tstop, update->ntimestep);
     timer->force_timeout();
     stopped = 1;
     return;
@@ -511,7 +440,7 @@ double FixMagiLeapfrog::cfl_step()
     if (!(mask[i] & groupbit)) continue;
     const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
     double dt =
-        law.step(avec->h[i], avec->cs[i], speed, -avec->drho[i] / avec->rho[i], avec->divv[i]);
+        set.law.step(avec->h[i], avec->cs[i], speed, -avec->drho[i] / avec->rho[i], avec->divv[i]);
     // a NaN step would lose every comparison: count it as 0, the worst
     if (!(dt > 0.0 && dt <= BIG)) dt = 0.0;
     if (dt < local.value) {
@@ -531,7 +460,7 @@ double FixMagiLeapfrog::cfl_step()
       const int i = imin;
       const double *vi = v[i];
       const double v2 = vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2];
-      bad[0] = law.step(avec->h[i], avec->cs[i], std::sqrt(v2), -avec->drho[i] / avec->rho[i],
+      bad[0] = set.law.step(avec->h[i], avec->cs[i], std::sqrt(v2), -avec->drho[i] / avec->rho[i],
                         avec->divv[i]);
       bad[1] = static_cast<double>(atom->tag[i]);
       bad[2] = std::hypot(vi[0], vi[1], vi[2]);
@@ -544,22 +473,22 @@ double FixMagiLeapfrog::cfl_step()
                bad[0], static_cast<tagint>(bad[1]), bad[2], bad[3], bad[4],
                bad[5] != 0.0 ? "must be > 0 and finite" : "|v|^2 = inf");
   }
-  if (dt >= BIG) dt = dtmax > 0.0 ? dtmax : update->dt;    // nothing moves, no sound
-  if (dt < dtmin) {
+  if (dt >= BIG) dt = set.dtmax > 0.0 ? set.dtmax : update->dt;    // nothing moves, no sound
+  if (dt < set.dtmin) {
     if (comm->me == global.rank && imin >= 0) {
       const int i = imin;
       error->one(FLERR,
                  "fix magi/leapfrog: time step {:.6g} below dtmin {:.6g} set by atom {} "
                  "(h {:.6g}, c {:.6g}, rho {:.6g}, e {:.6g}): the particle is crushed or its "
                  "state is unphysical",
-                 dt, dtmin, atom->tag[i], avec->h[i], avec->cs[i], avec->rho[i], avec->e[i]);
+                 dt, set.dtmin, atom->tag[i], avec->h[i], avec->cs[i], avec->rho[i], avec->e[i]);
     }
     MPI_Barrier(world);
-    error->all(FLERR, "fix magi/leapfrog: time step {:.6g} below dtmin {:.6g}", dt, dtmin);
+    error->all(FLERR, "fix magi/leapfrog: time step {:.6g} below dtmin {:.6g}", dt, set.dtmin);
   }
-  if (dtmax > 0.0) dt = std::min(dt, dtmax);
-  if (tstop > 0.0) {
-    const double left = tstop - simulated_time();
+  if (set.dtmax > 0.0) dt = std::min(dt, set.dtmax);
+  if (set.tstop > 0.0) {
+    const double left = set.tstop - simulated_time();
     if (left > 0.0 && dt > left) dt = left;
   }
   return dt;
@@ -612,7 +541,7 @@ void FixMagiLeapfrog::post_run()
 {
   if (stopped) timer->reset_timeout();
   stopped = 0;
-  if (account_flag) print_account();
+  if (set.account) print_account();
 }
 
 /* ----------------------------------------------------------------------

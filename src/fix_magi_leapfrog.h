@@ -12,8 +12,8 @@
 #include "account.h"
 #include "continuation.h"
 #include "fix.h"
+#include "leapfrog_settings.h"
 
-#include "physics/timestep.h"
 
 #include <memory>
 
@@ -49,14 +49,10 @@ class FixMagiLeapfrog : public Fix {
   MagiAccount account() const;
 
  private:
-  magi::CflLaw law;            // the time-step limit (cfl and signal from the keywords)
-  int centred;                 // 1: time-centred rho, e, S (2nd order); 0: as printed
-  double tstop;                // < 0: no stop time
-  double dtmin, dtmax;         // dtmax <= 0: no cap
+  MagiLeapfrogSettings set;    // the keywords (set.law: the time-step limit)
   bigint nlost;                // atoms removed after leaving a fixed box
   int stopped;                 // this fix ended the run at tstop
   int rates_valid;             // a force evaluation has set divv (and offsets)
-  int account_flag;            // 1: print the scene's cost account after each run
   bigint nupdate, nupdate_skipped;    // atom updates in this run, and those skipped
   bigint near_builds0;         // the activity unit's near-list builds at this run's setup
 

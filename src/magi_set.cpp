@@ -16,6 +16,7 @@
 #include "group.h"
 #include "input.h"
 #include "memory.h"
+#include "modify.h"
 #include "region.h"
 #include "variable.h"
 
@@ -102,6 +103,9 @@ void MagiSet::command(int narg, char **arg)
     if (comm->me == 0) utils::logmesg(lmp, "  {} settings made for {}\n", allcount, key);
   }
   memory->destroy(varvalues);
+  // the values changed: a dump or write_dump before the next run must not
+  // show per-atom computes from before them
+  modify->clearstep_compute();
 }
 
 /* ----------------------------------------------------------------------

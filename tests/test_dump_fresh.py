@@ -142,3 +142,20 @@ REFUSED = [
 def test_refused(commands, message):
     err = lammps_error(commands)
     assert re.search(message, err), err
+
+
+def test_write_dump_after_magi_set_shows_the_new_values(tmp_path):
+    """magi/set between runs changes stored fields: a write_dump of
+    compute magi/atom right after it shows them (magi/set marks every
+    compute stale), no run 0 needed."""
+    script = SCENE.format(procs="* * *", columns="epsp rho") + f"""
+run 3
+write_dump all custom before.dump id c_m[*] modify sort id {FORMAT}
+magi/set group all epsp 0.5 rho 2.0
+write_dump all custom after.dump id c_m[*] modify sort id {FORMAT}
+"""
+    run_lmp(script, tmp_path)
+    before = compute_columns(io.read_dump(tmp_path / "before.dump"))
+    after = compute_columns(io.read_dump(tmp_path / "after.dump"))
+    assert not np.all(before[:, 0] == 0.5)
+    assert np.all(after[:, 0] == 0.5) and np.all(after[:, 1] == 2.0), after[:3]

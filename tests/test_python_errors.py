@@ -51,9 +51,11 @@ LONG = [
     ("fix nve (error->all)", scene(fix="fix move all nve"),
      r"^ERROR: pair_style magi: fix move \(nve\) moves atoms but leaves density, energy and stress "
      r"unintegrated: use fix magi/leapfrog " + END),
-    ("eos overflow", scene(pair="pair_style magi\npair_coeff 1 1 eos linear rho0 1e300 c0 1e300"),
+    # a density far from rho0 with c0 1e150: P = c0^2 (rho - rho0) overflows at setup
+    ("eos overflow", scene(pair="pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1e150").replace(
+        "rho 1.0 e", "rho 1e300 e"),
      r"^ERROR on proc 0: pair_style magi: atom 1 \(type 1\) has pressure -?(inf|nan) and sound speed "
-     r"\S+ at rho 1 and e 1: its material \(.*\) overflows there; check the input values " + END),
+     r"\S+ at rho 1e\+300 and e 1: its material \(.*\) overflows there; check the input values " + END),
 ]
 
 
