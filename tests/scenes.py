@@ -112,6 +112,21 @@ def impact(act: str = "activity off", L: float = 6.0, vz: float = -5.55) -> str:
     return IMPACT.format(L=L, L1=L + 1, vz=vz, act=act)
 
 
+# ------------------------------------------------------------ a small gas lattice
+
+def gas_lattice(h="1.2", e="1.0", rho="1.0") -> str:
+    """A 4 x 4 x 4 simple cubic lattice of spacing 1 in a periodic box
+    (create_atoms: no data file), every atom with mass 1 and the given rho,
+    e and h: the commands before pair_style. For checks of input and setup
+    errors."""
+    return header(boundary="p p p") + f"""lattice sc 1.0
+region box block 0 4 0 4 0 4 units box
+create_box 1 box
+create_atoms 1 box
+magi/set group all mass 1.0 rho {rho} e {e} h {h}
+"""
+
+
 # ------------------------------------------------------------ the field lattice
 
 LATTICE_SETUP = header(boundary="p p p", processors="* 1 1")

@@ -10,21 +10,11 @@ import re
 
 import pytest
 
+import scenes
 from conftest import lammps_error
 
 # a 4 x 4 x 4 gas lattice of spacing 1; the rows add the commands to check
-LATTICE = """
-units lj
-dimension 3
-boundary p p p
-atom_style magi
-atom_modify map array
-lattice sc 1.0
-region box block 0 4 0 4 0 4 units box
-create_box 1 box
-create_atoms 1 box
-magi/set group all mass 1.0 rho 1.0 e 1.0 h 1.2
-"""
+LATTICE = scenes.gas_lattice()
 PAIR = "pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4\n"
 FIX = PAIR + "fix step all magi/leapfrog "
 JC = "strength johnson-cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 tmelt 2 troom 1 cv 1 epsdot0 1"

@@ -13,22 +13,13 @@ import re
 
 import pytest
 
+import scenes
 from conftest import lammps_error, run_python_mpi
 from magisph import LammpsError, env
 
-# a 4 x 4 x 4 gas lattice of spacing 1, built with create_atoms so that the
-# data layout does not matter; {e}, {pair}, {fix} set by the rows below
-SCENE = """units lj
-dimension 3
-boundary p p p
-atom_style magi
-atom_modify map array
-lattice sc 1.0
-region box block 0 4 0 4 0 4 units box
-create_box 1 box
-create_atoms 1 box
-magi/set group all mass 1.0 rho 1.0 e {e} h 1.2
-{pair}
+# a 4 x 4 x 4 gas lattice of spacing 1 (tests/scenes.py), {e}, {pair},
+# {fix} set by the rows below
+SCENE = scenes.gas_lattice(e="{e}") + """{pair}
 {fix}
 run 0"""
 GAS = "pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4"

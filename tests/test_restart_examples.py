@@ -107,32 +107,11 @@ STORED = {
     "pair_coeff", "timestep",
 }
 
-# every per-atom field of atom style magi that compute property/atom gives
-# (docs/atom_style_magi.md), besides id, type, x, v and f of the dump itself
-FIELDS = (
-    "mass rho drho e de h sxx syy szz sxy sxz syz vhx vhy vhz rhoh eh "
-    "shxx shyy shzz shxy shxz shyz voffx voffy voffz rhooff eoff divvoff "
-    "soffxx soffyy soffzz soffxy soffxz soffyz "
-    "lxx lxy lxz lyx lyy lyz lzx lzy lzz p cs epsp divv active"
-).split()
-COLUMNS = ["id", "type", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz"] + FIELDS
-# Each column is compared to the scale of its quantity: the largest |value|
-# in the reference over all components of that quantity, e.g. vx to the
-# largest velocity component, sxy to the largest deviatoric stress
-# component, an offset to the field it offsets. (A component that is zero in
-# exact arithmetic, such as vx in the planar column, holds only round-off;
-# its own largest value is no scale.)
-SCALE_GROUPS = {
-    "x": ("x", "y", "z"),
-    "v": ("vx", "vy", "vz", "vhx", "vhy", "vhz", "voffx", "voffy", "voffz"),
-    "f": ("fx", "fy", "fz"),
-    "rho": ("rho", "rhoh", "rhooff"),
-    "e": ("e", "eh", "eoff"),
-    "s": tuple(f"{p}{c}" for p in ("s", "sh", "soff") for c in ("xx", "yy", "zz", "xy", "xz", "yz")),
-    "L": tuple(f"l{a}{b}" for a in "xyz" for b in "xyz"),
-    "divv": ("divv", "divvoff"),
-}
-GROUP_OF = {c: g for g, cols in SCALE_GROUPS.items() for c in cols}
+# every per-atom field of atom style magi, and the scale of each column's
+# quantity (magisph.io)
+FIELDS = io.ATOM_FIELDS
+COLUMNS = io.BASE_COLUMNS + FIELDS
+SCALE_GROUPS = io.SCALE_GROUPS
 
 FINAL_DUMP = f"""
 compute rs_all all property/atom {' '.join(FIELDS)}
@@ -203,19 +182,12 @@ def run_script(script: str, cwd: Path, overrides: dict[str, str], np_: int = 1):
 
 def compare(ref: np.ndarray, got: np.ndarray) -> dict[str, float]:
     """Largest difference of each column relative to the scale of its
-    quantity (SCALE_GROUPS). A quantity that is zero throughout must match
-    exactly."""
+    quantity (magisph.io.SCALE_GROUPS). A quantity that is zero throughout
+    must match exactly."""
     assert ref.shape == got.shape, (ref.shape, got.shape)
     assert ref.shape[1] == len(COLUMNS)
     assert np.array_equal(ref[:, :2], got[:, :2]), "ids or types differ"
-    idx = {name: k for k, name in enumerate(COLUMNS)}
-    out = {}
-    for name, k in idx.items():
-        cols = [idx[c] for c in SCALE_GROUPS.get(GROUP_OF.get(name), (name,))]
-        scale = np.abs(ref[:, cols]).max()
-        diff = np.abs(ref[:, k] - got[:, k]).max()
-        out[name] = diff / scale if scale > 0 else (0.0 if diff == 0 else np.inf)
-    return out
+    return io.relative_differences(ref, got, COLUMNS)
 
 
 def account(log: str, which: int) -> list[str]:

@@ -11,23 +11,12 @@ import re
 
 import pytest
 
+import scenes
 from conftest import lammps_error
 from magisph import env
 
-# a 4 x 4 x 4 gas lattice of spacing 1 (create_atoms, so that the data
-# layout does not matter), h and the pair set by the rows below
-LATTICE = """
-units lj
-dimension 3
-boundary p p p
-atom_style magi
-atom_modify map array
-lattice sc 1.0
-region box block 0 4 0 4 0 4 units box
-create_box 1 box
-create_atoms 1 box
-magi/set group all mass 1.0 rho 1.0 e 1.0 h {h}
-"""
+# a 4 x 4 x 4 gas lattice of spacing 1 (tests/scenes.py), h set by the rows
+LATTICE = scenes.gas_lattice(h="{h}")
 
 
 def scene(h=1.2, pair="pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4", fix="fix step all magi/leapfrog",

@@ -85,31 +85,16 @@ from pathlib import Path
 
 import numpy as np
 
+from magisph import io
+
 HERE = Path(__file__).resolve()
 
-# every per-atom field of atom style magi that compute property/atom gives
-# (as FIELDS of tests/test_restart_examples.py), besides id, type, x, v, f
-FIELDS = (
-    "mass rho drho e de h sxx syy szz sxy sxz syz vhx vhy vhz rhoh eh "
-    "shxx shyy shzz shxy shxz shyz voffx voffy voffz rhooff eoff divvoff "
-    "soffxx soffyy soffzz soffxy soffxz soffyz "
-    "lxx lxy lxz lyx lyy lyz lzx lzy lzz p cs epsp divv active"
-).split()
-BASE_COLUMNS = ["id", "type", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz"]
-
-# each column is compared to the largest |value| in A of all the columns of
-# its group (tests/test_restart_examples.py); other columns to their own
-SCALE_GROUPS = {
-    "x": ("x", "y", "z"),
-    "v": ("vx", "vy", "vz", "vhx", "vhy", "vhz", "voffx", "voffy", "voffz"),
-    "f": ("fx", "fy", "fz"),
-    "rho": ("rho", "rhoh", "rhooff"),
-    "e": ("e", "eh", "eoff"),
-    "s": tuple(f"{p}{c}" for p in ("s", "sh", "soff") for c in ("xx", "yy", "zz", "xy", "xz", "yz")),
-    "L": tuple(f"l{a}{b}" for a in "xyz" for b in "xyz"),
-    "divv": ("divv", "divvoff"),
-}
-GROUP_OF = {c: g for g, cols in SCALE_GROUPS.items() for c in cols}
+# every per-atom field of atom style magi, and the scale of each column's
+# quantity in a comparison (magisph.io, the installed package: the same
+# for every tree recorded)
+FIELDS = list(io.ATOM_FIELDS)
+BASE_COLUMNS = list(io.BASE_COLUMNS)
+SCALE_GROUPS, GROUP_OF = io.SCALE_GROUPS, io.GROUP_OF
 
 
 def final_dump(fields=FIELDS) -> str:

@@ -275,3 +275,48 @@ def read_table(path) -> np.ndarray:
     """A whitespace table with '#' comment lines (fix ave/time output) as a
     2-D float64 array."""
     return np.loadtxt(path, comments="#", ndmin=2)
+
+
+# ------------------------------------------------------------ comparing states
+
+# every per-atom field of atom style magi that compute property/atom gives
+# (docs/atom_style_magi.md), besides id, type, x, v and f of a dump
+ATOM_FIELDS = (
+    "mass rho drho e de h sxx syy szz sxy sxz syz vhx vhy vhz rhoh eh "
+    "shxx shyy shzz shxy shxz shyz voffx voffy voffz rhooff eoff divvoff "
+    "soffxx soffyy soffzz soffxy soffxz soffyz "
+    "lxx lxy lxz lyx lyy lyz lzx lzy lzz p cs epsp divv active"
+).split()
+BASE_COLUMNS = ["id", "type", "x", "y", "z", "vx", "vy", "vz", "fx", "fy", "fz"]
+
+# Two final states are compared column by column, each column to the scale
+# of its quantity: the largest |value| in the reference over all components
+# of that quantity (vx to the largest velocity component, sxy to the largest
+# deviatoric stress component, an offset to the field it offsets). A
+# component that is zero in exact arithmetic holds only round-off; its own
+# largest value is no scale.
+SCALE_GROUPS = {
+    "x": ("x", "y", "z"),
+    "v": ("vx", "vy", "vz", "vhx", "vhy", "vhz", "voffx", "voffy", "voffz"),
+    "f": ("fx", "fy", "fz"),
+    "rho": ("rho", "rhoh", "rhooff"),
+    "e": ("e", "eh", "eoff"),
+    "s": tuple(f"{p}{c}" for p in ("s", "sh", "soff") for c in ("xx", "yy", "zz", "xy", "xz", "yz")),
+    "L": tuple(f"l{a}{b}" for a in "xyz" for b in "xyz"),
+    "divv": ("divv", "divvoff"),
+}
+GROUP_OF = {c: g for g, cols in SCALE_GROUPS.items() for c in cols}
+
+
+def relative_differences(ref: np.ndarray, got: np.ndarray, columns: list[str]) -> dict[str, float]:
+    """The largest difference of each column of got from ref (rows in the
+    same order) relative to the scale of its quantity (SCALE_GROUPS, within
+    the columns given); a quantity zero throughout must match exactly."""
+    idx = {name: k for k, name in enumerate(columns)}
+    out = {}
+    for name, k in idx.items():
+        cols = [idx[c] for c in SCALE_GROUPS.get(GROUP_OF.get(name), (name,)) if c in idx]
+        scale = np.abs(ref[:, cols]).max() if len(ref) else 0.0
+        diff = np.abs(ref[:, k] - got[:, k]).max() if len(ref) else 0.0
+        out[name] = diff / scale if scale > 0 else (0.0 if diff == 0 else np.inf)
+    return out
