@@ -303,21 +303,25 @@ def taylor_figure(png, m: dict, last: dict, smd: dict | None, th: dict, sth: dic
 
     vmax = max(m["epsp_max"], m.get("smd_epsp_max", 0.0))
     panels = 2 if smd is not None else 1
-    fig, axes = plt.subplots(1, panels + 1, figsize=(4.2 * panels + 4.5, 6.2),
-                             gridspec_kw={"width_ratios": [1] * panels + [1.3]})
+    # the rod panels hold an equal-aspect profile (about 1.6 high for 1
+    # wide): the figure's height follows it, titles on three short lines
+    fig, axes = plt.subplots(1, panels + 1, figsize=(3.4 * panels + 4.6, 5.0), layout="constrained",
+                             gridspec_kw={"width_ratios": [1] * panels + [1.4]})
     L0, D0 = m["L0"], m["D0"]
     sc = taylor_profile(axes[0], last["x"], last["epsp"], dx, True,
-                        f"pair magi (quarter rod, 3 mirror planes)\nL/L0 = {m['L_over_L0']:.3f}, D/D0 = {m['D_over_D0']:.2f}",
+                        f"pair magi\n(quarter rod, 3 mirror planes)\nL/L0 = {m['L_over_L0']:.3f}, "
+                        f"D/D0 = {m['D_over_D0']:.2f}",
                         vmax, L0, D0, experiment)
     if smd is not None:
         taylor_profile(axes[1], smd["x"], smd["epsp"], dx, False,
-                       f"pair smd/ulsph (full rod on its mirror image)\nL/L0 = {m['smd_L_over_L0']:.3f}, D/D0 = {m['smd_D_over_D0']:.2f}",
+                       f"pair smd/ulsph\n(full rod on its mirror image)\nL/L0 = {m['smd_L_over_L0']:.3f}, "
+                       f"D/D0 = {m['smd_D_over_D0']:.2f}",
                        vmax, m["smd_L0"], m["smd_D0"], experiment)
     for ax in axes[:panels]:
         ax.set_ylim(-0.5, 1e3 * L0 * 1.02)
         ax.set_xlim(-1e3 * D0 * 1.2, 1e3 * D0 * 1.2)
     axes[0].legend(loc="upper right", fontsize=7)
-    fig.colorbar(sc, ax=axes[:panels], label="plastic strain", shrink=0.6)
+    fig.colorbar(sc, ax=axes[:panels], label="equivalent plastic strain (-)", shrink=0.8)
     ax = axes[-1]
     if th:
         ax.plot(1e6 * th["Time"], (th["v_zmax"] + 0.5 * dx) / L0, label="pair magi")
@@ -325,12 +329,12 @@ def taylor_figure(png, m: dict, last: dict, smd: dict | None, th: dict, sth: dic
         ax.plot(1e6 * sth["Time"], (sth["v_zmax"] + 0.5 * dx) / m["smd_L0"], "--", label="pair smd/ulsph")
     ax.axhline(experiment["L_over_L0"], color="r", lw=0.8, ls="--", label="experiment")
     ax.axhline(report["L_over_L0"], color="gray", lw=0.8, ls=":", label="report (MAGI 1993)")
-    ax.set_xlabel("time (us)")
-    ax.set_ylabel("L / L0")
+    ax.set_xlabel("time (µs)")
+    ax.set_ylabel("L / L0 (-)")
     ax.set_title(f"Taylor impact, ARMCO iron, 221 m/s, dx = {1e3 * dx:g} mm\n"
                  "experiment L/L0 0.78, D/D0 1.80; report 0.79, 1.55", fontsize=9)
     ax.legend(fontsize=8)
-    fig.savefig(png, dpi=120, bbox_inches="tight")
+    fig.savefig(png, dpi=120)
     plt.close(fig)
 
 
