@@ -216,7 +216,7 @@ void PairMagi::setup()
   // on; a run of 0 steps only evaluates (isolated atoms there are by design)
   if ((!selection || !selection->own_lists()) && update->nsteps > 0) {
     count_neighbors();
-    magi_check_neighbors(lmp, nneigh, dimension);
+    magi_check_neighbors(lmp, nneigh, dimension, *std::max_element(hmax.begin(), hmax.end()));
   }
 }
 

@@ -92,7 +92,7 @@ void LAMMPS_NS::magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const ma
 
 /* ---------------------------------------------------------------------- */
 
-void LAMMPS_NS::magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dimension)
+void LAMMPS_NS::magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dimension, double hmax)
 {
   Atom *atom = lmp->atom;
   const int ntypes = atom->ntypes;
@@ -106,10 +106,6 @@ void LAMMPS_NS::magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &cou
   }
   MPI_Allreduce(loc.data(), all.data(), 3 * (ntypes + 1), MPI_DOUBLE, MPI_SUM, lmp->world);
   const double needs = dimension == 1 ? 1.0 : dimension == 2 ? 4.0 : 13.0;
-  auto avec = static_cast<AtomVecMagi *>(atom->avec);
-  double hloc = 0.0, hall = 0.0;
-  for (int i = 0; i < atom->nlocal; i++) hloc = std::max(hloc, avec->h[i]);
-  MPI_Allreduce(&hloc, &hall, 1, MPI_DOUBLE, MPI_MAX, lmp->world);
   for (int t = 1; t <= ntypes; t++) {
     const double n = all[3 * t], mean = n > 0.0 ? all[3 * t + 1] / n : 0.0;
     if (n < 2.0) continue;    // a lone particle is isolated by design
@@ -117,7 +113,7 @@ void LAMMPS_NS::magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &cou
       lmp->error->all(FLERR,
                       "pair_style magi: none of the {} atoms of type {} has a neighbor within 2h (largest "
                       "h {}): h is far below the particle spacing",
-                      static_cast<long>(n), t, hall);
+                      static_cast<long>(n), t, hmax);
     if (mean < needs && lmp->comm->me == 0)
       lmp->error->warning(FLERR,
                           "pair_style magi: atoms of type {} have {:.3g} neighbors within 2h on average; "

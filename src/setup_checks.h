@@ -39,7 +39,8 @@ void magi_check_integrator(LAMMPS *lmp);
 // spacing); a type whose mean is below what the kernel needs in this
 // dimension (half the count of a lattice at h = spacing: 1, 4, 13) is
 // warned about.
-void magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dimension);
+// hmax: the largest h (for the message).
+void magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dimension, double hmax);
 
 // Pressure and sound speed finite for every owned atom, and sound speed
 // and speed small enough that the sums' products do not overflow (a value

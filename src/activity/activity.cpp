@@ -225,7 +225,7 @@ void MagiActivity::prepare()
       double **x = atom->x;
       const int *active = avec->active;
       const int nall = atom->nlocal + atom->nghost;
-      std::vector<char> seed(nall);
+      seed.resize(nall);
       for (int i = 0; i < nall; i++) seed[i] = active[i] || (moving && (mp.mask(x[i], reach) & moving));
       near.build(rlist, seed, [this]() { comm_levels(); });
     }
@@ -295,7 +295,7 @@ void MagiActivity::dilate()
 
 double MagiActivity::memory_usage() const
 {
-  return static_cast<double>(mark.capacity()) * sizeof(double) + static_cast<double>(act_one.capacity()) +
+  return static_cast<double>(mark.capacity()) * sizeof(double) + static_cast<double>(act_one.capacity() + seed.capacity()) +
       near.memory_usage();
 }
 

@@ -78,6 +78,7 @@ class MagiActivity : protected Pointers, public MagiSelection {
   class AtomVecMagi *avec;
   std::vector<double> mark;    // the updated set of the last force, locals and ghosts
   std::vector<char> act_one;   // active == 1, as bytes
+  std::vector<char> seed;      // the near lists' level-0 atoms (kept: rebuilt every few steps)
   MagiNearLists near;
   int rebuild;                 // an atom became active beyond the near lists' first hop
   int stage;
