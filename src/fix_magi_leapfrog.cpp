@@ -40,11 +40,13 @@
 #include "leapfrog_settings.h"
 #include "force.h"
 #include "group.h"
+#include "input.h"
 #include "lost_atoms.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "output.h"
 #include "pair_magi.h"
+#include "step_control.h"
 #include "timer.h"
 #include "update.h"
 
@@ -57,15 +59,13 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-static constexpr double BIG = magi::CflLaw::NO_LIMIT;
-
 /* ----------------------------------------------------------------------
    fix ID group magi/leapfrog [keywords] (leapfrog_settings.cpp)
 ------------------------------------------------------------------------- */
 
 FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), nlost(0), stopped(0), rates_valid(0), nupdate(0), nupdate_skipped(0), near_builds0(0), continuation(lmp),
-    pair(nullptr), mirror(nullptr), avec(nullptr)
+    Fix(lmp, narg, arg), nlost(0), stopped(0), rates_valid(0), nupdate(0), nupdate_skipped(0), near_builds0(0),
+    continuation(lmp), step(lmp, set), pair(nullptr), mirror(nullptr), avec(nullptr)
 {
   time_integrate = 1;
   restart_global = 1;
@@ -184,14 +184,16 @@ void FixMagiLeapfrog::setup(int /*vflag*/)
   stopped = 0;
   nupdate = nupdate_skipped = 0;
   near_builds0 = activity ? activity->near_builds() : 0;
-  if (set.tstop > 0.0 && simulated_time() >= set.tstop * (1.0 - 1e-12)) {
-    if (comm->me == 0)
-      utils::logmesg(lmp, "fix magi/leapfrog: simulated time {} already at tstop {}\n", simulated_time(), set.tstop);
+  if (step.end() > 0.0 && comm->me == 0)
+    utils::logmesg(lmp, "fix magi/leapfrog: simulated time {:.10g} -> {:.10g}\n", step.time(), step.end());
+  if (step.reached()) {
+    if (comm->me == 0 && set.tstop > 0.0 && step.end() == set.tstop)
+      utils::logmesg(lmp, "fix magi/leapfrog: simulated time already at tstop\n");
     timer->force_timeout();
     stopped = 1;
     return;
   }
-  set_dt(cfl_step());
+  step.next_step(groupbit, avec, this);
   // atoms that the setup force changed (next to active ones) are active
   // before the first step moves them: the next force must update their
   // neighbors (every atom that differs from rest is active at every force).
@@ -295,7 +297,7 @@ void FixMagiLeapfrog::final_integrate()
   double *rhooff = avec->rhooff, *eoff = avec->eoff;
   // the offsets of the predicted state (continuation.h), where a later
   // setup can follow
-  const bool keep = continuation.keep(set.tstop > 0.0 && simulated_time() >= set.tstop * (1.0 - 1e-12));
+  const bool keep = continuation.keep(step.reached());
   // the corrected value of a field, and its offset from the predicted one
   auto correct = [keep](double &value, double corrected, double &offset) {
     if (keep) offset = value - corrected;
@@ -412,113 +414,19 @@ void FixMagiLeapfrog::end_of_step()
   // book the elapsed time every step, not only when dt changes: a restart
   // file written now stores the clock LAMMPS restarts from
   update->update_time();
-  if (set.tstop > 0.0 && simulated_time() >= set.tstop * (1.0 - 1e-12)) {
+  if (step.reached()) {
     if (comm->me == 0)
-      utils::logmesg(lmp, "fix magi/leapfrog: reached tstop {} at step {}\n", set.tstop, update->ntimestep);
-    timer->force_timeout();
-    stopped = 1;
+      utils::logmesg(lmp, "fix magi/leapfrog: reached simulated time {:.10g} at step {}\n", step.end(),
+                     update->ntimestep);
+    // the run's last step: end the loop (as fix halt does) unless it ends anyway
+    if (update->ntimestep < update->firststep + update->nsteps) {
+      timer->force_timeout();
+      stopped = 1;
+    }
     return;
   }
-  set_dt(cfl_step());
+  step.next_step(groupbit, avec, this);
 }
-
-/* ----------------------------------------------------------------------
-   the smallest step any atom of the group allows (physics/timestep.h)
-------------------------------------------------------------------------- */
-
-double FixMagiLeapfrog::cfl_step()
-{
-  const int nlocal = atom->nlocal;
-  const int *mask = atom->mask;
-  double **v = atom->v;
-  struct {
-    double value;
-    int rank;
-  } local = {BIG, comm->me}, global;
-  int imin = -1;
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-    double dt =
-        set.law.step(avec->h[i], avec->cs[i], speed, -avec->drho[i] / avec->rho[i], avec->divv[i]);
-    // a NaN step would lose every comparison: count it as 0, the worst
-    if (!(dt > 0.0 && dt <= BIG)) dt = 0.0;
-    if (dt < local.value) {
-      local.value = dt;
-      imin = i;
-    }
-  }
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
-  double dt = global.value;
-  if (dt <= 0.0) {
-    // |v|^2 overflowing (|v| > 1e154) gives dt = h/inf = 0 exactly: the run
-    // would do all its steps with the time frozen. The atom's values go to
-    // every rank for one error->all (error->one's longer prefix would cut
-    // them out of a Python exception).
-    double bad[6] = {0, 0, 0, 0, 0, 0};    // step, tag, |v|, h, c, |v|^2 finite
-    if (comm->me == global.rank) {
-      const int i = imin;
-      const double *vi = v[i];
-      const double v2 = vi[0] * vi[0] + vi[1] * vi[1] + vi[2] * vi[2];
-      bad[0] = set.law.step(avec->h[i], avec->cs[i], std::sqrt(v2), -avec->drho[i] / avec->rho[i],
-                        avec->divv[i]);
-      bad[1] = static_cast<double>(atom->tag[i]);
-      bad[2] = std::hypot(vi[0], vi[1], vi[2]);
-      bad[3] = avec->h[i];
-      bad[4] = avec->cs[i];
-      bad[5] = std::isfinite(v2) ? 1.0 : 0.0;
-    }
-    MPI_Bcast(bad, 6, MPI_DOUBLE, global.rank, world);
-    error->all(FLERR, "fix magi/leapfrog: time step {:.4g} from atom {} (|v| {:.4g}, h {:.4g}, c {:.4g}): {}",
-               bad[0], static_cast<tagint>(bad[1]), bad[2], bad[3], bad[4],
-               bad[5] != 0.0 ? "must be > 0 and finite" : "|v|^2 = inf");
-  }
-  if (dt >= BIG) dt = set.dtmax > 0.0 ? set.dtmax : update->dt;    // nothing moves, no sound
-  if (dt < set.dtmin) {
-    if (comm->me == global.rank && imin >= 0) {
-      const int i = imin;
-      error->one(FLERR,
-                 "fix magi/leapfrog: time step {:.6g} below dtmin {:.6g} set by atom {} "
-                 "(h {:.6g}, c {:.6g}, rho {:.6g}, e {:.6g}): the particle is crushed or its "
-                 "state is unphysical",
-                 dt, set.dtmin, atom->tag[i], avec->h[i], avec->cs[i], avec->rho[i], avec->e[i]);
-    }
-    MPI_Barrier(world);
-    error->all(FLERR, "fix magi/leapfrog: time step {:.6g} below dtmin {:.6g}", dt, set.dtmin);
-  }
-  if (set.dtmax > 0.0) dt = std::min(dt, set.dtmax);
-  if (set.tstop > 0.0) {
-    const double left = set.tstop - simulated_time();
-    if (left > 0.0 && dt > left) dt = left;
-  }
-  return dt;
-}
-
-/* ---------------------------------------------------------------------- */
-
-double FixMagiLeapfrog::simulated_time() const
-{
-  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
-}
-
-/* ----------------------------------------------------------------------
-   change the step as fix dt/reset does: book the elapsed time first, then
-   tell every class that depends on the step size
-------------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::set_dt(double dt)
-{
-  if (dt == update->dt) return;
-  update->update_time();
-  update->dt = dt;
-  update->dt_default = 0;
-  if (force->pair) force->pair->reset_dt();
-  for (auto &ifix : modify->get_fix_list())
-    if (ifix != this) ifix->reset_dt();
-  output->reset_dt();
-}
-
-/* ---------------------------------------------------------------------- */
 
 /* ----------------------------------------------------------------------
    remove atoms that left a fixed (non-periodic, non-shrink-wrapped) box
@@ -541,7 +449,43 @@ void FixMagiLeapfrog::post_run()
 {
   if (stopped) timer->reset_timeout();
   stopped = 0;
-  if (set.account) print_account();
+  if (held) {
+    const MagiAccount a = account();
+    for (int k = MagiAccount::TIME; k < MagiAccount::SIZE; k++) held_times[k - MagiAccount::TIME] += a.v[k];
+  } else if (set.account && account_wanted())
+    print_account();
+}
+
+/* ----------------------------------------------------------------------
+   the account goes with LAMMPS's statistics of a run: not after run 0
+   (nothing to account) nor after "run N post no" (Run::command keeps its
+   post keyword to itself: it is read from the command being executed)
+------------------------------------------------------------------------- */
+
+bool FixMagiLeapfrog::account_wanted() const
+{
+  if (update->nsteps == 0) return false;
+  if (!input->command || strcmp(input->command, "run") != 0) return true;
+  for (int k = 1; k + 1 < input->narg; k++)
+    if (strcmp(input->arg[k], "post") == 0) return utils::logical(FLERR, input->arg[k + 1], false, lmp) != 0;
+  return true;
+}
+
+/* ----------------------------------------------------------------------
+   magi/run makes one or more LAMMPS runs: its account is printed once, at
+   its end, with LAMMPS's times of all of them added up
+------------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::hold_account()
+{
+  held = true;
+  for (double &t : held_times) t = 0.0;
+}
+
+void FixMagiLeapfrog::release_account(bool print)
+{
+  if (print && set.account) print_account();
+  held = false;
 }
 
 /* ----------------------------------------------------------------------
@@ -556,7 +500,9 @@ MagiAccount FixMagiLeapfrog::account() const
 
 void FixMagiLeapfrog::print_account()
 {
-  const MagiAccount a = account();
+  MagiAccount a = account();
+  if (held)
+    for (int k = MagiAccount::TIME; k < MagiAccount::SIZE; k++) a.v[k] = held_times[k - MagiAccount::TIME];
   if (comm->me == 0) utils::logmesg(lmp, a.text(pair->describe(), activity.get(), atom->natoms));
 }
 
@@ -589,7 +535,7 @@ void FixMagiLeapfrog::restart(char *buf)
 double FixMagiLeapfrog::compute_vector(int n)
 {
   if (n == 0) return update->dt;
-  if (n == 1) return simulated_time();
+  if (n == 1) return step.time();
   if (n == 2) return static_cast<double>(nlost);
   return static_cast<double>(activity ? activity->count_active() : atom->natoms);
 }

@@ -13,6 +13,7 @@
 #include "continuation.h"
 #include "fix.h"
 #include "leapfrog_settings.h"
+#include "step_control.h"
 
 
 #include <memory>
@@ -47,26 +48,32 @@ class FixMagiLeapfrog : public Fix {
 
   // the scene's cost account of this run (compute magi/account)
   MagiAccount account() const;
+  // the time step and the end time; magi/run sets its goal there
+  MagiStepControl &step_control() { return step; }
+  // magi/run: no account after each of its LAMMPS runs, one at its end
+  void hold_account();
+  void release_account(bool print);
 
  private:
   MagiLeapfrogSettings set;    // the keywords (set.law: the time-step limit)
   bigint nlost;                // atoms removed after leaving a fixed box
-  int stopped;                 // this fix ended the run at tstop
+  int stopped;                 // this fix ended the run early at its end time
+  bool held = false;           // magi/run holds the account (hold_account)
+  double held_times[MagiAccount::SIZE - MagiAccount::TIME] = {};    // LAMMPS's times of its runs
   int rates_valid;             // a force evaluation has set divv (and offsets)
   bigint nupdate, nupdate_skipped;    // atom updates in this run, and those skipped
   bigint near_builds0;         // the activity unit's near-list builds at this run's setup
 
   MagiContinuation continuation;                  // the offsets of exact continuation
+  MagiStepControl step;                           // the time step and the end time
   std::unique_ptr<class MagiActivity> activity;    // null: activity off
   class PairMagi *pair;
   class FixMagiMirror *mirror;
   class AtomVecMagi *avec;
 
-  double simulated_time() const;
-  double cfl_step();
-  void set_dt(double dt);
   void update_divergence();
   void print_account();
+  bool account_wanted() const;
   void check_state();
 };
 

@@ -15,6 +15,7 @@
 #include "force.h"
 #include "input.h"
 #include "lammps.h"
+#include "magi_run.h"
 #include "magi_set.h"
 #include "modify.h"
 #include "pair_magi.h"
@@ -93,4 +94,6 @@ extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc)
                   lmp->modify->compute_map, &compute_creator<ComputeMagiGlobal>);
   add_style<false>(lmp, handle, reg, "command", "magi/set", "set atom_style magi fields",
                    lmp->input->command_map, &command_creator<MagiSet>);
+  add_style<false>(lmp, handle, reg, "command", "magi/run", "run to a simulated time",
+                   lmp->input->command_map, &command_creator<MagiRun>);
 }
