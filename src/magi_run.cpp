@@ -154,6 +154,8 @@ void MagiRun::run_once(bigint nsteps, bool setup, FixMagiLeapfrog *fix)
     output->next = std::min(output->next, output->next_thermo);
   } else
     output->setup(0);
+  // the output LAMMPS planned does not know where the end time falls
+  fix->step_control().schedule_end_output();
 
   timer->init();
   timer->barrier_start();

@@ -38,13 +38,15 @@ class MagiStepControl : protected Pointers {
   void next_step(int groupbit, const class AtomVecMagi *avec, class Fix *self);
   // the CFL step of the group, bounded by dtmin/dtmax and the end time
   double cfl(int groupbit, const class AtomVecMagi *avec) const;
+  // if the next step lands on the end time: thermo output there, and the
+  // run's last step is that one (also after Output::setup planned anew)
+  void schedule_end_output();
 
  private:
   const MagiLeapfrogSettings &set;
   double goal = -1.0;
 
   void set_dt(double dt, class Fix *self);
-  void schedule_end_output();
 };
 
 }    // namespace LAMMPS_NS

@@ -214,7 +214,7 @@ def run_case(case: str, tmp_path: Path, time_reset: bool = False) -> dict[str, f
     assert restart_file.exists(), sorted(p.name for p in ref_dir.iterdir())
     nsteps = io.read_dump(ref_dir / "restart_check.dump").step
     assert nsteps - nrestart >= nrestart // 2, (nsteps, nrestart)
-    assert re.search(rf"reached tstop \S+ at step {nsteps}\n", ref_log)
+    assert re.search(rf"reached simulated time \S+ at step {nsteps}\n", ref_log)
 
     script = continuation_script(example, restart_file)
     assert not re.search(r"^\s*(pair_style|pair_coeff|create_atoms|magi/set|velocity|group)", script, re.M)
