@@ -122,6 +122,11 @@ void FixMagiLeapfrog::init()
                "fix magi/leapfrog: neigh_modify include {} leaves atoms without neighbors; for "
                "neighbor lists near the active set use 'activity on neighbors near'",
                group->names[neighbor->includegroup]);
+  // fix wall/reflect reverses v after the drift, but the next kick starts
+  // from the half-step velocity: the atom would creep into the wall
+  for (const auto &f : modify->get_fix_by_style("^wall/reflect"))
+    error->all(FLERR, "fix magi/leapfrog cannot use fix {} {}: it reverses v, not the half-step velocity; "
+               "use fix magi/mirror", f->style, f->id);
   const auto mirrors = modify->get_fix_by_style("^magi/mirror$");
   mirror = mirrors.empty() ? nullptr : dynamic_cast<FixMagiMirror *>(mirrors.front());
 }

@@ -19,6 +19,7 @@
 #include "force.h"
 #include "magi_selection.h"
 #include "memory.h"
+#include "mirror_restart.h"
 #include "modify.h"
 #include "neigh_list.h"
 #include "neighbor.h"
@@ -31,7 +32,6 @@
 
 using namespace LAMMPS_NS;
 using namespace magi;
-
 
 /* ---------------------------------------------------------------------- */
 
@@ -49,6 +49,7 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp), set(lmp), records(lmp)
   selection = nullptr;
   comm_stage = COMM_STATE;
   npair_computed = npair_skipped = 0;
+  image_fn[0] = image_fn[1] = image_fn[2] = 0.0;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -351,6 +352,7 @@ void PairMagi::eval()
   else
     hl = {list->inum, list->ilist, list->numneigh, list->firstneigh};
   double img[rec::SIZE], cimg[acc::SIZE], discard[acc::SIZE], asimg[asr::SIZE];
+  if (MIRROR) image_fn[0] = image_fn[1] = image_fn[2] = 0.0;
 
   for (int ii = 0; ii < hl.inum; ii++) {
     const int i = hl.ilist[ii];
@@ -388,9 +390,12 @@ void PairMagi::eval()
           mirror.reflect_record<STRENGTH>(wj, P, img);
           if (STRENGTH == 2) mirror.reflect_astress(asj, P, asimg);
           for (int k = 0; k < acc::SIZE; k++) cimg[k] = 0.0;
+          const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
           // j feels i's image as i feels j's image, reflected
           sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, hij, ci, cimg, asi, asimg);
           mirror.add_reflected<STRENGTH>(cimg, P, cj);
+          const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
+          mirror.tally(P, fi, cj == discard ? nullptr : cimg + acc::F, image_fn);
         }
       }
     }
@@ -400,7 +405,10 @@ void PairMagi::eval()
         if (d2 >= 4.0 * wi[rec::H] * wi[rec::H]) continue;
         mirror.reflect_record<STRENGTH>(wi, P, img);
         if (STRENGTH == 2) mirror.reflect_astress(asi, P, asimg);
+        const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
         sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, wi[rec::H], ci, discard, asi, asimg);
+        const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
+        mirror.tally(P, fi, nullptr, image_fn);
       }
     double *acci = accum[i];
     for (int k = 0; k < nacc_cols; k++) acci[k] += ci[k];
@@ -547,13 +555,7 @@ void PairMagi::write_restart(FILE *fp)
   write_restart_settings(fp);
   material->write_restart(fp);
   // the mirror planes, so that a continuation without them is noticed
-  const int n = mirror.size();
-  fwrite(&n, sizeof(int), 1, fp);
-  for (const auto &pl : mirror.planes) {
-    const int iv[2] = {pl.axis, pl.side};
-    fwrite(iv, sizeof(int), 2, fp);
-    fwrite(&pl.coord, sizeof(double), 1, fp);
-  }
+  magi_write_planes(fp, mirror.planes);
 }
 
 void PairMagi::read_restart(FILE *fp)
@@ -561,21 +563,7 @@ void PairMagi::read_restart(FILE *fp)
   read_restart_settings(fp);
   if (!allocated) allocate();
   material->read_restart(fp);
-  int n = 0;
-  if (comm->me == 0) utils::sfread(FLERR, &n, sizeof(int), 1, fp, nullptr, error);
-  MPI_Bcast(&n, 1, MPI_INT, 0, world);
-  planes_read.resize(n);
-  for (auto &pl : planes_read) {
-    int iv[2];
-    if (comm->me == 0) {
-      utils::sfread(FLERR, iv, sizeof(int), 2, fp, nullptr, error);
-      utils::sfread(FLERR, &pl.coord, sizeof(double), 1, fp, nullptr, error);
-    }
-    MPI_Bcast(iv, 2, MPI_INT, 0, world);
-    MPI_Bcast(&pl.coord, 1, MPI_DOUBLE, 0, world);
-    pl.axis = iv[0];
-    pl.side = iv[1];
-  }
+  planes_read = magi_read_planes(lmp, fp);
 }
 
 /* ---------------------------------------------------------------------- */

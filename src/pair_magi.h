@@ -68,6 +68,9 @@ class PairMagi : public Pair {
   // the planes of the run a restart file came from (empty otherwise)
   const std::vector<magi::Plane> &restart_planes() const { return planes_read; }
   double mirror_reach() const;
+  // the force along each plane's normal that its images exerted on this
+  // rank's atoms in the last force evaluation (MirrorPlanes::tally)
+  const double *image_normal_force() const { return image_fn; }
   // neighbor-list pairs since the last setup: visited with an updated atom,
   // and skipped because neither atom was in the updated set
   bigint pairs_computed() const { return npair_computed; }
@@ -83,6 +86,7 @@ class PairMagi : public Pair {
   std::vector<double> hmax;    // largest per-atom h of each type
   magi::MirrorPlanes mirror;
   std::vector<magi::Plane> planes_read;    // from a restart file
+  double image_fn[3];                      // image_normal_force()
   std::vector<double> nneigh;              // neighbors within 2h per atom (setup check)
   // the activity unit, when fix magi/leapfrog has activity on (else null):
   // the updated set, and maybe the half list

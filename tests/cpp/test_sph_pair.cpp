@@ -186,7 +186,7 @@ TEST(Mirror, ImageInteractionSeenFromTheOtherSide)
   const CubicSpline kern(3);
   const PairTerms t = terms(kern);
   MirrorPlanes mp;
-  mp.planes = {{0, -0.3, 1}, {1, 0.2, -1}, {2, 0.05, 1}};
+  mp.planes = {Plane::axis_aligned(0, 1, -0.3), Plane::axis_aligned(1, -1, 0.2), Plane::axis_aligned(2, 1, 0.05)};
   std::mt19937 gen(11);
   for (int P = 1; P < 8; P++)
     for (int trial = 0; trial < 50; trial++) {
@@ -212,7 +212,7 @@ TEST(Mirror, ImageInteractionSeenFromTheOtherSide)
 TEST(Mirror, MaskDistanceAndMovingPlanes)
 {
   MirrorPlanes mp;
-  mp.planes = {{0, 0.0, 1}, {2, 5.0, -1}};
+  mp.planes = {Plane::axis_aligned(0, 1, 0.0), Plane::axis_aligned(2, -1, 5.0)};
   const double x[3] = {0.5, 9.0, 4.0};
   EXPECT_EQ(mp.mask(x, 0.6), 1);
   EXPECT_EQ(mp.mask(x, 1.1), 3);
@@ -224,8 +224,217 @@ TEST(Mirror, MaskDistanceAndMovingPlanes)
   EXPECT_EQ(mp.moving(v), 2);
   // M S M: xy and xz change sign for a plane normal to x
   double s[6] = {1, 2, 3, 4, 5, 6};
-  MirrorPlanes::reflect_offdiag(s, 0);
+  mp.planes[0].reflect_symmetric(s);
   EXPECT_EQ(s[3], -4);
   EXPECT_EQ(s[4], -5);
   EXPECT_EQ(s[5], 6);
+}
+
+// ------------------------------------------------ planes of any orientation
+
+namespace {
+
+// the rows of a rotation: the normals of three mutually orthogonal planes
+void rotation(double q[3][3])
+{
+  const double a = 0.5, b = -0.3, c = 1.1;    // z-y-x angles
+  const double ca = std::cos(a), sa = std::sin(a), cb = std::cos(b), sb = std::sin(b), cc = std::cos(c),
+               sc = std::sin(c);
+  const double m[3][3] = {{ca * cb, ca * sb * sc - sa * cc, ca * sb * cc + sa * sc},
+                          {sa * cb, sa * sb * sc + ca * cc, sa * sb * cc - ca * sc},
+                          {-sb, cb * sc, cb * cc}};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++) q[i][j] = m[j][i];
+}
+
+// three orthogonal planes through (0.1, -0.2, 0.05) with normals the rows of q,
+// moving at w
+MirrorPlanes general_planes(const double q[3][3], const double *w)
+{
+  const double p[3] = {0.1, -0.2, 0.05};
+  MirrorPlanes mp;
+  for (int k = 0; k < 3; k++) mp.planes.push_back(Plane::through(p, q[k], w[k]));
+  return mp;
+}
+
+// u -> Q u for the vectors of a particle, S -> Q S Q^T
+Particle rotated(const Particle &a, const double q[3][3])
+{
+  // Q maps the axis frame to the plane frame: column k of Q^T... the rows of
+  // q are the plane normals, so a vector u of the axis frame is sum u_k q[k]
+  Particle r = a;
+  for (int i = 0; i < 3; i++) {
+    r.x[i] = r.v[i] = 0.0;
+    for (int k = 0; k < 3; k++) {
+      r.x[i] += q[k][i] * a.x[k];
+      r.v[i] += q[k][i] * a.v[k];
+    }
+  }
+  const double s[3][3] = {{a.s[0], a.s[3], a.s[4]}, {a.s[3], a.s[1], a.s[5]}, {a.s[4], a.s[5], a.s[2]}};
+  double t[3][3] = {};
+  for (int i = 0; i < 3; i++)
+    for (int j = 0; j < 3; j++)
+      for (int k = 0; k < 3; k++)
+        for (int l = 0; l < 3; l++) t[i][j] += q[k][i] * s[k][l] * q[l][j];
+  r.s[0] = t[0][0], r.s[1] = t[1][1], r.s[2] = t[2][2], r.s[3] = t[0][1], r.s[4] = t[0][2], r.s[5] = t[1][2];
+  return r;
+}
+
+// the image of b in P seen by a: the contributions to a, to the image and,
+// reflected back, to b
+void image_interaction(const PairTerms &t, const MirrorPlanes &mp, const Records &a, const Records &b, int P,
+                       double *ca, double *cimg, double *cb)
+{
+  Records ib = b;
+  mp.reflect_record<2>(b.w, P, ib.w);
+  mp.reflect_astress(b.as, P, ib.as);
+  interact<CONTINUITY>(t, a, ib, ca, cimg);
+  for (int k = 0; k < acc::SIZE; k++) cb[k] = 0.0;
+  mp.add_reflected<2>(cimg, P, cb);
+}
+
+}    // namespace
+
+TEST(Mirror, GeneralMovingPlanesSeenFromTheOtherSide)
+{
+  const CubicSpline kern(3);
+  const PairTerms t = terms(kern);
+  double q[3][3];
+  rotation(q);
+  const double w[3] = {0.3, 0.0, -0.7};
+  const MirrorPlanes mp = general_planes(q, w);
+  for (int k = 0; k < 3; k++) EXPECT_EQ(mp.planes[k].axis, -1);
+  std::mt19937 gen(13);
+  for (int P = 1; P < 8; P++)
+    for (int trial = 0; trial < 50; trial++) {
+      const Records a = records(t, random_particle(gen, 1.0)), b = records(t, random_particle(gen, 1.0));
+      double ca[acc::SIZE], cib[acc::SIZE], seen[acc::SIZE], cia[acc::SIZE], cb[acc::SIZE], back[acc::SIZE];
+      image_interaction(t, mp, a, b, P, ca, cib, seen);
+      image_interaction(t, mp, b, a, P, cb, cia, back);
+      for (int k = 0; k < acc::L + 9; k++) {
+        EXPECT_NEAR(seen[k], cb[k], 1e-12 * (1.0 + std::fabs(cb[k])));
+        EXPECT_NEAR(back[k], ca[k], 1e-12 * (1.0 + std::fabs(ca[k])));
+      }
+    }
+}
+
+TEST(Mirror, RotatedPlanesGiveTheRotatedInteraction)
+{
+  // the image interaction with planes of normals q[k] equals the one with
+  // the axis planes through the same point, rotated
+  const CubicSpline kern(3);
+  const PairTerms t = terms(kern);
+  double q[3][3];
+  rotation(q);
+  const double w[3] = {0.3, -0.2, 0.5};
+  const MirrorPlanes gen_planes = general_planes(q, w);
+  // in the axis frame the point p has coordinates q p
+  const double p[3] = {0.1, -0.2, 0.05};
+  MirrorPlanes axis_planes;
+  for (int k = 0; k < 3; k++)
+    axis_planes.planes.push_back(Plane::axis_aligned(k, 1, q[k][0] * p[0] + q[k][1] * p[1] + q[k][2] * p[2], w[k]));
+  std::mt19937 gen(17);
+  for (int P = 1; P < 8; P++)
+    for (int trial = 0; trial < 30; trial++) {
+      const Particle pa = random_particle(gen, 1.0), pb = random_particle(gen, 1.0);
+      double ca[acc::SIZE], ci[acc::SIZE], cb[acc::SIZE], ra[acc::SIZE], ri[acc::SIZE], rb[acc::SIZE];
+      image_interaction(t, axis_planes, records(t, pa), records(t, pb), P, ca, ci, cb);
+      image_interaction(t, gen_planes, records(t, rotated(pa, q)), records(t, rotated(pb, q)), P, ra, ri, rb);
+      for (const auto &pr : {std::make_pair(ca, ra), std::make_pair(cb, rb)}) {
+        const double *c = pr.first, *r = pr.second;
+        EXPECT_NEAR(r[acc::DRHO], c[acc::DRHO], 1e-12 * (1.0 + std::fabs(c[acc::DRHO])));
+        EXPECT_NEAR(r[acc::DE], c[acc::DE], 1e-12 * (1.0 + std::fabs(c[acc::DE])));
+        for (int i = 0; i < 3; i++) {
+          double f = 0.0;
+          for (int k = 0; k < 3; k++) f += q[k][i] * c[acc::F + k];
+          EXPECT_NEAR(r[acc::F + i], f, 1e-12 * (1.0 + std::fabs(f)));
+          for (int j = 0; j < 3; j++) {
+            double l = 0.0;
+            for (int k = 0; k < 3; k++)
+              for (int m = 0; m < 3; m++) l += q[k][i] * c[acc::L + 3 * k + m] * q[m][j];
+            EXPECT_NEAR(r[acc::L + 3 * i + j], l, 1e-12 * (1.0 + std::fabs(l)));
+          }
+        }
+      }
+    }
+}
+
+TEST(Mirror, MovingPlaneWorkIsItsSpeedTimesTheNormalForce)
+{
+  // the power that an image interaction leaves in the two real particles,
+  // F.v + m de, is sum_k w_k n_k.F_k (MirrorPlanes::tally): what fix
+  // magi/mirror integrates as the work of the moving planes
+  const CubicSpline kern(3);
+  const PairTerms t = terms(kern);
+  double q[3][3];
+  rotation(q);
+  const double w[3] = {0.3, -0.4, 0.7};
+  const MirrorPlanes mp = general_planes(q, w);
+  std::mt19937 gen(19);
+  for (int P = 1; P < 8; P++)
+    for (int trial = 0; trial < 50; trial++) {
+      const Particle pa = random_particle(gen, 1.0), pb = random_particle(gen, 1.0);
+      const Records a = records(t, pa), b = records(t, pb);
+      double ca[acc::SIZE], cimg[acc::SIZE], cb[acc::SIZE];
+      image_interaction(t, mp, a, b, P, ca, cimg, cb);
+      double fn[3] = {0.0, 0.0, 0.0};
+      mp.tally(P, ca + acc::F, cimg + acc::F, fn);
+      double power = pa.m * ca[acc::DE] + pb.m * cb[acc::DE], scale = std::fabs(power), wall = 0.0;
+      for (int k = 0; k < 3; k++) {
+        power += ca[acc::F + k] * pa.v[k] + cb[acc::F + k] * pb.v[k];
+        scale += std::fabs(ca[acc::F + k] * pa.v[k]) + std::fabs(cb[acc::F + k] * pb.v[k]);
+        wall += w[k] * fn[k];
+      }
+      EXPECT_NEAR(power, wall, 1e-12 * scale) << "P " << P << " trial " << trial;
+      // a particle and its own image: a keeps its half (the image's is discarded)
+      double sa[acc::SIZE], simg[acc::SIZE], unused[acc::SIZE];
+      image_interaction(t, mp, a, a, P, sa, simg, unused);
+      double sn[3] = {0.0, 0.0, 0.0};
+      mp.tally(P, sa + acc::F, nullptr, sn);
+      double spower = pa.m * sa[acc::DE], sscale = std::fabs(spower), swall = 0.0;
+      for (int k = 0; k < 3; k++) {
+        spower += sa[acc::F + k] * pa.v[k];
+        sscale += std::fabs(sa[acc::F + k] * pa.v[k]);
+        swall += w[k] * sn[k];
+      }
+      EXPECT_NEAR(spower, swall, 1e-12 * sscale) << "self, P " << P << " trial " << trial;
+    }
+}
+
+TEST(Mirror, PlaneReflectionsAndPacking)
+{
+  const double p[3] = {1.0, 2.0, 3.0}, nn[3] = {1.0, 1.0, 0.0};
+  const Plane pl = Plane::through(p, nn, 0.5);
+  EXPECT_EQ(pl.axis, -1);
+  EXPECT_DOUBLE_EQ(pl.n[0], std::sqrt(0.5));
+  EXPECT_DOUBLE_EQ(pl.distance(p), 0.0);
+  double x[3] = {2.0, 2.0, 7.0};
+  const double dist = pl.distance(x);
+  EXPECT_NEAR(dist, std::sqrt(0.5), 1e-15);
+  pl.reflect_point(x);
+  EXPECT_NEAR(pl.distance(x), -dist, 1e-15);
+  EXPECT_EQ(x[2], 7.0);
+  pl.reflect_point(x);
+  EXPECT_NEAR(x[0], 2.0, 1e-15);
+  EXPECT_NEAR(x[1], 2.0, 1e-15);
+  // the normal velocity is reflected about the plane's: 1.5 -> 2 w - 1.5
+  double v[3] = {1.5 * std::sqrt(0.5), 1.5 * std::sqrt(0.5), 0.25};
+  pl.reflect_velocity(v);
+  EXPECT_NEAR(pl.dot_n(v), 2.0 * 0.5 - 1.5, 1e-15);
+  EXPECT_EQ(v[2], 0.25);
+  // an axis-aligned normal gives the exact axis-aligned plane
+  const double ny[3] = {0.0, -2.0, 0.0};
+  const Plane ay = Plane::through(p, ny);
+  EXPECT_EQ(ay.axis, 1);
+  EXPECT_EQ(ay.side, -1);
+  EXPECT_EQ(ay.coord, 2.0);
+  EXPECT_EQ(ay.d, -2.0);
+  // packed and unpacked: the same plane
+  double buf[Plane::PACKED];
+  pl.pack(buf);
+  const Plane back = Plane::unpack(buf);
+  EXPECT_EQ(back.axis, pl.axis);
+  EXPECT_EQ(back.d, pl.d);
+  EXPECT_EQ(back.w, pl.w);
+  for (int a = 0; a < 3; a++) EXPECT_EQ(back.n[a], pl.n[a]);
 }
