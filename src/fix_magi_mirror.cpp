@@ -36,7 +36,7 @@ static std::string plane_name(const magi::Plane &pl, size_t k)
 /* ---------------------------------------------------------------------- */
 
 FixMagiMirror::FixMagiMirror(LAMMPS *lmp, int narg, char **arg) :
-    Fix(lmp, narg, arg), placed(false), moving(false), t0(0.0), synced(-1), work(0.0), power(0.0),
+    Fix(lmp, narg, arg), placed(false), moving(false), t0(0.0), synced(-1), work(0.0), power(0.0), bounce_work(0.0),
     pair(nullptr)
 {
   if (narg < 5) utils::missing_cmd_args(FLERR, "fix magi/mirror", error);
@@ -238,15 +238,20 @@ void FixMagiMirror::initial_integrate(int /*vflag*/)
 /* ----------------------------------------------------------------------
    the work of the moving planes: their power w n.F (F the force of their
    images on the material, MirrorPlanes::tally) at the start and the end
-   of each step, trapezoidal in time like the leap-frog's kick
+   of each step, trapezoidal in time like the leap-frog's kick, and the
+   work of their impulses on atoms that crossed them (constrain())
 ------------------------------------------------------------------------- */
 
 double FixMagiMirror::wall_power()
 {
-  double fn[3] = {0.0, 0.0, 0.0};
-  MPI_Allreduce(pair->image_normal_force(), fn, 3, MPI_DOUBLE, MPI_SUM, world);
+  // with the work of the atoms that bounced off a moving plane since the last call
+  const double *f = pair->image_normal_force();
+  double loc[4] = {f[0], f[1], f[2], bounce_work}, all[4];
+  MPI_Allreduce(loc, all, 4, MPI_DOUBLE, MPI_SUM, world);
+  bounce_work = 0.0;
+  work += all[3];
   double p = 0.0;
-  for (size_t k = 0; k < planes.size(); k++) p += planes[k].w * fn[k];
+  for (size_t k = 0; k < planes.size(); k++) p += planes[k].w * all[k];
   return p;
 }
 
@@ -321,6 +326,8 @@ void FixMagiMirror::constrain(int i)
   double *vh = static_cast<AtomVecMagi *>(atom->avec)->vhalf[i];
   for (const auto &pl : planes)
     if (pl.distance(x) < 0.0) {
+      // a moving plane's impulse 2 m (w - n.vh) n does the work w times it
+      if (pl.w != 0.0) bounce_work += 2.0 * atom->rmass[i] * pl.w * (pl.w - pl.dot_n(vh));
       pl.reflect_point(x);
       pl.reflect_velocity(v);
       pl.reflect_velocity(vh);

@@ -44,6 +44,7 @@ class FixMagiMirror : public Fix {
   bigint synced;                      // the step the planes were last moved to
   double work;                        // done by the moving planes on the material
   double power;                       // at the last force evaluation
+  double bounce_work;                 // of the reflections on this rank since the last sum
   class PairMagi *pair;
 
   void parse_plane(int narg, char **arg, int &iarg);
