@@ -80,7 +80,7 @@ def test_force_walls_reverse_the_gas_and_keep_the_energy(name):
     lmp.close()
     assert p0 == -16.0 and p1 > 8.0, p1          # bounced: the momentum reversed
     assert s["x"][:, 0].min() > -0.5, s["x"][:, 0].min()    # nothing crossed the wall
-    assert abs(e1 / e0 - 1.0) < 2e-3, (e0, e1)   # gas + wall energy kept
+    assert abs(e1 / e0 - 1.0) < 1e-3, (e0, e1)   # gas + wall energy kept (1e-4 measured)
 
 
 def test_wall_region_on_a_moving_region_pushes_the_gas():
