@@ -51,6 +51,25 @@ static double positive(Error *error, double v, const std::string &what)
   return v;
 }
 
+// the hyphenated EOS and strength names before they took LAMMPS's slashes
+// (as in sph/idealgas): input refuses them with the new name; restart files
+// written before the rename store them, and they read as the new names
+static const std::map<std::string, std::string> &renamed_styles()
+{
+  static const std::map<std::string, std::string> names = {{"ideal-gas", "ideal/gas"},
+                                                           {"mie-gruneisen", "mie/gruneisen"},
+                                                           {"elastic-plastic", "elastic/plastic"},
+                                                           {"johnson-cook", "johnson/cook"}};
+  return names;
+}
+
+static void refuse_renamed(Error *error, const std::string &what, const std::string &style)
+{
+  const auto it = renamed_styles().find(style);
+  if (it != renamed_styles().end())
+    error->all(FLERR, "pair_coeff magi: {} {} was renamed {}", what, style, it->second);
+}
+
 /* ----------------------------------------------------------------------
    [h value] eos STYLE args [strength STYLE args], in any order
 ------------------------------------------------------------------------- */
@@ -96,7 +115,7 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
 }
 
 /* ----------------------------------------------------------------------
-   eos ideal-gas gamma | mie-gruneisen rho0 R c0 C s S gamma G | linear rho0 R c0 C
+   eos ideal/gas gamma | mie/gruneisen rho0 R c0 C s S gamma G | linear rho0 R c0 C
    k: at "eos" on entry, after the EOS's words on return
 ------------------------------------------------------------------------- */
 
@@ -104,19 +123,20 @@ std::unique_ptr<magi::Eos> MagiMaterials::parse_eos(const std::vector<std::strin
 {
   if (k + 1 >= args.size()) error->all(FLERR, "pair_coeff magi: eos needs a style");
   const std::string style = args[k + 1];
+  refuse_renamed(error, "eos", style);
   k += 2;
-  if (style == "ideal-gas") {
-    const double gamma = number(args, k, "ideal-gas gamma");
-    if (!(gamma > 1.0)) error->all(FLERR, "pair_coeff magi: ideal-gas gamma = {} must be > 1", gamma);
+  if (style == "ideal/gas") {
+    const double gamma = number(args, k, "ideal/gas gamma");
+    if (!(gamma > 1.0)) error->all(FLERR, "pair_coeff magi: ideal/gas gamma = {} must be > 1", gamma);
     // c^2 = gamma (gamma - 1) e
     finite(error, gamma * (gamma - 1.0),
-           fmt::format("eos ideal-gas gamma (gamma - 1) with gamma {:.6g}", gamma));
+           fmt::format("eos ideal/gas gamma (gamma - 1) with gamma {:.6g}", gamma));
     k += 1;
     return std::make_unique<magi::IdealGasEos>(gamma);
   }
-  if (style != "mie-gruneisen" && style != "linear")
-    error->all(FLERR, "pair_coeff magi: unknown eos {}; available: ideal-gas, mie-gruneisen, linear", style);
-  const bool mg = style == "mie-gruneisen";
+  if (style != "mie/gruneisen" && style != "linear")
+    error->all(FLERR, "pair_coeff magi: unknown eos {}; available: ideal/gas, mie/gruneisen, linear", style);
+  const bool mg = style == "mie/gruneisen";
   double rho0 = -1, c0 = -1, s = -1, gamma = -1;
   std::set<std::string> seen;
   while (k < args.size() && args[k] != "strength" && args[k] != "h" && args[k] != "eos") {
@@ -129,10 +149,10 @@ std::unique_ptr<magi::Eos> MagiMaterials::parse_eos(const std::vector<std::strin
       c0 = positive(error, number(args, k + 1, "c0"), "c0");
     else if (mg && p == "s") {
       s = number(args, k + 1, "s");
-      if (s < 0.0) error->all(FLERR, "pair_coeff magi: mie-gruneisen s = {} must be >= 0", s);
+      if (s < 0.0) error->all(FLERR, "pair_coeff magi: mie/gruneisen s = {} must be >= 0", s);
     } else if (mg && p == "gamma") {
       gamma = number(args, k + 1, "gamma");
-      if (gamma < 0.0) error->all(FLERR, "pair_coeff magi: mie-gruneisen gamma = {} must be >= 0", gamma);
+      if (gamma < 0.0) error->all(FLERR, "pair_coeff magi: mie/gruneisen gamma = {} must be >= 0", gamma);
     } else
       error->all(FLERR, "pair_coeff magi: unknown {} parameter {}; expected {}", style, p,
                  mg ? "rho0, c0, s, gamma" : "rho0, c0");
@@ -144,19 +164,19 @@ std::unique_ptr<magi::Eos> MagiMaterials::parse_eos(const std::vector<std::strin
   finite(error, c0 * c0, fmt::format("eos {} c0^2 = {:.6g}^2", style, c0));
   finite(error, rho0 * c0 * c0, fmt::format("eos {} rho0 c0^2 = {:.6g} * {:.6g}^2", style, rho0, c0));
   if (!mg) return std::make_unique<magi::LinearEos>(rho0, c0);
-  if (s < 0) error->all(FLERR, "pair_coeff magi: eos mie-gruneisen needs s");
-  if (gamma < 0) error->all(FLERR, "pair_coeff magi: eos mie-gruneisen needs gamma");
+  if (s < 0) error->all(FLERR, "pair_coeff magi: eos mie/gruneisen needs s");
+  if (gamma < 0) error->all(FLERR, "pair_coeff magi: eos mie/gruneisen needs gamma");
   // the Hugoniot's coefficients (eos.h) and the thermal term
   const double a0 = rho0 * c0 * c0, sm1 = s - 1.0;
   finite(error, std::fabs(a0 * (1.0 + 2.0 * sm1)) + std::fabs(a0 * (2.0 * sm1 + 3.0 * sm1 * sm1)),
-         fmt::format("eos mie-gruneisen s = {:.6g}: rho0 c0^2 (s - 1)^2", s));
-  finite(error, gamma * rho0, fmt::format("eos mie-gruneisen gamma rho0 = {:.6g} * {:.6g}", gamma, rho0));
+         fmt::format("eos mie/gruneisen s = {:.6g}: rho0 c0^2 (s - 1)^2", s));
+  finite(error, gamma * rho0, fmt::format("eos mie/gruneisen gamma rho0 = {:.6g} * {:.6g}", gamma, rho0));
   return std::make_unique<magi::MieGruneisenEos>(rho0, c0, s, gamma);
 }
 
 /* ----------------------------------------------------------------------
-   strength none | elastic shear G | elastic-plastic shear G yield Y |
-            johnson-cook shear G a A b B n N c C m M tmelt TM troom TR cv CV epsdot0 E0
+   strength none | elastic shear G | elastic/plastic shear G yield Y |
+            johnson/cook shear G a A b B n N c C m M tmelt TM troom TR cv CV epsdot0 E0
    k: at "strength" on entry, after the model's words on return
 ------------------------------------------------------------------------- */
 
@@ -165,11 +185,12 @@ std::unique_ptr<magi::Strength> MagiMaterials::parse_strength(const std::vector<
 {
   if (k + 1 >= args.size()) error->all(FLERR, "pair_coeff magi: strength needs a style");
   const std::string style = args[k + 1];
+  refuse_renamed(error, "strength", style);
   k += 2;
   auto more = [&]() { return k < args.size() && args[k] != "eos" && args[k] != "h" && args[k] != "strength"; };
   if (style == "none") return nullptr;
-  if (style == "elastic" || style == "elastic-plastic") {
-    const bool plastic = style == "elastic-plastic";
+  if (style == "elastic" || style == "elastic/plastic") {
+    const bool plastic = style == "elastic/plastic";
     double shear = -1, yield = -1;
     std::set<std::string> seen;
     while (more()) {
@@ -189,13 +210,13 @@ std::unique_ptr<magi::Strength> MagiMaterials::parse_strength(const std::vector<
     finite(error, 4.0 * shear / 3.0,
            fmt::format("strength {} 4 shear/3 with shear {:.6g}", style, shear));
     if (!plastic) return std::make_unique<magi::ElasticStrength>(shear);
-    if (yield < 0) error->all(FLERR, "pair_coeff magi: strength elastic-plastic needs yield");
+    if (yield < 0) error->all(FLERR, "pair_coeff magi: strength elastic/plastic needs yield");
     return std::make_unique<magi::ElasticPlasticStrength>(shear, yield);
   }
-  if (style != "johnson-cook")
+  if (style != "johnson/cook")
     error->all(FLERR,
-               "pair_coeff magi: unknown strength {}; available: none, elastic, elastic-plastic, "
-               "johnson-cook",
+               "pair_coeff magi: unknown strength {}; available: none, elastic, elastic/plastic, "
+               "johnson/cook",
                style);
   // every parameter named, none defaulted: their units are the run's
   static const char *names[] = {"shear", "a", "b", "n", "c", "m", "tmelt", "troom", "cv", "epsdot0"};
@@ -204,22 +225,22 @@ std::unique_ptr<magi::Strength> MagiMaterials::parse_strength(const std::vector<
     const std::string &p = args[k];
     if (std::find(std::begin(names), std::end(names), p) == std::end(names))
       error->all(FLERR,
-                 "pair_coeff magi: unknown johnson-cook parameter {}; expected shear, a, b, n, c, m, "
+                 "pair_coeff magi: unknown johnson/cook parameter {}; expected shear, a, b, n, c, m, "
                  "tmelt, troom, cv, epsdot0",
                  p);
-    if (v.count(p)) error->all(FLERR, "pair_coeff magi: strength johnson-cook {} given twice", p);
+    if (v.count(p)) error->all(FLERR, "pair_coeff magi: strength johnson/cook {} given twice", p);
     v[p] = number(args, k + 1, p);
     k += 2;
   }
   for (const char *name : names)
-    if (!v.count(name)) error->all(FLERR, "pair_coeff magi: strength johnson-cook needs {}", name);
+    if (!v.count(name)) error->all(FLERR, "pair_coeff magi: strength johnson/cook needs {}", name);
   for (const char *name : {"shear", "a", "n", "m", "cv", "epsdot0"}) positive(error, v[name], name);
   finite(error, 4.0 * v["shear"] / 3.0,
-         fmt::format("strength johnson-cook 4 shear/3 with shear {:.6g}", v["shear"]));
-  if (v["b"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook b = {} must be >= 0", v["b"]);
-  if (v["c"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook c = {} must be >= 0", v["c"]);
+         fmt::format("strength johnson/cook 4 shear/3 with shear {:.6g}", v["shear"]));
+  if (v["b"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson/cook b = {} must be >= 0", v["b"]);
+  if (v["c"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson/cook c = {} must be >= 0", v["c"]);
   if (v["tmelt"] <= v["troom"])
-    error->all(FLERR, "pair_coeff magi: johnson-cook tmelt = {} must be above troom = {}", v["tmelt"],
+    error->all(FLERR, "pair_coeff magi: johnson/cook tmelt = {} must be above troom = {}", v["tmelt"],
                v["troom"]);
   return std::make_unique<magi::JohnsonCookStrength>(v["shear"], v["a"], v["b"], v["n"], v["c"], v["m"],
                                                      v["tmelt"], v["troom"], v["cv"], v["epsdot0"]);
@@ -271,7 +292,13 @@ void MagiMaterials::read_restart(FILE *fp)
     std::string text(len, ' ');
     if (comm->me == 0 && len > 0) utils::sfread(FLERR, text.data(), 1, len, fp, nullptr, error);
     MPI_Bcast(text.data(), len, MPI_CHAR, 0, world);
-    parse(t, utils::split_words(text));
+    // a restart of the hyphenated names (before the rename) reads as the new ones
+    auto words = utils::split_words(text);
+    for (auto &w : words) {
+      const auto it = renamed_styles().find(w);
+      if (it != renamed_styles().end()) w = it->second;
+    }
+    parse(t, words);
   }
 }
 

@@ -82,7 +82,7 @@ void PairMagi::allocate()
    pair_style magi [density continuity|continuity/volume|summation]
                    [viscosity alpha beta eps | viscosity off]
                    [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic]
-                   [artificial-stress eps n | artificial-stress off] [dimension 1|auto]
+                   [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
 ------------------------------------------------------------------------- */
 
 void PairMagi::settings(int narg, char **arg)

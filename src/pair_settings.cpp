@@ -39,7 +39,7 @@ void MagiPairSettings::reset()
    pair_style magi [density continuity|continuity/volume|summation]
                    [viscosity alpha beta eps | viscosity off]
                    [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic]
-                   [artificial-stress eps n | artificial-stress off] [dimension 1|auto]
+                   [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
 ------------------------------------------------------------------------- */
 
 void MagiPairSettings::parse(int narg, char **arg)
@@ -116,21 +116,21 @@ void MagiPairSettings::parse(int narg, char **arg)
                    d);
       kernel_dim = d == "1" ? 1 : 0;
       iarg += 2;
-    } else if (key == "artificial-stress") {
-      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi artificial-stress", error);
+    } else if (key == "artificial/stress") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi artificial/stress", error);
       if (strcmp(arg[iarg + 1], "off") == 0) {
         terms.astress_eps = 0.0;
         iarg += 2;
         continue;
       }
-      if (iarg + 3 > narg) error->all(FLERR, "pair_style magi artificial-stress needs eps n, or off");
+      if (iarg + 3 > narg) error->all(FLERR, "pair_style magi artificial/stress needs eps n, or off");
       terms.astress_eps = number(iarg + 1);
       terms.astress_n = utils::inumeric(FLERR, arg[iarg + 2], false, lmp);
       if (terms.astress_eps <= 0.0 || terms.astress_eps > 1.0)
-        error->all(FLERR, "pair_style magi artificial-stress eps = {} must be in (0, 1] (Gray et al.: 0.3)",
+        error->all(FLERR, "pair_style magi artificial/stress eps = {} must be in (0, 1] (Gray et al.: 0.3)",
                    terms.astress_eps);
       if (terms.astress_n < 1 || terms.astress_n > 12)
-        error->all(FLERR, "pair_style magi artificial-stress n = {} must be an integer in 1..12 (Gray et al.: 4)",
+        error->all(FLERR, "pair_style magi artificial/stress n = {} must be an integer in 1..12 (Gray et al.: 4)",
                    terms.astress_n);
       iarg += 3;
     } else if (key == "kernel") {
@@ -138,10 +138,12 @@ void MagiPairSettings::parse(int narg, char **arg)
       if (strcmp(arg[iarg + 1], "cubic") != 0)
         error->all(FLERR, "pair_style magi: unknown kernel {}; available: cubic", arg[iarg + 1]);
       iarg += 2;
+    } else if (key == "artificial-stress") {
+      error->all(FLERR, "pair_style magi: artificial-stress was renamed artificial/stress");
     } else {
       error->all(FLERR,
                  "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, "
-                 "wallheat, dimension, kernel, artificial-stress",
+                 "wallheat, dimension, kernel, artificial/stress",
                  key);
     }
   }

@@ -83,7 +83,7 @@ void LAMMPS_NS::magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const ma
       magi::fill_astress(terms, as, zero, 0.0, avec->rho[i], atom->rmass[i], mat.reference_density(t), h);
       if (!(as[magi::asr::DP] < support * h))
         lmp->error->one(FLERR,
-                        "artificial-stress: atom {} (type {}) has spacing {:.6g} >= 2h = {:.6g}: W = 0 there "
+                        "artificial/stress: atom {} (type {}) has spacing {:.6g} >= 2h = {:.6g}: W = 0 there "
                         "(spacing (m/rho0)^(1/d)); raise h",
                         atom->tag[i], t, as[magi::asr::DP], support * h);
     }

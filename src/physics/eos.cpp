@@ -16,7 +16,7 @@ static std::string fmt_params(const char *name, std::initializer_list<std::pair<
 
 std::string IdealGasEos::describe() const
 {
-  return fmt_params("ideal-gas", {{"gamma", gamma}});
+  return fmt_params("ideal/gas", {{"gamma", gamma}});
 }
 
 MieGruneisenEos::MieGruneisenEos(double r0, double c, double sl, double g0) :
@@ -73,7 +73,7 @@ void MieGruneisenEos::evaluate(double rho, double e, double &p, double &c) const
 
 std::string MieGruneisenEos::describe() const
 {
-  return fmt_params("mie-gruneisen", {{"rho0", rho0}, {"c0", c0}, {"s", s}, {"gamma", gamma0}});
+  return fmt_params("mie/gruneisen", {{"rho0", rho0}, {"c0", c0}, {"s", s}, {"gamma", gamma0}});
 }
 
 std::string LinearEos::describe() const

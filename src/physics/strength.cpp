@@ -21,7 +21,7 @@ std::string ElasticStrength::describe() const
 std::string ElasticPlasticStrength::describe() const
 {
   std::ostringstream out;
-  out << "elastic-plastic shear " << g << " yield " << y0;
+  out << "elastic/plastic shear " << g << " yield " << y0;
   return out.str();
 }
 
@@ -77,7 +77,7 @@ bool JohnsonCookStrength::plastic_return(double *s, double &epsp, double dt, dou
 std::string JohnsonCookStrength::describe() const
 {
   std::ostringstream out;
-  out << "johnson-cook shear " << g << " a " << a << " b " << b << " n " << n << " c " << c << " m " << m
+  out << "johnson/cook shear " << g << " a " << a << " b " << b << " n " << n << " c " << c << " m " << m
       << " tmelt " << tmelt << " troom " << troom << " cv " << cv << " epsdot0 " << epsdot0;
   return out.str();
 }
