@@ -131,7 +131,7 @@ def test_bad_activity_input(args, message):
         region box block 0 2 0 2 0 2
         create_box 1 box
         pair_style magi
-        pair_coeff 1 1 eos ideal-gas 1.4
+        pair_coeff 1 1 eos ideal/gas 1.4
         fix step all magi/leapfrog {args}
     """)
     assert re.search(message, err), err
@@ -147,7 +147,7 @@ region hot sphere 5 5 5 1.6 units box
 group hot region hot
 magi/set group hot e 1.0
 pair_style magi
-pair_coeff 1 1 eos ideal-gas 1.4
+pair_coeff 1 1 eos ideal/gas 1.4
 fix step all magi/leapfrog cfl 0.3 {act}
 compute q all property/atom rho e
 run 8
@@ -238,7 +238,7 @@ def test_near_with_threshold_equals_threshold_without(tmp_path):
 BAD_NEAR = [
     ("activity on neighbors", "", r"activity neighbors needs near or all"),
     ("activity on neighbors maybe", "", r"activity neighbors maybe must be near or all"),
-    ("activity on neighbors near", "pair_style magi density summation\npair_coeff 1 1 eos ideal-gas 1.4",
+    ("activity on neighbors near", "pair_style magi density summation\npair_coeff 1 1 eos ideal/gas 1.4",
      r"activity neighbors near needs a continuity density"),
     ("activity on neighbors near", "newton off on", r"activity neighbors near needs newton on"),
     ("activity on", "group near empty\nneigh_modify include near",
@@ -258,7 +258,7 @@ def test_bad_near_input(act, extra, message):
         create_atoms 1 single 1 1 1
         magi/set group all mass 1 rho 1 e 1 h 0.5
         pair_style magi
-        pair_coeff 1 1 eos ideal-gas 1.4
+        pair_coeff 1 1 eos ideal/gas 1.4
         fix step all magi/leapfrog {act}
         {extra}
         run 1

@@ -37,7 +37,7 @@ variable e0 atom 0.1+0.01*z
 magi/set group all mass 1.0 rho 1.0 e v_e0 h 1.2
 velocity all set v_vx 0 0 units box
 pair_style magi
-pair_coeff 1 1 eos linear rho0 1.0 c0 1.0 strength elastic-plastic shear 0.5 yield 0.01
+pair_coeff 1 1 eos linear rho0 1.0 c0 1.0 strength elastic/plastic shear 0.5 yield 0.01
 fix step all magi/leapfrog cfl 0.3
 compute m all magi/atom {columns}
 """

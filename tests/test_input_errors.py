@@ -2,7 +2,9 @@
 that names it: a keyword given twice (the last value was kept without a
 word), a pair_coeff without its eos (the form is shown), numbers and
 constants derived from them that overflow (checked where they are read),
-and a CFL step that is 0 because |v|^2 overflows (the time froze)."""
+a CFL step that is 0 because |v|^2 overflows (the time froze), and the
+hyphenated names of before the rename to LAMMPS's slashes (the message
+gives the new name)."""
 
 from __future__ import annotations
 
@@ -15,35 +17,35 @@ from conftest import lammps_error
 
 # a 4 x 4 x 4 gas lattice of spacing 1; the rows add the commands to check
 LATTICE = scenes.gas_lattice()
-PAIR = "pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4\n"
+PAIR = "pair_style magi\npair_coeff 1 1 eos ideal/gas 1.4\n"
 FIX = PAIR + "fix step all magi/leapfrog "
-JC = "strength johnson-cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 tmelt 2 troom 1 cv 1 epsdot0 1"
+JC = "strength johnson/cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 tmelt 2 troom 1 cv 1 epsdot0 1"
 
 # every keyword of every parser, given twice
 REPEATED = [
     ("pair_style magi density summation density continuity", r"pair_style magi: density given twice"),
     ("pair_style magi viscosity off viscosity 0.5 1 0.1", r"pair_style magi: viscosity given twice"),
     ("pair_style magi wallheat 0.5 1 wallheat off", r"pair_style magi: wallheat given twice"),
-    ("pair_style magi artificial-stress 0.3 4 artificial-stress off",
-     r"pair_style magi: artificial-stress given twice"),
+    ("pair_style magi artificial/stress 0.3 4 artificial/stress off",
+     r"pair_style magi: artificial/stress given twice"),
     ("pair_style magi dimension auto dimension 1", r"pair_style magi: dimension given twice"),
     ("pair_style magi kernel cubic kernel cubic", r"pair_style magi: kernel given twice"),
-    ("pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4 eos ideal-gas 1.6", r"pair_coeff magi: eos given twice"),
-    ("pair_style magi\npair_coeff 1 1 h 1 eos ideal-gas 1.4 h 2", r"pair_coeff magi: h given twice"),
+    ("pair_style magi\npair_coeff 1 1 eos ideal/gas 1.4 eos ideal/gas 1.6", r"pair_coeff magi: eos given twice"),
+    ("pair_style magi\npair_coeff 1 1 h 1 eos ideal/gas 1.4 h 2", r"pair_coeff magi: h given twice"),
     ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 strength elastic shear 1 strength none",
      r"pair_coeff magi: strength given twice"),
     ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 rho0 2 c0 1", r"pair_coeff magi: eos linear rho0 given twice"),
     ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 c0 2", r"pair_coeff magi: eos linear c0 given twice"),
-    ("pair_style magi\npair_coeff 1 1 eos mie-gruneisen rho0 1 c0 1 s 1 s 2 gamma 1",
-     r"pair_coeff magi: eos mie-gruneisen s given twice"),
-    ("pair_style magi\npair_coeff 1 1 eos mie-gruneisen rho0 1 c0 1 s 1 gamma 1 gamma 2",
-     r"pair_coeff magi: eos mie-gruneisen gamma given twice"),
+    ("pair_style magi\npair_coeff 1 1 eos mie/gruneisen rho0 1 c0 1 s 1 s 2 gamma 1",
+     r"pair_coeff magi: eos mie/gruneisen s given twice"),
+    ("pair_style magi\npair_coeff 1 1 eos mie/gruneisen rho0 1 c0 1 s 1 gamma 1 gamma 2",
+     r"pair_coeff magi: eos mie/gruneisen gamma given twice"),
     ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 strength elastic shear 1 shear 2",
      r"pair_coeff magi: strength elastic shear given twice"),
-    ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 strength elastic-plastic shear 1 yield 1 yield 2",
-     r"pair_coeff magi: strength elastic-plastic yield given twice"),
+    ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 strength elastic/plastic shear 1 yield 1 yield 2",
+     r"pair_coeff magi: strength elastic/plastic yield given twice"),
     ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 " + JC + " a 2",
-     r"pair_coeff magi: strength johnson-cook a given twice"),
+     r"pair_coeff magi: strength johnson/cook a given twice"),
     (FIX + "cfl 0.3 cfl 0.2", r"fix magi/leapfrog: cfl given twice"),
     (FIX + "signal viscous signal report", r"fix magi/leapfrog: signal given twice"),
     (FIX + "scheme report scheme centred", r"fix magi/leapfrog: scheme given twice"),
@@ -79,19 +81,19 @@ OVERFLOW = [
      r"pair_coeff magi: eos linear c0\^2 = 1e\+300\^2 overflows"),
     ("pair_style magi\npair_coeff 1 1 eos linear rho0 1e300 c0 1e10",
      r"pair_coeff magi: eos linear rho0 c0\^2 = 1e\+300 \* 1e\+10\^2 overflows"),
-    ("pair_style magi\npair_coeff 1 1 eos mie-gruneisen rho0 1e10 c0 1e150 s 1.5 gamma 2",
-     r"pair_coeff magi: eos mie-gruneisen rho0 c0\^2 = 1e\+10 \* 1e\+150\^2 overflows"),
-    ("pair_style magi\npair_coeff 1 1 eos mie-gruneisen rho0 1 c0 1e150 s 1e10 gamma 2",
-     r"pair_coeff magi: eos mie-gruneisen s = 1e\+10: rho0 c0\^2 \(s - 1\)\^2 overflows"),
-    ("pair_style magi\npair_coeff 1 1 eos mie-gruneisen rho0 1e200 c0 1e-100 s 1.5 gamma 1e200",
-     r"pair_coeff magi: eos mie-gruneisen gamma rho0 = 1e\+200 \* 1e\+200 overflows"),
-    ("pair_style magi\npair_coeff 1 1 eos ideal-gas 1e200",
-     r"pair_coeff magi: eos ideal-gas gamma \(gamma - 1\) with gamma 1e\+200 overflows"),
+    ("pair_style magi\npair_coeff 1 1 eos mie/gruneisen rho0 1e10 c0 1e150 s 1.5 gamma 2",
+     r"pair_coeff magi: eos mie/gruneisen rho0 c0\^2 = 1e\+10 \* 1e\+150\^2 overflows"),
+    ("pair_style magi\npair_coeff 1 1 eos mie/gruneisen rho0 1 c0 1e150 s 1e10 gamma 2",
+     r"pair_coeff magi: eos mie/gruneisen s = 1e\+10: rho0 c0\^2 \(s - 1\)\^2 overflows"),
+    ("pair_style magi\npair_coeff 1 1 eos mie/gruneisen rho0 1e200 c0 1e-100 s 1.5 gamma 1e200",
+     r"pair_coeff magi: eos mie/gruneisen gamma rho0 = 1e\+200 \* 1e\+200 overflows"),
+    ("pair_style magi\npair_coeff 1 1 eos ideal/gas 1e200",
+     r"pair_coeff magi: eos ideal/gas gamma \(gamma - 1\) with gamma 1e\+200 overflows"),
     ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 strength elastic shear 1.7e308",
      r"pair_coeff magi: strength elastic 4 shear/3 with shear 1.7e\+308 overflows"),
     ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 " + JC.replace("shear 1", "shear 1.7e308"),
-     r"pair_coeff magi: strength johnson-cook 4 shear/3 with shear 1.7e\+308 overflows"),
-    ("pair_style magi\npair_coeff 1 1 h 1e300 eos ideal-gas 1.4",
+     r"pair_coeff magi: strength johnson/cook 4 shear/3 with shear 1.7e\+308 overflows"),
+    ("pair_style magi\npair_coeff 1 1 h 1e300 eos ideal/gas 1.4",
      r"pair_coeff magi: h = 1e300: its kernel support \(2h\)\^2 overflows"),
     # refused at setup (setup_checks.cpp), here so that this table lists
     # every overflow at input
@@ -99,8 +101,22 @@ OVERFLOW = [
     (FIX + "\nmagi/set group all h 1e300\nrun 0", r"atom 1 has h = 1e\+300: its kernel support \(2h\)\^2 overflows"),
 ]
 
+# the hyphenated names before LAMMPS's slashes (issue 14, item 8): refused
+# with the new name (restart files of the old names still read:
+# tests/test_names.py)
+RENAMED = [
+    ("pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4", r"pair_coeff magi: eos ideal-gas was renamed ideal/gas"),
+    ("pair_style magi\npair_coeff 1 1 eos mie-gruneisen rho0 1 c0 1 s 1.5 gamma 2",
+     r"pair_coeff magi: eos mie-gruneisen was renamed mie/gruneisen"),
+    ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 strength elastic-plastic shear 1 yield 1",
+     r"pair_coeff magi: strength elastic-plastic was renamed elastic/plastic"),
+    ("pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1 " + JC.replace("johnson/cook", "johnson-cook"),
+     r"pair_coeff magi: strength johnson-cook was renamed johnson/cook"),
+    ("pair_style magi artificial-stress 0.3 4", r"pair_style magi: artificial-stress was renamed artificial/stress"),
+]
+
 TABLE = [("repeated", *r) for r in REPEATED] + [("missing", *r) for r in MISSING] + \
-    [("overflow", *r) for r in OVERFLOW]
+    [("overflow", *r) for r in OVERFLOW] + [("renamed", *r) for r in RENAMED]
 
 
 @pytest.mark.parametrize("kind,commands,message", TABLE, ids=[f"{t[0]}: " + " / ".join(t[1].splitlines()) for t in TABLE])

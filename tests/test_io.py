@@ -25,7 +25,7 @@ def test_dump_and_log_read_back(tmp_path):
             magi/set group all mass 1.0 rho 1.0 e 1.0 h 1.2
             velocity all create 0.1 4928459 dist gaussian
             pair_style magi
-            pair_coeff 1 1 eos ideal-gas 1.4
+            pair_coeff 1 1 eos ideal/gas 1.4
             fix step all magi/leapfrog cfl 0.3 account no
             compute q all property/atom rho e
             compute g all magi/global

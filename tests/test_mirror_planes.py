@@ -38,7 +38,7 @@ region gas block {gas} EDGE EDGE units box
 create_atoms 1 region gas
 magi/set group all mass 1.0 rho 1.0 e 1.0 h 1.3
 pair_style magi
-pair_coeff 1 1 eos ideal-gas 1.4
+pair_coeff 1 1 eos ideal/gas 1.4
 """
 
 
@@ -114,7 +114,7 @@ create_atoms 1 single {x} 1.5 0.0 units box
 magi/set group all mass 1.0 rho 1.0 e 0.0 h 1.0
 velocity all set -1.0 0.0 0.0 units box
 pair_style magi viscosity off
-pair_coeff 1 1 eos ideal-gas 1.4
+pair_coeff 1 1 eos ideal/gas 1.4
 fix w all magi/mirror xlo 0.0
 fix step all magi/leapfrog cfl 0.25
 """

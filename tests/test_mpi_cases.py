@@ -56,7 +56,7 @@ def test_volume_form_and_artificial_stress_serial_equals_2_ranks(tmp_path):
     plate's rear goes into tension, so R is at work): serial and 2 ranks
     agree to round-off (ghosts compute R and 1/rho from the fields they
     receive)."""
-    pair = "pair_style magi density continuity/volume artificial-stress 1.0 4"
+    pair = "pair_style magi density continuity/volume artificial/stress 1.0 4"
     script = scenes.impact("activity off").replace("pair_style magi\n", pair + "\n")
     assert pair in script
     tail = scenes.FINAL.format(n=30)
@@ -72,6 +72,6 @@ def test_volume_form_and_artificial_stress_serial_equals_2_ranks(tmp_path):
     # the artificial stress changed the run (against the same without it)
     plain = tmp_path / "plain"
     plain.mkdir()
-    run_lmp(script.replace(" artificial-stress 1.0 4", "") + tail, plain)
+    run_lmp(script.replace(" artificial/stress 1.0 4", "") + tail, plain)
     c = io.dump_array(plain / "dump.final")
     assert np.abs(c[:, 4:7] - a[:, 4:7]).max() > 1e-6

@@ -22,15 +22,15 @@ def NONNEG(hi):
 
 
 EOS = st.one_of(
-    st.builds(lambda g: f"eos ideal-gas {g:.4g}", st.floats(1.05, 3.0)),
-    st.builds(lambda r, c, s, g: f"eos mie-gruneisen rho0 {r:.4g} c0 {c:.4g} s {s:.4g} gamma {g:.4g}",
+    st.builds(lambda g: f"eos ideal/gas {g:.4g}", st.floats(1.05, 3.0)),
+    st.builds(lambda r, c, s, g: f"eos mie/gruneisen rho0 {r:.4g} c0 {c:.4g} s {s:.4g} gamma {g:.4g}",
               st.floats(0.5, 10.0), st.floats(0.5, 6.0), st.floats(1.0, 2.0), NONNEG(2.5)),
     st.builds(lambda r, c: f"eos linear rho0 {r:.4g} c0 {c:.4g}", st.floats(0.5, 10.0), st.floats(0.5, 6.0)),
 )
 STRENGTH = st.one_of(
     st.just(""),
     st.builds(lambda g: f"strength elastic shear {g:.4g}", st.floats(0.01, 2.0)),
-    st.builds(lambda g, y: f"strength elastic-plastic shear {g:.4g} yield {y:.4g}",
+    st.builds(lambda g, y: f"strength elastic/plastic shear {g:.4g} yield {y:.4g}",
               st.floats(0.01, 2.0), st.floats(0.001, 0.5)),
 )
 

@@ -22,7 +22,7 @@ from magisph import LammpsError, env
 SCENE = scenes.gas_lattice(e="{e}") + """{pair}
 {fix}
 run 0"""
-GAS = "pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4"
+GAS = "pair_style magi\npair_coeff 1 1 eos ideal/gas 1.4"
 LEAPFROG = "fix step all magi/leapfrog"
 
 

@@ -19,21 +19,21 @@ from magisph import env
 LATTICE = scenes.gas_lattice(h="{h}")
 
 
-def scene(h=1.2, pair="pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4", fix="fix step all magi/leapfrog",
+def scene(h=1.2, pair="pair_style magi\npair_coeff 1 1 eos ideal/gas 1.4", fix="fix step all magi/leapfrog",
           run=1):
     return LATTICE.format(h=h) + pair + "\n" + fix + f"\nrun {run}\n"
 
 
 REFUSED = [
     ("hybrid", LATTICE.format(h=1.2).replace("create_box 1 box", "create_box 2 box") +
-     "set type 1 type/fraction 2 0.5 4321\npair_style hybrid magi lj/cut 1.0\npair_coeff 1 1 magi eos ideal-gas 1.4\n"
+     "set type 1 type/fraction 2 0.5 4321\npair_style hybrid magi lj/cut 1.0\npair_coeff 1 1 magi eos ideal/gas 1.4\n"
      "pair_coeff 2 2 lj/cut 1.0 1.0\npair_coeff 1 2 lj/cut 1.0 1.0\nrun 0",
      r"pair_style magi cannot be a sub-style of pair_style hybrid"),
     ("fix nve", scene(fix="fix move all nve"), r"fix move \(nve\) moves atoms but leaves density, energy and stress"),
     ("h far below the spacing", scene(h=0.1), r"none of the 64 atoms of type 1 has a neighbor within 2h"),
-    ("artificial stress spacing", scene(h=0.45, pair="pair_style magi artificial-stress 0.3 4\n"
+    ("artificial stress spacing", scene(h=0.45, pair="pair_style magi artificial/stress 0.3 4\n"
                                        "pair_coeff 1 1 eos linear rho0 1.0 c0 1.0 strength elastic shear 1.0"),
-     r"artificial-stress: atom 1 \(type 1\) has spacing 1 >= 2h = 0.9: W = 0 there"),
+     r"artificial/stress: atom 1 \(type 1\) has spacing 1 >= 2h = 0.9: W = 0 there"),
     ("h overflow", scene(h=1e300), r"atom 1 has h = 1e\+300: its kernel support \(2h\)\^2 overflows"),
     ("energy overflow", scene().replace("e 1.0 h", "e 1e300 h"), r"atom 1 \(type 1\) has sound speed"),
     ("eos overflow", scene(pair="pair_style magi\npair_coeff 1 1 eos linear rho0 1 c0 1e150").replace("rho 1.0 e", "rho 1e300 e"),

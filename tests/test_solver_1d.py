@@ -59,7 +59,7 @@ def test_elastic_wave_speed(shear):
 def final_state(cfl, scheme, tstop):
     lmp = env.lammps_instance()
     elastic_line(lmp, 0.75, 0.02, fix_opts=f"cfl {cfl} scheme {scheme} tstop {tstop}",
-                 material="mie-gruneisen rho0 1.0 c0 1.0 s 1.5 gamma 1.5")
+                 material="mie/gruneisen rho0 1.0 c0 1.0 s 1.5 gamma 1.5")
     lmp.command("run 100000")
     t = lmp.get_thermo("time")
     st = scenes.state(lmp)
@@ -94,7 +94,7 @@ def test_heat_conduction_spreads_gaussian():
     # Gamma = 0: pressure does not depend on e, so nothing moves; c = c0
     lmp.commands_string(f"""
         pair_style magi dimension 1 viscosity off wallheat {g1} 1.0 eps 0.01
-        pair_coeff 1 1 eos mie-gruneisen rho0 1.0 c0 1.0 s 1.5 gamma 0.0
+        pair_coeff 1 1 eos mie/gruneisen rho0 1.0 c0 1.0 s 1.5 gamma 0.0
         fix step all magi/leapfrog tstop {t_end}
         run 100000
     """)

@@ -71,7 +71,7 @@ def gas_wave_energy_error(cfl):
                 box=((0, n), (0, n), (0, n)))
     lmp.commands_string(f"""
         pair_style magi viscosity 0.5 1.0 0.1 wallheat 0.5 1.0
-        pair_coeff 1 1 eos ideal-gas 1.6667
+        pair_coeff 1 1 eos ideal/gas 1.6667
         fix step all magi/leapfrog cfl {cfl} tstop 20.0
         compute g all magi/global
         thermo_style custom step time c_g[3]
@@ -147,7 +147,7 @@ def test_uniaxial_strain_yields_at_y0():
                 box=((0, n), (0, n), (0, n)))
     lmp.commands_string(f"""
         pair_style magi viscosity off
-        pair_coeff 1 1 eos linear rho0 1.0 c0 1.0 strength elastic-plastic shear {G} yield {Y}
+        pair_coeff 1 1 eos linear rho0 1.0 c0 1.0 strength elastic/plastic shear {G} yield {Y}
         fix squeeze all deform 1 x erate {rate} remap v
         fix step all magi/leapfrog cfl 0.3 tstop 2.0
         run 100
@@ -172,7 +172,7 @@ def test_uniaxial_strain_yields_at_y0():
 
 # ---------------------------------------------------------------- mirrors, MPI, restart
 
-BLAST_MATERIAL = "eos mie-gruneisen rho0 1.0 c0 1.0 s 1.5 gamma 1.5 strength elastic-plastic shear 0.3 yield 0.05"
+BLAST_MATERIAL = "eos mie/gruneisen rho0 1.0 c0 1.0 s 1.5 gamma 1.5 strength elastic/plastic shear 0.3 yield 0.05"
 
 
 def blast_2d(full: bool, n=10, dx=1.0):
@@ -210,7 +210,7 @@ def load_blast(lmp, full, pair=""):
     lmp.commands_string(blast_commands(full, pair))
 
 
-@pytest.mark.parametrize("pair", ["", "artificial-stress 0.5 4"])
+@pytest.mark.parametrize("pair", ["", "artificial/stress 0.5 4"])
 def test_quarter_with_two_mirror_planes_equals_full_domain(pair):
     # with the artificial stress too: an image carries its particle's R
     # reflected as S is
@@ -326,7 +326,7 @@ def small_set(lmp):
                 mass=1.0, rho=1.0, e=1.0, h=1.0, box=((0, 3), (0, 3), (0, 3)))
 
 
-GAS = "pair_coeff * * eos ideal-gas 1.4\n"
+GAS = "pair_coeff * * eos ideal/gas 1.4\n"
 BAD_SOLVER_INPUT = [
     ("pair_style magi bogus 1", r"unknown keyword bogus"),
     ("pair_style magi density cheese", r"unknown density form cheese"),
@@ -339,32 +339,32 @@ BAD_SOLVER_INPUT = [
     ("pair_style magi wallheat 0.5 1 eps 0", r"wallheat eps = 0 must be > 0"),
     ("pair_style magi\n" + GAS + "fix s all magi/leapfrog wallheat 0.5 1.0",
      r"wallheat goes on pair_style magi: pair_style magi ... wallheat G1 G2"),
-    ("pair_style magi artificial-stress 0.3", r"artificial-stress needs eps n, or off"),
-    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson-cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
-     "tmelt 2 troom 1 cv 1", r"strength johnson-cook needs epsdot0"),
-    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson-cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
+    ("pair_style magi artificial/stress 0.3", r"artificial/stress needs eps n, or off"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson/cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
+     "tmelt 2 troom 1 cv 1", r"strength johnson/cook needs epsdot0"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson/cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
      "tmelt 1 troom 1 cv 1 epsdot0 1", r"tmelt = 1 must be above troom = 1"),
-    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson-cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
-     "tmelt 2 troom 1 cv 1 epsdot0 1 d 3", r"unknown johnson-cook parameter d"),
-    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson-cook shear 1 a 0 b 1 n 0.3 c 0.1 m 1 "
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson/cook shear 1 a 1 b 1 n 0.3 c 0.1 m 1 "
+     "tmelt 2 troom 1 cv 1 epsdot0 1 d 3", r"unknown johnson/cook parameter d"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength johnson/cook shear 1 a 0 b 1 n 0.3 c 0.1 m 1 "
      "tmelt 2 troom 1 cv 1 epsdot0 1", r"a = 0 must be > 0"),
-    ("pair_style magi artificial-stress 0 4", r"artificial-stress eps = 0 must be in \(0, 1\]"),
-    ("pair_style magi artificial-stress 0.3 0", r"artificial-stress n = 0 must be an integer in 1..12"),
-    ("pair_style magi artificial-stress 0.3 2.5", r"Expected integer parameter"),
-    ("pair_style magi\npair_coeff 1 2 eos ideal-gas 1.4", r"materials are per atom type"),
-    ("pair_style magi\npair_coeff * * eos ideal-gas 1.0", r"gamma = 1 must be > 1"),
-    ("pair_style magi\npair_coeff * * eos ideal-gas", r"missing value for ideal-gas gamma"),
+    ("pair_style magi artificial/stress 0 4", r"artificial/stress eps = 0 must be in \(0, 1\]"),
+    ("pair_style magi artificial/stress 0.3 0", r"artificial/stress n = 0 must be an integer in 1..12"),
+    ("pair_style magi artificial/stress 0.3 2.5", r"Expected integer parameter"),
+    ("pair_style magi\npair_coeff 1 2 eos ideal/gas 1.4", r"materials are per atom type"),
+    ("pair_style magi\npair_coeff * * eos ideal/gas 1.0", r"gamma = 1 must be > 1"),
+    ("pair_style magi\npair_coeff * * eos ideal/gas", r"missing value for ideal/gas gamma"),
     ("pair_style magi\npair_coeff * * eos steam", r"unknown eos steam"),
-    ("pair_style magi\npair_coeff * * eos mie-gruneisen rho0 -1 c0 1 s 1 gamma 1", r"rho0 = -1 must be > 0"),
-    ("pair_style magi\npair_coeff * * eos mie-gruneisen rho0 1 c0 0 s 1 gamma 1", r"c0 = 0 must be > 0"),
-    ("pair_style magi\npair_coeff * * eos mie-gruneisen rho0 1 c0 1 s 1", r"needs gamma"),
-    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength elastic-plastic shear 1 yield 0",
+    ("pair_style magi\npair_coeff * * eos mie/gruneisen rho0 -1 c0 1 s 1 gamma 1", r"rho0 = -1 must be > 0"),
+    ("pair_style magi\npair_coeff * * eos mie/gruneisen rho0 1 c0 0 s 1 gamma 1", r"c0 = 0 must be > 0"),
+    ("pair_style magi\npair_coeff * * eos mie/gruneisen rho0 1 c0 1 s 1", r"needs gamma"),
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength elastic/plastic shear 1 yield 0",
      r"yield = 0 must be > 0"),
-    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength elastic-plastic shear 1",
+    ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength elastic/plastic shear 1",
      r"needs yield"),
     ("pair_style magi\npair_coeff * * eos linear rho0 1 c0 1 strength putty", r"unknown strength putty"),
-    ("pair_style magi\npair_coeff * * h -1 eos ideal-gas 1.4", r"h = -1 must be > 0"),
-    ("pair_style magi\npair_coeff 1 1 eos ideal-gas 1.4\nrun 0", r"atom type 2 has 1 atoms but no pair_coeff"),
+    ("pair_style magi\npair_coeff * * h -1 eos ideal/gas 1.4", r"h = -1 must be > 0"),
+    ("pair_style magi\npair_coeff 1 1 eos ideal/gas 1.4\nrun 0", r"atom type 2 has 1 atoms but no pair_coeff"),
     ("pair_style magi\n" + GAS + "fix s all magi/leapfrog cfl 1.5", r"cfl = 1.5 must be in \(0, 1\]"),
     ("pair_style magi\n" + GAS + "fix s all magi/leapfrog cfl 0", r"cfl = 0 must be in \(0, 1\]"),
     ("pair_style magi\n" + GAS + "fix s all magi/leapfrog tstop -1", r"tstop = -1 must be > 0"),
@@ -391,7 +391,7 @@ def test_unsupported_units_error():
         create_atoms 1 single 1 1 1
         magi/set group all mass 1 rho 1 h 1
         pair_style magi
-        pair_coeff * * eos ideal-gas 1.4
+        pair_coeff * * eos ideal/gas 1.4
         run 0""")
     assert "units metal not supported" in err
 
@@ -462,7 +462,7 @@ def test_atoms_leaving_a_fixed_box_are_removed_and_counted():
                 mass=1.0, rho=1.0, e=0.01, h=1.0, v=v, box=((0, 4.5), (0, 4.0), (-0.5, 0.5)))
     lmp.commands_string("""
         pair_style magi
-        pair_coeff 1 1 eos ideal-gas 1.4
+        pair_coeff 1 1 eos ideal/gas 1.4
         fix step all magi/leapfrog dtmax 0.05
         run 40
     """)
@@ -484,7 +484,7 @@ def test_density_forms_agree_on_uniform_density():
                     box=((0, 8), (0, 8), (0, 8)))
         lmp.commands_string(f"""
             pair_style magi density {form}
-            pair_coeff 1 1 eos ideal-gas 1.6667
+            pair_coeff 1 1 eos ideal/gas 1.6667
             fix step all magi/leapfrog scheme report
             run {nsteps}
         """)
@@ -512,7 +512,7 @@ def cold_implosion_energy_error(signal):
                 mass=1.0, rho=1.0, e=0.0, h=1.0, v=v, box=((0, 32), (0, 32), (-0.5, 0.5)))
     lmp.commands_string(f"""
         pair_style magi wallheat 0.5 1.0
-        pair_coeff 1 1 eos ideal-gas 1.6666667
+        pair_coeff 1 1 eos ideal/gas 1.6666667
         fix walls all magi/mirror xlo EDGE ylo EDGE
         fix step all magi/leapfrog cfl 0.3 signal {signal} tstop 6.0
         compute g all magi/global

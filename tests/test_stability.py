@@ -67,7 +67,7 @@ def test_only_two_particles_at_one_position():
             create_atoms 1 single 0.1 0.2 0.3 units box
             magi/set group all mass 1.0 rho 1.0 e 2.5 h 1.0
             pair_style magi
-            pair_coeff 1 1 eos ideal-gas 1.4
+            pair_coeff 1 1 eos ideal/gas 1.4
             fix step all magi/leapfrog tstop 5.0 account no
             run 1000
         """)
@@ -137,12 +137,12 @@ def test_tension_instability_at_h_1p2_dx_and_its_cure_at_2_dx():
 
 
 def test_artificial_stress_cures_the_tensile_instability_at_h_1p2_dx():
-    # the same bar at h = 1.2 dx with pair_style magi artificial-stress 1.0 4
+    # the same bar at h = 1.2 dx with pair_style magi artificial/stress 1.0 4
     # (Gray, Monaghan and Swift 2001) and cfl 0.15: no pairing (nearest
     # neighbour >= 0.7 dx; 0.83 here), energy within its bound, and the bar
     # springs back past its rest length. (Their eps 0.3 is not enough for this bar;
     # eps 1 at cfl 0.3 leaves the energy bound: docs/stability.md.)
-    r = tension(1.2, pair="artificial-stress 1.0 4", cfl=0.15)
+    r = tension(1.2, pair="artificial/stress 1.0 4", cfl=0.15)
     assert r["finite"] and r["bad_atom"] is None and r["momentum_drift"] < 1e-10, r
     assert r["outcome"] == "completed" and abs(r["energy_drift"]) < 1e-3, r
     assert r["nn_min"] > 0.7, r
@@ -253,7 +253,7 @@ def test_artificial_stress_comes_back_from_a_restart_file(tmp_path):
     # that reads one (and re-issues only the fix) keeps the artificial
     # stress (the scene account names it) and continues the run exactly as
     # the uninterrupted one
-    bar = stability.BAR.format(nx=8, ny=3, xc=4.0, h=1.2, v=0.2, G=0.5, pair="artificial-stress 1.0 4",
+    bar = stability.BAR.format(nx=8, ny=3, xc=4.0, h=1.2, v=0.2, G=0.5, pair="artificial/stress 1.0 4",
                                skin=0.36, T=100.0, dtmin=1e-6, cfl=0.15).replace(" account no", "")
     final = "write_dump all custom dump.final id x y z vx vy vz modify sort id format float %.17g\n"
     (tmp_path / "a").mkdir()

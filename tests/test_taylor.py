@@ -60,4 +60,4 @@ def test_taylor_johnson_cook_reduced(tmp_path):
     assert m["epsp_max"] > 0.5, m
     assert m["L_over_L0"] == pytest.approx(taylor.EXPERIMENT["L_over_L0"], rel=0.05), m
     log = (tmp_path / "log.taylor.lammps").read_text()
-    assert "johnson-cook" in log, "the account names the strength model"
+    assert "johnson/cook" in log, "the account names the strength model"

@@ -20,7 +20,7 @@ magi/set group all mass 1.0 rho 1.0 e 1.0 h 1.2
 group one id 100
 magi/set group one e -0.5
 pair_style magi
-pair_coeff 1 1 eos ideal-gas 1.4
+pair_coeff 1 1 eos ideal/gas 1.4
 fix step all magi/leapfrog cfl 0.3
 run 5
 """

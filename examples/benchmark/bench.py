@@ -72,7 +72,7 @@ GAS_MAGI = GAS_LATTICE.format(style="atom_style magi\natom_modify map array") + 
 magi/set type 1 mass 1.0 rho 1.0 e 2.5 h 2.0
 magi/set type 2 mass 0.25 rho 0.25 e 2.5 h 2.0
 pair_style magi density continuity viscosity 0.75 0.0 0.1
-pair_coeff * * eos ideal-gas 1.4
+pair_coeff * * eos ideal/gas 1.4
 fix 1 all setforce NULL 0.0 0.0
 fix step all magi/leapfrog cfl 0.3 dtmax 0.05
 """
@@ -117,10 +117,10 @@ timestep 1e-8
 def solid_magi(support, strength=True, viscosity=True, wallheat=False, astress=False):
     d = support * 0.00038
     visc = "viscosity 0.5 1.0 0.1" if viscosity else "viscosity off"
-    st = IRON.strength("elastic-plastic" if strength else "none")
+    st = IRON.strength("elastic/plastic" if strength else "none")
     heat = "wallheat 0.5 1.0" if wallheat else ""
     if astress:
-        visc += " artificial-stress 1.0 4"
+        visc += " artificial/stress 1.0 4"
     return ROD.format(style="atom_style magi", skin=0.1 * d) + f"""
 magi/set group all mass {IRON.rho0 * 0.00038 ** 3} rho {num(IRON.rho0)} e 0 h {d / 2}
 pair_style magi density continuity {visc} {heat}

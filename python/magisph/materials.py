@@ -42,7 +42,7 @@ def num(value: float) -> str:
 
 @dataclass(frozen=True)
 class JohnsonCook:
-    """Johnson-Cook flow stress (pair_coeff ... strength johnson-cook)."""
+    """Johnson-Cook flow stress (pair_coeff ... strength johnson/cook)."""
 
     a: float
     b: float
@@ -77,26 +77,26 @@ class Material:
     source: str = field(default="", compare=False)
 
     def eos(self, kind: str | None = None, gamma: float | None = None) -> str:
-        """The eos part of a pair_coeff line: mie-gruneisen where s is
+        """The eos part of a pair_coeff line: mie/gruneisen where s is
         known (gamma overrides gamma0), else linear."""
-        kind = kind or ("mie-gruneisen" if self.s is not None else "linear")
+        kind = kind or ("mie/gruneisen" if self.s is not None else "linear")
         if kind == "linear":
             return f"eos linear rho0 {num(self.rho0)} c0 {num(self.c0)}"
         g = self.gamma0 if gamma is None else gamma
-        return f"eos mie-gruneisen rho0 {num(self.rho0)} c0 {num(self.c0)} s {num(self.s)} gamma {num(g)}"
+        return f"eos mie/gruneisen rho0 {num(self.rho0)} c0 {num(self.c0)} s {num(self.s)} gamma {num(g)}"
 
-    def strength(self, kind: str = "elastic-plastic", yield_stress: float | None = None) -> str:
+    def strength(self, kind: str = "elastic/plastic", yield_stress: float | None = None) -> str:
         """The strength part of a pair_coeff line."""
         if kind == "none":
             return "strength none"
         if kind == "elastic":
             return f"strength elastic shear {num(self.G)}"
-        if kind == "johnson-cook":
-            return f"strength johnson-cook shear {num(self.G)} {self.johnson_cook.args()}"
+        if kind == "johnson/cook":
+            return f"strength johnson/cook shear {num(self.G)} {self.johnson_cook.args()}"
         y = self.Y0 if yield_stress is None else yield_stress
-        return f"strength elastic-plastic shear {num(self.G)} yield {num(y)}"
+        return f"strength elastic/plastic shear {num(self.G)} yield {num(y)}"
 
-    def pair_coeff(self, gamma: float | None = None, strength: str = "elastic-plastic") -> str:
+    def pair_coeff(self, gamma: float | None = None, strength: str = "elastic/plastic") -> str:
         """eos and strength of pair_coeff I I for pair_style magi."""
         return f"{self.eos(gamma=gamma)} {self.strength(strength)}"
 

@@ -88,11 +88,11 @@ neigh_modify every 1 delay 0 check yes
 fix step all magi/leapfrog cfl {cfl} tstop {T} dtmin {dtmin} account no
 """
 
-GAS = {"rho": 1.0, "e": 2.5, "eos": "ideal-gas 1.4", "pair": ""}          # p = 1, c = 1.18
+GAS = {"rho": 1.0, "e": 2.5, "eos": "ideal/gas 1.4", "pair": ""}          # p = 1, c = 1.18
 # linear EOS, c0 = 1, compressed 10 %: P = 0.1, elastic-plastic
 # (the energy drift of this scene is relative to its stored elastic energy,
 # M c0^2 (ln 1.1 + 1/1.1 - 1) = 0.0044 M: its total energy is 0)
-SOLID = {"rho": 1.1, "e": 0.0, "eos": "linear rho0 1.0 c0 1.0 strength elastic-plastic shear 0.5 yield 0.05",
+SOLID = {"rho": 1.1, "e": 0.0, "eos": "linear rho0 1.0 c0 1.0 strength elastic/plastic shear 0.5 yield 0.05",
          "pair": ""}
 
 # the free elastic bar of the tension scenes (each sets hfac = h/dx)
@@ -185,12 +185,12 @@ SCENES = {
     "tension_h15": dict(TENSION, hfac=1.5),
     "tension_h2": dict(TENSION, hfac=2.0),
     # the cure at the resolution that failed: Gray, Monaghan and Swift's
-    # artificial stress (pair_style magi artificial-stress eps n). Their
+    # artificial stress (pair_style magi artificial/stress eps n). Their
     # eps 0.3 is not enough here; eps 1 is, with half the time step
-    "tension_as03": dict(TENSION, hfac=1.2, pair="artificial-stress 0.3 4"),
-    "tension_as": dict(TENSION, hfac=1.2, pair="artificial-stress 1.0 4"),
-    "tension_as_cfl": dict(TENSION, hfac=1.2, pair="artificial-stress 1.0 4", cfl=0.15),
-    "tension_h1_as_cfl": dict(TENSION, hfac=1.0, pair="artificial-stress 1.0 4", cfl=0.15),
+    "tension_as03": dict(TENSION, hfac=1.2, pair="artificial/stress 0.3 4"),
+    "tension_as": dict(TENSION, hfac=1.2, pair="artificial/stress 1.0 4"),
+    "tension_as_cfl": dict(TENSION, hfac=1.2, pair="artificial/stress 1.0 4", cfl=0.15),
+    "tension_h1_as_cfl": dict(TENSION, hfac=1.0, pair="artificial/stress 1.0 4", cfl=0.15),
     # two particles at the same position: one extra atom on a lattice site of
     # a periodic gas block at rest (p = 1); the pair has no force between
     # them (grad W = 0 at r = 0) and the same acceleration, so it stays one
@@ -243,7 +243,7 @@ def build_tube(lmp, spec, n=400):
         lmp.command(f"magi/set group right mass {rho_r * dx} rho {rho_r} e {p_r / ((g - 1) * rho_r)}")
     lmp.commands_string(f"""
         pair_style magi dimension 1 density continuity viscosity 1.0 2.0 0.1
-        pair_coeff 1 1 eos ideal-gas {g}
+        pair_coeff 1 1 eos ideal/gas {g}
         fix step all magi/leapfrog cfl 0.3 signal viscous tstop {spec["T"]} dtmin 1e-12 account no
     """)
     lmp.commands_string(TAIL)
