@@ -324,9 +324,9 @@ def taylor_figure(png, m: dict, last: dict, smd: dict | None, th: dict, sth: dic
     fig.colorbar(sc, ax=axes[:panels], label="equivalent plastic strain (-)", shrink=0.8)
     ax = axes[-1]
     if th:
-        ax.plot(1e6 * th["Time"], (th["v_zmax"] + 0.5 * dx) / L0, label="pair magi")
+        ax.plot(1e6 * th["Time"], (th["zmax"] + 0.5 * dx) / L0, label="pair magi")
     if smd is not None and sth:
-        ax.plot(1e6 * sth["Time"], (sth["v_zmax"] + 0.5 * dx) / m["smd_L0"], "--", label="pair smd/ulsph")
+        ax.plot(1e6 * sth["Time"], (sth["zmax"] + 0.5 * dx) / m["smd_L0"], "--", label="pair smd/ulsph")
     ax.axhline(experiment["L_over_L0"], color="r", lw=0.8, ls="--", label="experiment")
     ax.axhline(report["L_over_L0"], color="gray", lw=0.8, ls=":", label="report (MAGI 1993)")
     ax.set_xlabel("time (µs)")

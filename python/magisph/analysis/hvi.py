@@ -198,8 +198,9 @@ def read_history(path) -> dict:
     return {name: a[:, k] for k, name in enumerate(HISTORY_COLUMNS[:a.shape[1]])}
 
 
-DUMP_COLUMNS = ("c_q[1]", "c_q[2]", "c_m[1]", "c_m[2]")
-DUMP_NAMES = ("rho", "e", "p", "epsp")
+# the dump_modify colname names of in.hvi
+DUMP_COLUMNS = ("rho", "e", "p", "epsp")
+DUMP_NAMES = DUMP_COLUMNS
 
 
 def read_frames(path):

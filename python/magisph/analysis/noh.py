@@ -91,7 +91,7 @@ def analyze(case: str, outdir, info: dict, dim: int) -> dict:
     Figure 1 (density of every particle against radius, with the exact curve)."""
     outdir = Path(outdir)
     variables = info["variables"]
-    data = io.read_particles(outdir / f"dump.{case}.final", ("c_q[1]", "c_q[2]"), ("rho", "e"))
+    data = io.read_particles(outdir / f"dump.{case}.final", ("rho", "e"))
     r = np.linalg.norm(data["x"][:, :dim], axis=1)
     t = float(variables["T"])
     h = float(variables["hfac"]) * float(variables["dx"])

@@ -68,10 +68,10 @@ def load(dump: Path, stock: bool, gamma: float = 1.4) -> dict:
     in.*_magi (rho, e per mass) or in.*_stock (LAMMPS SPH's esph is internal
     energy per particle: divided by the particle's mass)."""
     if stock:
-        d = io.read_particles(dump, columns=("mass", "c_rhoatom", "c_ieatom"), names=("mass", "rho", "esph"))
+        d = io.read_particles(dump, columns=("mass", "rho", "esph"))
         e = d["esph"] / d["mass"]
     else:
-        d = io.read_particles(dump, columns=("mass", "c_q[1]", "c_q[2]"), names=("mass", "rho", "e"))
+        d = io.read_particles(dump, columns=("mass", "rho", "e"))
         e = d["e"]
     return {"x": d["x"][:, 0].astype(float), "rho": d["rho"], "u": d["v"][:, 0].astype(float),
             "p": (gamma - 1.0) * d["rho"] * e, "e": e, "type": d["type"]}

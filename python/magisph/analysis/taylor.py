@@ -60,25 +60,25 @@ def analyze(case: str, outdir, info: dict) -> dict:
     outdir = Path(outdir)
     v = info["variables"]
     dx = float(v["dx"])
-    cols = ("c_q[1]", "c_q[4]")
-    first = io.read_particles(outdir / "dump.taylor.0", cols, ("rho", "epsp"))
-    last = io.read_particles(outdir / "dump.taylor.final", cols, ("rho", "epsp"))
+    cols = ("rho", "epsp")    # the dump_modify colname names of in.taylor
+    first = io.read_particles(outdir / "dump.taylor.0", cols)
+    last = io.read_particles(outdir / "dump.taylor.final", cols)
     runs = info.get("runs", {})
     log = outdir / runs.get("in.taylor", {}).get("log", "log.taylor.lammps")
     th = io.read_thermo(log) if log.exists() else {}
-    m = _style_metrics("", first["x"], last["x"], dx, th, "c_g[1]", ["c_g[2]"])
+    m = _style_metrics("", first["x"], last["x"], dx, th, "ke", ["ie"])
     m["epsp_max"] = float(last["epsp"].max())
     m["reference_experiment"] = EXPERIMENT
     m["reference_report"] = REPORT
 
     smd = None
     if (outdir / "dump.taylor_smd.final").exists():
-        scols = ("c_rho", "c_epsp")
-        s0 = io.read_particles(outdir / "dump.taylor_smd.0", scols, ("rho", "epsp"))
-        s1 = io.read_particles(outdir / "dump.taylor_smd.final", scols, ("rho", "epsp"))
+        scols = ("rho", "epsp")
+        s0 = io.read_particles(outdir / "dump.taylor_smd.0", scols)
+        s1 = io.read_particles(outdir / "dump.taylor_smd.final", scols)
         slog = outdir / runs.get("in.taylor_smd", {}).get("log", "log.taylor_smd.lammps")
         sth = io.read_thermo(slog) if slog.exists() else {}
-        m.update(_style_metrics("smd_", s0["x"], s1["x"], dx, sth, "KinEng", ["c_sumeint"]))
+        m.update(_style_metrics("smd_", s0["x"], s1["x"], dx, sth, "KinEng", ["ie"]))
         m["smd_epsp_max"] = float(s1["epsp"].max())
         if "in.taylor_smd" in runs:
             m["smd_natoms"] = runs["in.taylor_smd"]["natoms"]
