@@ -103,3 +103,64 @@ def test_log_keeps_rows_with_nan_and_ends_blocks(tmp_path):
     assert LogFile(str(log)).runs[0]["Step"] == [0.0]       # why magisph.io has its own parser
     assert list(io.read_thermo(log)["Time"]) == [0.0, 0.1, 0.2, 0.2]
     assert io.cpu_seconds(log) == pytest.approx(0.5 * 2 * 0.99)
+
+
+def test_named_columns_time_and_totals_read_back(tmp_path):
+    """The examples' output form (issue 14, item 5): dump columns renamed by
+    dump_modify colname, the simulated time in every frame (time yes),
+    thermo columns renamed by thermo_modify colname with global totals
+    (norm no; in lj units norm yes would print them divided by the 64
+    atoms). The names read back as written, the values as float64, the
+    time as the run's, and the thermo total energy is the instance's
+    sum of m (v^2/2 + e)."""
+    dump, log = tmp_path / "dump.t", tmp_path / "log.t"
+    lmp = env.lammps_instance()
+    try:
+        lmp.command(f"log {log}")
+        lmp.commands_string(scenes.header(boundary="p p p") + """
+            lattice sc 1.0 origin 0.5 0.5 0.5
+            region box block 0 4 0 4 0 4 units box
+            create_box 1 box
+            create_atoms 1 box
+            magi/set group all mass 1.0 rho 1.0 e 1.0 h 1.2
+            velocity all create 0.1 4928459 dist gaussian
+            pair_style magi
+            pair_coeff 1 1 eos ideal/gas 1.4
+            fix step all magi/leapfrog cfl 0.3 account no
+            compute q all property/atom rho e
+            compute g all magi/global
+            thermo_style custom step time dt c_g[1] c_g[3]
+            thermo_modify norm no colname c_g[1] ke colname c_g[3] etot
+            thermo 1
+        """)
+        lmp.commands_string(f"""
+            dump d all custom 3 {dump} id type x y z vx vy vz c_q[1] c_q[2]
+            dump_modify d time yes sort id format float %.17g colname c_q[1] rho colname c_q[2] e
+            run 3
+        """)
+        n = lmp.extract_global("nlocal")
+        order = np.argsort(np.array(lmp.numpy.extract_atom("id")[:n]))
+        v = np.array(lmp.numpy.extract_atom("v")[:n])[order]
+        m = np.array(lmp.numpy.extract_atom("rmass")[:n])[order]
+        e = np.array(extract_atom(lmp, "e"))[order]
+        t_end = lmp.get_thermo("time")
+        lmp.command("undump d")
+        lmp.command("log none")
+    finally:
+        lmp.close()
+
+    frames = io.read_dump_frames(dump)
+    assert [f.step for f in frames] == [0, 3]
+    assert frames[0].time == 0.0 and frames[1].time == pytest.approx(t_end, rel=1e-15) and t_end > 0
+    last = frames[1]
+    assert last.names == ["id", "type", "x", "y", "z", "vx", "vy", "vz", "rho", "e"]
+    assert last.table.dtype == np.float64 and last["e"].dtype == np.float64
+    p = io.particles(last, ("rho", "e"))
+    assert p["time"] == last.time
+    assert np.array_equal(p["v"], v) and np.array_equal(p["e"], e)
+
+    block = io.read_log(log)[-1]
+    assert list(block) == ["Step", "Time", "Dt", "ke", "etot"]
+    etot = float(np.sum(m * (0.5 * np.sum(v * v, axis=1) + e)))
+    assert etot > 60.0                                  # 64 atoms of e = 1: a total, not per atom
+    assert block["etot"][-1] == pytest.approx(etot, rel=1e-5)     # thermo prints 6 digits

@@ -5,7 +5,10 @@
   number of frames: :func:`read_dump` (one frame), :func:`read_dump_frames`,
   :func:`iter_dump`; each :class:`Frame` holds the timestep (and time), the
   box and every column as a float64 array keyed by its name in the
-  ``ITEM: ATOMS`` line. :func:`dump_array` gives the frame as one 2-D array
+  ``ITEM: ATOMS`` line (the ``dump_modify colname`` name where the
+  examples set one: rho, e, p, epsp). MDAnalysis's LAMMPS dump reader
+  does not read ``time yes`` dumps, guesses masses and stores float32:
+  the reason for this one. :func:`dump_array` gives the frame as one 2-D array
   (rows sorted by atom ID), :func:`particles` the positions, velocities,
   IDs, types and chosen columns that the analyses use.
 * LAMMPS logs: the thermo blocks (``thermo_style`` one-line output),
