@@ -14,9 +14,10 @@ types: ideal-gas; mie-gruneisen with elastic-plastic; linear with
 johnson-cook; linear with elastic and a per-type h; pair_style magi
 artificial-stress 0.3 4; 2 steps run, so the state is not the lattice's).
 Here it is read by this plugin, and the forces, rates, pressures and sound
-speeds of its first force evaluation must be those of the same state with
-the materials given again by pair_coeff in the new names, bit for bit (the
-same state, the same code, the same summation order).
+speeds of its first force evaluation and of one step on must be those of
+the same state with the materials given again by pair_coeff in the new
+names, bit for bit (the same state, the same code, the same summation
+order).
 """
 
 from __future__ import annotations
@@ -43,27 +44,28 @@ FIELDS = "p cs drho de"
 
 
 def evaluate(tmp_path: Path, name: str, coeffs: str):
-    """Read the old restart, optionally give the materials again, run 0
-    (one force evaluation), dump forces and per-atom fields; the frame and
-    the run's output."""
+    """Read the old restart, optionally give the materials again, run 1
+    (the fix keeps its restart ID), dump forces and per-atom fields at
+    steps 2 and 3; the frames and the run's output (with the scene
+    account)."""
     out = tmp_path / name
     out.mkdir()
     script = f"""
 read_restart {RESTART}
 {coeffs}
 compute f all property/atom {FIELDS}
-fix step all magi/leapfrog
+fix int all magi/leapfrog
 dump d all custom 1 state.dump {COLUMNS}
 dump_modify d sort id format float %.17g
-run 0
+run 1
 """
     proc = run_lmp(script, out)
-    return io.read_dump(out / "state.dump"), proc.stdout
+    return io.read_dump_frames(out / "state.dump"), proc.stdout
 
 
 def test_old_names_restart_reads_as_the_new_names(tmp_path):
     assert RESTART.stat().st_size < 20000, "the fixture stays small"
-    old, log = evaluate(tmp_path, "restart", "")
+    olds, log = evaluate(tmp_path, "restart", "")
     # the scene account names the materials in the new names
     for line in ("type 1: eos ideal/gas gamma 1.4, strength none",
                  "type 2: eos mie/gruneisen rho0 1 c0 1 s 1.5 gamma 2, strength elastic/plastic shear 0.5 yield 0.05",
@@ -72,17 +74,19 @@ def test_old_names_restart_reads_as_the_new_names(tmp_path):
                  "type 4: eos linear rho0 1 c0 1, strength elastic shear 0.4, h 1.2",
                  "artificial stress: eps 0.3 n 4"):
         assert line in log, log[-3000:]
-    assert old.step == 2 and old.natoms == 28
+    assert [f.step for f in olds] == [2, 3] and olds[0].natoms == 28
+    old = olds[0]
     assert sorted(set(old["type"].astype(int))) == [1, 2, 3, 4]
 
-    new, _ = evaluate(tmp_path, "new", NEW_COEFFS)
-    assert old.names == new.names
-    np.testing.assert_array_equal(bits(old.table), bits(new.table))
+    news, _ = evaluate(tmp_path, "new", NEW_COEFFS)
+    for old_frame, new_frame in zip(olds, news, strict=True):
+        assert old_frame.names == new_frame.names
+        np.testing.assert_array_equal(bits(old_frame.table), bits(new_frame.table))
     # the state is not trivial: pressures and forces differ between types
     assert np.ptp(old["c_f[1]"]) > 0 and np.abs(old["fz"]).max() > 0
 
     # and the comparison can fail: another gamma for the gas changes its
     # pressure (p = (gamma - 1) rho e)
-    other, _ = evaluate(tmp_path, "other", NEW_COEFFS.replace("ideal/gas 1.4", "ideal/gas 1.6"))
+    other = evaluate(tmp_path, "other", NEW_COEFFS.replace("ideal/gas 1.4", "ideal/gas 1.6"))[0][0]
     gas = old["type"] == 1
     np.testing.assert_allclose(other["c_f[1]"][gas], old["c_f[1]"][gas] * 0.6 / 0.4, rtol=1e-14)

@@ -23,7 +23,7 @@ region hot block 2 4 2 4 2 4 units box
 group hot region hot
 magi/set group hot e 10.0
 pair_style magi
-pair_coeff 1 1 eos ideal-gas 1.4
+pair_coeff 1 1 eos ideal/gas 1.4
 """
 THERMO = "thermo_style custom step time dt cpuremain ke\nthermo 10\n"
 GRAVITY = "fix fall all gravity 2.0 vector 1 0 0\n"
