@@ -6,7 +6,9 @@ Convention (README, Styles): a code block of a page in docs/ fenced as
 is syntax or a fragment. Each complete script runs here as written, in a
 fresh directory with the plugin auto-loaded (LAMMPS_PLUGIN_PATH), and must
 finish its run with no error, no warning and no dangerous neighbor-list
-build (a skin too short for the motion: pairs may have been missed). Its
+build (a skin shorter than twice a step's motion: with checks every step
+no pair is missed, but the lists are rebuilt every step; with checks less
+often pairs would be missed). Its
 thermo columns and dump columns are read back with magisph.io: Step and
 Time first, every compute, fix and variable column named (no c_, f_ or v_
 left), every dump frame with its time.
