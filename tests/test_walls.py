@@ -40,7 +40,7 @@ create_atoms 1 region gas
 magi/set group all mass 1.0 rho 1.0 e 1.0 h 1.3
 velocity all set -0.5 0.0 0.0 units box
 pair_style magi
-pair_coeff 1 1 eos ideal-gas 1.4
+pair_coeff 1 1 eos ideal/gas 1.4
 """
 
 
@@ -117,7 +117,7 @@ def piston(cfl, tstop, order="mirror first"):
                 box=((0.0, n), (-1.0, 1.0), (-0.5, 0.5)))
     mirror = f"fix w all magi/mirror xlo 0.0 vel {W}\n"
     step = f"fix step all magi/leapfrog cfl {cfl} tstop {tstop}\n"
-    lmp.commands_string("pair_style magi dimension 1\npair_coeff 1 1 eos ideal-gas 1.4\n"
+    lmp.commands_string("pair_style magi dimension 1\npair_coeff 1 1 eos ideal/gas 1.4\n"
                         + (mirror + step if order == "mirror first" else step + mirror))
     e0 = energy_momentum(lmp, wall=False)[0]
     lmp.command("run 100000")
@@ -170,7 +170,7 @@ def test_moving_plane_restart_continues(tmp_path):
     n = 60
     x = np.zeros((n, 3))
     x[:, 0] = np.arange(n) + 0.5
-    body = ("pair_style magi dimension 1\npair_coeff 1 1 eos ideal-gas 1.4\n"
+    body = ("pair_style magi dimension 1\npair_coeff 1 1 eos ideal/gas 1.4\n"
             f"fix w all magi/mirror xlo 0.0 vel {W}\n")
     step = "fix step all magi/leapfrog cfl 0.3\n"
 
@@ -219,7 +219,7 @@ def oblique_impact(rotate):
     n = [float(c) for c in rot @ np.array([0.0, 1.0, 0.0])]
     lmp.commands_string(f"""
 pair_style magi
-pair_coeff 1 1 eos linear rho0 1.0 c0 1.0 strength elastic-plastic shear 0.5 yield 0.05
+pair_coeff 1 1 eos linear rho0 1.0 c0 1.0 strength elastic/plastic shear 0.5 yield 0.05
 fix w all magi/mirror plane 0 0 0 {n[0]!r} {n[1]!r} 0
 fix step all magi/leapfrog dtmax 0.05 tstop 6
 run 100000""")
