@@ -143,7 +143,11 @@ def module_assignments(path: Path, names) -> dict:
             name = node.targets[0].id
             if name in names:
                 code = compile(ast.Expression(node.value), str(path), "eval")
-                out[name] = eval(code, {"__builtins__": {"tuple": tuple, "dict": dict, "list": list}}, dict(out))
+                try:
+                    out[name] = eval(code, {"__builtins__": {"tuple": tuple, "dict": dict, "list": list}}, dict(out))
+                except NameError:
+                    # an expression that needs an import (FIELDS = io.ATOM_FIELDS): not a literal, skipped
+                    continue
     return out
 
 
