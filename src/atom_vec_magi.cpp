@@ -26,9 +26,20 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
 
   // The arrays are ours, not Atom's, so they are registered with Atom's
   // per-atom table; AtomVec's generic grow/copy/comm/restart/data machinery
-  // then handles them like built-in fields.
-  register_field("rho", &rho, Atom::DOUBLE, 0);
-  register_field("drho", &drho, Atom::DOUBLE, 0);
+  // then handles them like built-in fields. The four that mean what a stock
+  // name means (same quantity, same units) use the stock Atom member as
+  // storage, as atom_style sph does: Atom::extract, lmp.numpy.extract_atom,
+  // set sph/rho and the stock computes (sph/rho/atom, smd/plastic/strain,
+  // smd/plastic/strain/rate) then work on them. esph/desph (the SPH
+  // package's energy per particle, not per mass), cv (per particle, per
+  // energy/temperature) and vest (a full-step velocity estimate, where MAGI
+  // keeps the half-step one) mean other things and are not aliased
+  // (docs/atom_style_magi.md).
+  atom->rho_flag = 1;
+  atom->eff_plastic_strain_flag = 1;
+  atom->eff_plastic_strain_rate_flag = 1;
+  register_stock("rho", "rho", &rho);
+  register_stock("drho", "drho", &drho);
   register_field("e", &e, Atom::DOUBLE, 0);
   register_field("de", &de, Atom::DOUBLE, 0);
   register_field("h", &h, Atom::DOUBLE, 0);
@@ -47,7 +58,8 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
                  {"lxx", "lxy", "lxz", "lyx", "lyy", "lyz", "lzx", "lzy", "lzz"});
   register_field("p", &p, Atom::DOUBLE, 0);
   register_field("cs", &cs, Atom::DOUBLE, 0);
-  register_field("epsp", &epsp, Atom::DOUBLE, 0);
+  register_stock("epsp", "eff_plastic_strain", &epsp);
+  register_stock("epspdot", "eff_plastic_strain_rate", &epspdot);
   register_field("divv", &divv, Atom::DOUBLE, 0);
   register_field("active", &active, Atom::INT, 0);
 
@@ -55,24 +67,32 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   // read; per-step forward communication of the fields that change is left
   // to the pair style, which knows which physics is on. Rates are summed
   // over pairs, so ghost contributions come back by reverse communication.
-  fields_grow = {"rmass",     "magi_rho",   "magi_drho", "magi_e",  "magi_de",
-                 "magi_h",    "magi_s",     "magi_vhalf", "magi_rhoh", "magi_eh",
-                 "magi_sh",   "magi_vgrad", "magi_p",    "magi_cs", "magi_epsp",
-                 "magi_divv", "magi_active", "magi_voff", "magi_rhooff", "magi_eoff", "magi_soff", "magi_divvoff"};
+  fields_grow = {"rmass",     "rho",        "drho",       "magi_e",      "magi_de",
+                 "magi_h",    "magi_s",     "magi_vhalf", "magi_rhoh",   "magi_eh",
+                 "magi_sh",   "magi_vgrad", "magi_p",     "magi_cs",     "eff_plastic_strain",
+                 "magi_divv", "magi_active", "magi_voff", "magi_rhooff", "magi_eoff",
+                 "magi_soff", "magi_divvoff", "eff_plastic_strain_rate"};
   fields_copy = fields_grow;
   fields_comm = {};
   fields_comm_vel = {};
-  fields_reverse = {"magi_drho", "magi_de"};
-  fields_border = {"rmass", "magi_rho", "magi_e",  "magi_h",    "magi_s",
+  fields_reverse = {"drho", "magi_de"};
+  fields_border = {"rmass", "rho",    "magi_e",  "magi_h",    "magi_s",
                    "magi_p", "magi_cs",  "magi_divv", "magi_active"};
   fields_border_vel = fields_border;
   // restart files are written between steps, where the half-step values
-  // have no meaning; atoms that migrate mid-step carry them
-  fields_restart = {"rmass",     "magi_rho",    "magi_e",    "magi_h",     "magi_s",
-                    "magi_p",    "magi_cs",     "magi_epsp", "magi_divv",  "magi_active",
+  // have no meaning; atoms that migrate mid-step carry them. A restart
+  // file holds the fields in this order, by position, not by name: the
+  // order is that of the files already written (rho and epsp in their old
+  // places, under their stock names now). The plastic strain rate is not in
+  // it: it is an output of the last step, which nothing reads back (the
+  // Johnson-Cook return takes the rate of the step it solves), and adding
+  // it would make older restart files unreadable.
+  fields_restart = {"rmass",     "rho",         "magi_e",    "magi_h",     "magi_s",
+                    "magi_p",    "magi_cs",     "eff_plastic_strain", "magi_divv", "magi_active",
                     "magi_voff", "magi_rhooff", "magi_eoff", "magi_soff", "magi_divvoff"};
   fields_exchange = fields_restart;
-  fields_exchange.insert(fields_exchange.end(), {"magi_vhalf", "magi_rhoh", "magi_eh", "magi_sh"});
+  fields_exchange.insert(fields_exchange.end(), {"magi_vhalf", "magi_rhoh", "magi_eh", "magi_sh",
+                                                 "eff_plastic_strain_rate"});
   fields_create = fields_grow;
   // Data files hold the physical state; the integrator's half-step velocity,
   // the EOS outputs and the rates are derived when a run starts. read_data
@@ -82,7 +102,7 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   // stress travels on the Velocities line, as omega does for atom_style
   // sphere. Longest lines (10-digit IDs): Atoms 10 + type + 8 x 25 + 3 x 5
   // = 226 + type digits, Velocities 10 + 9 x 25 = 235.
-  fields_data_atom = {"id", "type", "rmass", "magi_rho", "magi_e", "magi_h", "magi_epsp", "x"};
+  fields_data_atom = {"id", "type", "rmass", "rho", "magi_e", "magi_h", "eff_plastic_strain", "x"};
   fields_data_vel = {"id", "v", "magi_s"};
 
   setup_fields();
@@ -94,7 +114,9 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
 AtomVecMagi::~AtomVecMagi()
 {
   // Atom::peratom outlives this style (e.g. after a new atom_style command):
-  // leave no entry pointing at storage that is about to go away.
+  // leave no entry pointing at storage that is about to go away. The stock
+  // entries point at Atom's own members (their f.address, in the storage,
+  // matches none): AtomVec's destructor frees those arrays, and nulls them.
   for (auto &item : atom->peratom)
     for (const auto &f : fields)
       if (item.address == f.address) item.address = nullptr;
@@ -120,6 +142,34 @@ void AtomVecMagi::register_field(const std::string &name, void *address, int dat
       found = true;
     }
   if (!found) atom->add_peratom(pname, address, datatype, cols);
+}
+
+/* ----------------------------------------------------------------------
+   a field in the stock Atom member of the stock name. Atom's constructor
+   registered that member in Atom::peratom already; AtomVec grows it (and
+   frees it in its destructor, nulling Atom's pointer), grow_pointers()
+   copies the pointer into the storage.
+------------------------------------------------------------------------- */
+
+void AtomVecMagi::register_stock(const std::string &name, const std::string &stock, void *address)
+{
+  bool found = false;
+  for (const auto &item : atom->peratom)
+    if (item.name == stock && item.datatype == Atom::DOUBLE && item.cols == 0) found = true;
+  if (!found)
+    error->all(FLERR, "atom_style magi: this LAMMPS has no per-atom field {} (needed for {})", stock,
+               name);
+  fields.push_back({name, stock, address, Atom::DOUBLE, 0, {}});
+}
+
+/* ---------------------------------------------------------------------- */
+
+void AtomVecMagi::grow_pointers()
+{
+  rho = atom->rho;
+  drho = atom->drho;
+  epsp = atom->eff_plastic_strain;
+  epspdot = atom->eff_plastic_strain_rate;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -172,7 +222,7 @@ std::string AtomVecMagi::check_value(const std::string &component, double value)
   if (!std::isfinite(value)) return "must be finite";
   if ((component == "rho" || component == "h" || component == "mass") && value <= 0.0)
     return "must be > 0";
-  if (component == "epsp" && value < 0.0) return "must be >= 0";
+  if ((component == "epsp" || component == "epspdot") && value < 0.0) return "must be >= 0";
   if (component == "active" && value != 0.0 && value != 1.0) return "must be 0 or 1";
   return {};
 }
@@ -209,7 +259,7 @@ void AtomVecMagi::data_atom_post(int ilocal)
   drho[ilocal] = de[ilocal] = 0.0;
   for (int k = 0; k < 9; ++k) vgrad[ilocal][k] = 0.0;
   vhalf[ilocal][0] = vhalf[ilocal][1] = vhalf[ilocal][2] = 0.0;
-  p[ilocal] = cs[ilocal] = divv[ilocal] = 0.0;
+  p[ilocal] = cs[ilocal] = divv[ilocal] = epspdot[ilocal] = 0.0;
   rhooff[ilocal] = eoff[ilocal] = divvoff[ilocal] = 0.0;
   for (int k = 0; k < 3; ++k) voff[ilocal][k] = 0.0;
   for (int k = 0; k < 6; ++k) soff[ilocal][k] = 0.0;
@@ -218,12 +268,13 @@ void AtomVecMagi::data_atom_post(int ilocal)
 
 /* ----------------------------------------------------------------------
    an atom read from a restart file: the fields the file does not hold
-   (rates, half-step values) start at zero, not at leftover memory
+   (rates, half-step values, the plastic strain rate) start at zero, not
+   at leftover memory
 ------------------------------------------------------------------------- */
 
 void AtomVecMagi::unpack_restart_init(int ilocal)
 {
-  drho[ilocal] = de[ilocal] = 0.0;
+  drho[ilocal] = de[ilocal] = epspdot[ilocal] = 0.0;
   for (int k = 0; k < 9; ++k) vgrad[ilocal][k] = 0.0;
   for (int k = 0; k < 3; ++k) vhalf[ilocal][k] = 0.0;
   rhoh[ilocal] = eh[ilocal] = 0.0;

@@ -16,9 +16,13 @@ namespace LAMMPS_NS {
 // The per-atom arrays live in a base that is constructed before and destroyed
 // after AtomVec, because AtomVec's destructor frees every grown array through
 // the addresses registered in Atom::peratom, which point into this struct.
+// Four fields are stored in LAMMPS's own Atom members instead, under the
+// stock names of the SPH and MACHDYN packages (rho, drho, eff_plastic_strain,
+// eff_plastic_strain_rate), so that stock commands and Atom::extract see
+// them; their pointers here are copies, re-read in grow_pointers().
 struct AtomVecMagiStorage {
-  double *rho = nullptr;      // mass density
-  double *drho = nullptr;     // d rho / dt (accumulated over pairs)
+  double *rho = nullptr;      // mass density (atom->rho)
+  double *drho = nullptr;     // d rho / dt (accumulated over pairs; atom->drho)
   double *e = nullptr;        // specific internal energy
   double *de = nullptr;       // d e / dt (accumulated over pairs)
   double *h = nullptr;        // smoothing length
@@ -38,7 +42,10 @@ struct AtomVecMagiStorage {
   double **vgrad = nullptr;   // velocity gradient L^ab = dv^a/dx^b, row major
   double *p = nullptr;        // pressure from the equation of state
   double *cs = nullptr;       // sound speed (bulk, plus elastic for solids)
-  double *epsp = nullptr;     // equivalent plastic strain
+  double *epsp = nullptr;     // equivalent plastic strain (atom->eff_plastic_strain)
+  // its rate over the last step, d epsp / dt of the booked plastic return
+  // (atom->eff_plastic_strain_rate)
+  double *epspdot = nullptr;
   double *divv = nullptr;     // velocity divergence of the last force evaluation
   int *active = nullptr;      // activity flag (1 = integrated)
 };
@@ -53,7 +60,7 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
   struct Field {
     std::string name;                     // whole field (Python accessor)
     std::string peratom;                  // name in Atom::peratom
-    void *address;                        // address of the array pointer
+    void *address;                        // address of the array pointer (in the storage)
     int datatype;                         // Atom::DOUBLE or Atom::INT
     int cols;                             // 0 = vector, N = N columns
     std::vector<std::string> components;  // per-column names if cols > 0
@@ -62,6 +69,7 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
   AtomVecMagi(class LAMMPS *);
   ~AtomVecMagi() override;
 
+  void grow_pointers() override;
   void force_clear(int, size_t) override;
   void create_atom_post(int) override;
   void data_atom_post(int) override;
@@ -93,6 +101,8 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
 
   void register_field(const std::string &name, void *address, int datatype, int cols,
                       std::vector<std::string> comps = {});
+  // a field kept in a stock Atom member, known to Atom::peratom as stock
+  void register_stock(const std::string &name, const std::string &stock, void *address);
   void check_atom(int ilocal);
   std::vector<std::string> type_labels();
 };
