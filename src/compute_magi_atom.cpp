@@ -1,9 +1,10 @@
 /* ----------------------------------------------------------------------
    MAGI-SPH: compute magi/atom
    compute ID group magi/atom keyword [keyword ...]
-     keyword = sigxx | sigyy | sigzz | sigxy | sigxz | sigyz | vonmises
-               | a field of atom_style magi (p, cs, epsp, rho, e, sxx, ...)
+     keyword = sigxx | sigyy | sigzz | sigxy | sigxz | sigyz | vonmises | temp
+               | a field of atom_style magi (p, cs, epsp, epspdot, rho, e, sxx, ...)
    sigma = Cauchy stress -P I + S (tension positive)
+   temp = troom + e / cv of the atom's type (pair_coeff thermal, or johnson-cook)
 ------------------------------------------------------------------------- */
 
 #include "compute_magi_atom.h"
@@ -11,8 +12,11 @@
 #include "atom.h"
 #include "error.h"
 #include "fix_magi_atom_fresh.h"
+#include "force.h"
+#include "material.h"
 #include "memory.h"
 #include "modify.h"
+#include "pair_magi.h"
 #include "update.h"
 
 #include "physics/strength.h"
@@ -40,7 +44,7 @@ ComputeMagiAtom::ComputeMagiAtom(LAMMPS *lmp, int narg, char **arg) :
   if (!avec) error->all(FLERR, "compute magi/atom requires atom_style magi, not {}", atom->get_style());
   static const std::map<std::string, Quantity> derived = {
       {"sigxx", SIGXX}, {"sigyy", SIGYY}, {"sigzz", SIGZZ},      {"sigxy", SIGXY},
-      {"sigxz", SIGXZ}, {"sigyz", SIGYZ}, {"vonmises", VONMISES}};
+      {"sigxz", SIGXZ}, {"sigyz", SIGYZ}, {"vonmises", VONMISES}, {"temp", TEMP}};
   for (int iarg = 3; iarg < narg; iarg++) {
     auto it = derived.find(arg[iarg]);
     Column c{FIELD, nullptr, -1};
@@ -49,8 +53,9 @@ ComputeMagiAtom::ComputeMagiAtom(LAMMPS *lmp, int narg, char **arg) :
     else if (!avec->find_component(arg[iarg], c.field, c.col))
       error->all(FLERR,
                  "compute magi/atom: unknown keyword {}; valid are sigxx, sigyy, sigzz, sigxy, sigxz, "
-                 "sigyz, vonmises and the fields of atom_style magi: {}",
+                 "sigyz, vonmises, temp and the fields of atom_style magi: {}",
                  arg[iarg], avec->component_names());
+    if (c.q == TEMP) need_thermal = true;
     columns.push_back(c);
   }
   peratom_flag = 1;
@@ -86,6 +91,35 @@ void ComputeMagiAtom::init()
   if (!fix || fix->owner != this)
     error->all(FLERR, "compute magi/atom {}: its fix {} was deleted; without it dumps can show stale values",
                id, id_fresh);
+  if (need_thermal) thermal_materials(true);
+}
+
+/* ----------------------------------------------------------------------
+   the materials whose cv and troom give temp. Every type with atoms in the
+   group must have them (all_types, at init: checked over all ranks), not
+   a silent T = troom or 0; between init and an output atoms can be created,
+   so each output checks its own atoms again.
+------------------------------------------------------------------------- */
+
+const MagiMaterials *ComputeMagiAtom::thermal_materials(bool all_types)
+{
+  auto pair = dynamic_cast<PairMagi *>(force->pair_match("magi", 1, 0));
+  if (!pair)
+    error->all(FLERR, "compute magi/atom temp needs pair_style magi: cv and troom are pair_coeff constants");
+  const MagiMaterials &mat = pair->materials();
+  if (!all_types) return &mat;
+  const int ntypes = atom->ntypes;
+  std::vector<int> seen(ntypes + 1, 0), any(ntypes + 1, 0);
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) seen[atom->type[i]] = 1;
+  MPI_Allreduce(seen.data(), any.data(), ntypes + 1, MPI_INT, MPI_MAX, world);
+  for (int t = 1; t <= ntypes; t++)
+    if (any[t] && (!mat.defined(t) || !mat.has_thermal(t)))
+      error->all(FLERR,
+                 "compute magi/atom temp: atom type {} has no cv: add thermal cv C troom T0 to its "
+                 "pair_coeff",
+                 t);
+  return &mat;
 }
 
 void ComputeMagiAtom::mark_stale()
@@ -116,6 +150,15 @@ double ComputeMagiAtom::value(int i, const Column &c) const
     case SIGXZ: return s[4];
     case SIGYZ: return s[5];
     case VONMISES: return magi::von_mises(s);
+    case TEMP: {
+      const int t = atom->type[i];
+      if (!materials->defined(t) || !materials->has_thermal(t))
+        error->one(FLERR,
+                   "compute magi/atom temp: atom {} of type {} has no cv: add thermal cv C troom T0 to "
+                   "its pair_coeff",
+                   atom->tag[i], t);
+      return materials->temperature(t, avec->e[i]);
+    }
   }
   return 0.0;
 }
@@ -135,6 +178,7 @@ void ComputeMagiAtom::compute_peratom()
       array_atom = array;
     }
   }
+  if (need_thermal) materials = thermal_materials(false);
   const int *mask = atom->mask;
   for (int i = 0; i < atom->nlocal; i++) {
     const bool in = mask[i] & groupbit;

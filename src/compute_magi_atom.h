@@ -33,18 +33,21 @@ class ComputeMagiAtom : public Compute {
   void mark_stale();
 
  private:
-  enum Quantity { FIELD, SIGXX, SIGYY, SIGZZ, SIGXY, SIGXZ, SIGYZ, VONMISES };
+  enum Quantity { FIELD, SIGXX, SIGYY, SIGZZ, SIGXY, SIGXZ, SIGYZ, VONMISES, TEMP };
   struct Column {
     Quantity q;
     const AtomVecMagi::Field *field;    // for FIELD: the stored field
     int col;                            //   and its column (-1: a vector)
   };
   std::vector<Column> columns;
+  bool need_thermal = false;    // a temp column: the pair's per-type cv and troom
+  const class MagiMaterials *materials = nullptr;
   std::string id_fresh;    // ID of the helper fix
   int nmax;
   double *vector;
   double **array;
   double value(int i, const Column &c) const;
+  const class MagiMaterials *thermal_materials(bool all_types);
 };
 
 }    // namespace LAMMPS_NS

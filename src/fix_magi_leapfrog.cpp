@@ -240,6 +240,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
           for (int k = 0; k < 6; k++) sh[i][k] = s[i][k];
       }
       if (mirror) mirror->constrain(i);
+      avec->epspdot[i] = 0.0;    // no plastic return this step: no plastic flow
       nupdate_skipped++;
       continue;
     }

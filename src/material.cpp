@@ -24,6 +24,8 @@ void MagiMaterials::allocate(int ntypes)
   strength.resize(ntypes + 1);
   words.resize(ntypes + 1);
   htype.resize(ntypes + 1, 0.0);
+  cv.resize(ntypes + 1, 0.0);
+  troom.resize(ntypes + 1, 0.0);
 }
 
 double MagiMaterials::number(const std::vector<std::string> &args, size_t k, const std::string &what)
@@ -51,8 +53,22 @@ static double positive(Error *error, double v, const std::string &what)
   return v;
 }
 
+// the keywords that open a section of pair_coeff: the parameters of an eos
+// or strength style run up to the next one
+static bool section(const std::string &word)
+{
+  return word == "h" || word == "eos" || word == "strength" || word == "thermal";
+}
+
+// the johnson-cook parameters that the thermal keyword can give instead
+static bool thermal_word(const std::string &word)
+{
+  return word == "cv" || word == "troom";
+}
+
 /* ----------------------------------------------------------------------
-   [h value] eos STYLE args [strength STYLE args], in any order
+   [h value] eos STYLE args [strength STYLE args] [thermal cv C troom T0],
+   in any order
 ------------------------------------------------------------------------- */
 
 void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
@@ -60,12 +76,13 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
   std::unique_ptr<magi::Eos> neweos;
   std::unique_ptr<magi::Strength> newstrength;
   double hval = 0.0;
+  double cvval = 0.0, t0 = 0.0;
 
   std::set<std::string> seen;
   size_t k = 0;
   while (k < args.size()) {
     const std::string &key = args[k];
-    if (key == "h" || key == "eos" || key == "strength") once(error, seen, key);
+    if (section(key)) once(error, seen, key);
     if (key == "h") {
       hval = positive(error, number(args, k + 1, "h"), "h");
       // as the setup check of the atoms' own h (the neighbor cutoff)
@@ -78,16 +95,22 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
       neweos = parse_eos(args, k);
     } else if (key == "strength") {
       newstrength = parse_strength(args, k);
+    } else if (key == "thermal") {
+      parse_thermal(args, k, cvval, t0);
     } else {
-      error->all(FLERR, "pair_coeff magi: unknown keyword {}; valid keywords are h, eos, strength", key);
+      error->all(FLERR, "pair_coeff magi: unknown keyword {}; valid keywords are h, eos, strength, thermal",
+                 key);
     }
   }
   // the form, as "missing argument(s)" alone does not say what is missing
   if (!neweos)
     error->all(FLERR, "pair_coeff magi: no eos given: "
-                      "pair_coeff I I [h H] eos STYLE ARGS [strength STYLE ARGS]");
+                      "pair_coeff I I [h H] eos STYLE ARGS [strength STYLE ARGS] [thermal cv C troom T0]");
+  resolve_thermal(newstrength.get(), seen.count("thermal") > 0, cvval, t0);
 
   eos[itype] = std::move(neweos);
+  cv[itype] = cvval;
+  troom[itype] = t0;
   strength[itype] = std::move(newstrength);
   htype[itype] = hval;
   std::string joined;
@@ -119,7 +142,7 @@ std::unique_ptr<magi::Eos> MagiMaterials::parse_eos(const std::vector<std::strin
   const bool mg = style == "mie-gruneisen";
   double rho0 = -1, c0 = -1, s = -1, gamma = -1;
   std::set<std::string> seen;
-  while (k < args.size() && args[k] != "strength" && args[k] != "h" && args[k] != "eos") {
+  while (k < args.size() && !section(args[k])) {
     const std::string &p = args[k];
     if (p == "rho0" || p == "c0" || (mg && (p == "s" || p == "gamma")))
       once(error, seen, "eos " + style + " " + p);
@@ -166,7 +189,7 @@ std::unique_ptr<magi::Strength> MagiMaterials::parse_strength(const std::vector<
   if (k + 1 >= args.size()) error->all(FLERR, "pair_coeff magi: strength needs a style");
   const std::string style = args[k + 1];
   k += 2;
-  auto more = [&]() { return k < args.size() && args[k] != "eos" && args[k] != "h" && args[k] != "strength"; };
+  auto more = [&]() { return k < args.size() && !section(args[k]); };
   if (style == "none") return nullptr;
   if (style == "elastic" || style == "elastic-plastic") {
     const bool plastic = style == "elastic-plastic";
@@ -212,17 +235,82 @@ std::unique_ptr<magi::Strength> MagiMaterials::parse_strength(const std::vector<
     k += 2;
   }
   for (const char *name : names)
-    if (!v.count(name)) error->all(FLERR, "pair_coeff magi: strength johnson-cook needs {}", name);
-  for (const char *name : {"shear", "a", "n", "m", "cv", "epsdot0"}) positive(error, v[name], name);
+    if (!v.count(name) && !thermal_word(name))
+      error->all(FLERR, "pair_coeff magi: strength johnson-cook needs {}", name);
+  // cv and troom may come from the thermal keyword instead: resolve_thermal
+  for (const char *name : {"cv", "troom"})
+    if (!v.count(name)) v[name] = std::nan("");
+  for (const char *name : {"shear", "a", "n", "m", "epsdot0"}) positive(error, v[name], name);
   finite(error, 4.0 * v["shear"] / 3.0,
          fmt::format("strength johnson-cook 4 shear/3 with shear {:.6g}", v["shear"]));
   if (v["b"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook b = {} must be >= 0", v["b"]);
   if (v["c"] < 0.0) error->all(FLERR, "pair_coeff magi: johnson-cook c = {} must be >= 0", v["c"]);
-  if (v["tmelt"] <= v["troom"])
-    error->all(FLERR, "pair_coeff magi: johnson-cook tmelt = {} must be above troom = {}", v["tmelt"],
-               v["troom"]);
   return std::make_unique<magi::JohnsonCookStrength>(v["shear"], v["a"], v["b"], v["n"], v["c"], v["m"],
                                                      v["tmelt"], v["troom"], v["cv"], v["epsdot0"]);
+}
+
+/* ----------------------------------------------------------------------
+   thermal cv C troom T0: the specific heat capacity (energy per mass and
+   temperature) and the temperature at e = 0, both needed
+   k: at "thermal" on entry, after its words on return
+------------------------------------------------------------------------- */
+
+void MagiMaterials::parse_thermal(const std::vector<std::string> &args, size_t &k, double &c,
+                                  double &t0)
+{
+  k += 1;
+  bool has_cv = false, has_t0 = false;
+  while (k < args.size() && !section(args[k])) {
+    const std::string &p = args[k];
+    if ((p == "cv" && has_cv) || (p == "troom" && has_t0))
+      error->all(FLERR, "pair_coeff magi: thermal {} given twice", p);
+    if (p == "cv") {
+      c = positive(error, number(args, k + 1, "thermal cv"), "thermal cv");
+      has_cv = true;
+    } else if (p == "troom") {
+      t0 = number(args, k + 1, "thermal troom");
+      if (!std::isfinite(t0)) error->all(FLERR, "pair_coeff magi: thermal troom = {} must be finite", t0);
+      has_t0 = true;
+    } else {
+      error->all(FLERR, "pair_coeff magi: unknown thermal parameter {}; expected cv, troom", p);
+    }
+    k += 2;
+  }
+  if (!has_cv) error->all(FLERR, "pair_coeff magi: thermal needs cv: thermal cv C troom T0");
+  if (!has_t0) error->all(FLERR, "pair_coeff magi: thermal needs troom: thermal cv C troom T0");
+}
+
+/* ----------------------------------------------------------------------
+   one source for the thermal constants of a type: Johnson-Cook's thermal
+   softening and the temperature output use the same cv and troom. They
+   come from thermal, or from johnson-cook's own cv and troom (the form of
+   inputs and restart files written before thermal existed); given in both,
+   they are refused, whatever the values, so that no run has two.
+   given: thermal was given with (c, t0); on return (c, t0) are the type's
+   constants (c = 0: none)
+------------------------------------------------------------------------- */
+
+void MagiMaterials::resolve_thermal(magi::Strength *model, bool given, double &c, double &t0)
+{
+  auto *jc = dynamic_cast<magi::JohnsonCookStrength *>(model);
+  if (!given) c = t0 = 0.0;
+  if (!jc) return;
+  for (const auto &[name, value] : {std::pair<const char *, double>{"cv", jc->cv}, {"troom", jc->troom}}) {
+    if (given && !std::isnan(value))
+      error->all(FLERR, "pair_coeff magi: {} given twice, in johnson-cook and in thermal; give it once", name);
+    if (!given && std::isnan(value))
+      error->all(FLERR, "pair_coeff magi: strength johnson-cook needs {} (or thermal cv C troom T0)", name);
+  }
+  if (given) {
+    jc->cv = c;
+    jc->troom = t0;
+  } else {
+    c = positive(error, jc->cv, "cv");
+    t0 = jc->troom;
+  }
+  if (jc->tmelt <= jc->troom)
+    error->all(FLERR, "pair_coeff magi: johnson-cook tmelt = {} must be above troom = {}", jc->tmelt,
+               jc->troom);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -282,9 +370,10 @@ std::string MagiMaterials::describe() const
   std::string out;
   for (int t = 1; t < static_cast<int>(eos.size()); t++) {
     if (!eos[t]) continue;
-    out += fmt::format("  type {}: eos {}, strength {}{}\n", t, eos[t]->describe(),
+    out += fmt::format("  type {}: eos {}, strength {}{}{}\n", t, eos[t]->describe(),
                        strength[t] ? strength[t]->describe() : "none",
-                       htype[t] > 0.0 ? fmt::format(", h {}", htype[t]) : "");
+                       htype[t] > 0.0 ? fmt::format(", h {}", htype[t]) : "",
+                       cv[t] > 0.0 ? fmt::format(", thermal cv {} troom {}", cv[t], troom[t]) : "");
   }
   return out;
 }

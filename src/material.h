@@ -28,8 +28,9 @@ class MagiMaterials : protected Pointers {
 
   // size the table for types 1..ntypes (keeps what is set)
   void allocate(int ntypes);
-  // pair_coeff I I [h value] eos STYLE args [strength STYLE args]: the
-  // material of type itype from the words after the type pair
+  // pair_coeff I I [h value] eos STYLE args [strength STYLE args]
+  // [thermal cv C troom T0]: the material of type itype from the words
+  // after the type pair
   void parse(int itype, const std::vector<std::string> &args);
   // each type's pair_coeff words, re-parsed on reading
   void write_restart(FILE *fp) const;
@@ -48,6 +49,11 @@ class MagiMaterials : protected Pointers {
   const std::string &words_of(int type) const { return words[type]; }
   double reference_density(int type) const { return eos[type]->reference_density(); }
   bool has_strength(int type) const { return strength[type] != nullptr; }
+  // the thermal constants of the type (from thermal, or from johnson-cook's
+  // own cv and troom): T = troom + e / cv, e the specific internal energy
+  // from the reference state (the Johnson-Cook convention, all of it heat)
+  bool has_thermal(int type) const { return cv[type] > 0.0; }
+  double temperature(int type, double e) const { return troom[type] + e / cv[type]; }
   int count_strength() const { return nstrength; }
 
   // Pressure and sound speed of atom i from its EOS (the sound speed
@@ -78,10 +84,15 @@ class MagiMaterials : protected Pointers {
   }
   // Plastic return of eq. (39) for atom i's material, adding to epsp.
   // dt: the step the trial stress was integrated over (rate-dependent yield)
+  // Sets atom i's plastic strain rate to this return's increment of epsp
+  // over dt: the integrator's last return of a step is the booked one (the
+  // corrector's in the centred scheme), so the rate left is the step's.
   void plastic_return(int i, double *s, double &epsp, double dt) const
   {
     const magi::Strength *m = strength[atom->type[i]].get();
+    const double before = epsp;
     if (m) m->plastic_return(s, epsp, dt, avec->e[i]);
+    avec->epspdot[i] = dt > 0.0 ? (epsp - before) / dt : 0.0;
   }
   // does atom i's EOS describe its state (a gas: e >= 0)?
   bool admissible(int i) const { return eos[atom->type[i]]->admissible(avec->rho[i], avec->e[i]); }
@@ -92,12 +103,15 @@ class MagiMaterials : protected Pointers {
   std::vector<std::string> words;                           // pair_coeff words, for restart
   std::vector<double> htype;                                // pair_coeff h (0 = per-atom h)
   std::vector<double> shear, strength_c2;                   // per type: G and 4G/3
+  std::vector<double> cv, troom;                            // per type; cv 0 = none
   int nstrength = 0;
   AtomVecMagi *avec = nullptr;
 
   std::unique_ptr<magi::Eos> parse_eos(const std::vector<std::string> &args, size_t &k);
   std::unique_ptr<magi::Strength> parse_strength(const std::vector<std::string> &args, size_t &k);
   double number(const std::vector<std::string> &args, size_t k, const std::string &what);
+  void parse_thermal(const std::vector<std::string> &args, size_t &k, double &c, double &t0);
+  void resolve_thermal(magi::Strength *model, bool given, double &c, double &t0);
 };
 
 }    // namespace LAMMPS_NS
