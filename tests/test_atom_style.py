@@ -156,6 +156,32 @@ def test_restart_round_trip_bit_for_bit(lmp, tmp_path):
     assert_same(before, after, keep)
 
 
+OLD_RESTART = os.path.join(os.path.dirname(__file__), "data", "lattice3-before-stock-names.restart")
+
+
+def test_restart_file_of_the_previous_layout_reads(lmp):
+    """tests/data/lattice3-before-stock-names.restart: the 3^3 field lattice
+    (scenes.build_lattice) and two materials, written by the plugin before
+    rho, drho and epsp moved to LAMMPS's stock members (commit 33692ac,
+    LAMMPS 4Feb2025). A restart file holds the fields by position: every
+    value comes back bit for bit, and the new plastic strain rate (not in
+    restart files) is 0."""
+    lmp.command(f"read_restart {OLD_RESTART}")
+    snap = scenes.sort_by_id(scenes.snapshot(lmp))
+    want = scenes.lattice_expected(snap["id"])
+    assert len(snap["id"]) == 27
+    for name in ("mass",) + scenes.LATTICE_SCALARS + ("s", "active"):
+        assert np.array_equal(bits(snap[name]) if snap[name].dtype.kind == "f" else snap[name],
+                              bits(want[name]) if want[name].dtype.kind == "f" else want[name]), name
+    assert np.all(extract_atom(lmp, "epspdot") == 0.0)
+    assert np.array_equal(lmp.numpy.extract_atom("rho")[:27], extract_atom(lmp, "rho"))
+    # the pair's materials (pair_coeff words) read too
+    lmp.commands_string("""
+        fix step all magi/leapfrog
+        run 0
+    """)
+
+
 def test_data_round_trip_bit_for_bit(lmp, tmp_path):
     scenes.build_lattice(lmp, n=5)
     lmp.command("velocity all create 1.0 4928459 dist gaussian")

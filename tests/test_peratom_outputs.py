@@ -24,7 +24,7 @@ import pytest
 from magisph import env, extract_atom, io
 
 import scenes
-from conftest import lammps_error
+from conftest import lammps_error, run_lmp
 from scenes import cubic_lattice as lattice
 
 ALIASES = {"rho": "rho", "drho": "drho", "eff_plastic_strain": "epsp",
@@ -387,3 +387,29 @@ def test_unaliased_stock_names_extract_as_none(lmp):
     lmp.commands_string(scenes.gas_lattice())
     for name in ("esph", "desph", "cv", "vest", "damage", "smd_stress"):
         assert lmp.extract_atom(name) is None, name
+
+
+def test_plastic_strain_rate_travels_with_migrating_atoms(tmp_path):
+    """On 2 ranks, atoms moved by half the box change rank (exchange):
+    epspdot, and epsp under its stock name, stay with their atom (the
+    scheme report books the plastic return before the step's exchange, so
+    the rate must travel)."""
+    script = scenes.gas_lattice() + f"""
+        variable r atom 1e-3*id
+        magi/set group all epspdot v_r epsp v_r
+        displace_atoms all move 2.0 2.0 2.0 units box
+        compute f all magi/atom epspdot epsp
+        compute epr all smd/plastic/strain/rate
+        pair_style magi
+        pair_coeff 1 1 eos ideal-gas 1.4
+        fix step all magi/leapfrog
+        run 0 post no
+        write_dump all custom {tmp_path / 'm.dump'} id proc c_f[1] c_f[2] c_epr modify sort id format float %.17g
+    """
+    run_lmp(script, tmp_path, np_=2)
+    a = io.read_dump(tmp_path / "m.dump").table
+    ids = a[:, 0]
+    assert len(set(a[:, 1])) == 2       # both ranks hold atoms
+    assert np.array_equal(a[:, 2], 1e-3 * ids)
+    assert np.array_equal(a[:, 3], 1e-3 * ids)
+    assert np.array_equal(a[:, 4], 1e-3 * ids)
