@@ -53,7 +53,7 @@ ComputeMagiAtom::ComputeMagiAtom(LAMMPS *lmp, int narg, char **arg) :
     else if (!avec->find_component(arg[iarg], c.field, c.col))
       error->all(FLERR,
                  "compute magi/atom: unknown keyword {}; valid are sigxx, sigyy, sigzz, sigxy, sigxz, "
-                 "sigyz, vonmises, temp and the fields of atom_style magi: {}",
+                 "sigyz, temp, vonmises and the fields of atom_style magi: {}",
                  arg[iarg], avec->component_names());
     if (c.q == TEMP) need_thermal = true;
     columns.push_back(c);
