@@ -1,8 +1,10 @@
 """Python access to the per-atom fields of ``atom_style magi``.
 
-LAMMPS's own ``lammps.numpy.extract_atom`` knows only built-in names, so the
-plugin exports ``magi_extract_atom``; this module wraps it in numpy views.
-Mass is the stock per-atom mass: ``lmp.numpy.extract_atom("rmass")``.
+LAMMPS's own ``lammps.numpy.extract_atom`` knows only built-in names (of
+MAGI's fields: rho, drho, and epsp and epspdot as eff_plastic_strain and
+eff_plastic_strain_rate), so the plugin exports ``magi_extract_atom``; this
+module wraps it in numpy views. Mass is the stock per-atom mass:
+``lmp.numpy.extract_atom("rmass")``.
 """
 
 from __future__ import annotations
