@@ -100,7 +100,8 @@ def test_plastic_strain_rate_is_the_step_increment_and_the_equivalent_strain_rat
     frames = io.read_dump_frames(dump)
     assert len(frames) == 9
     for a, b in zip(frames[:-1], frames[1:]):
-        epsp_a, epsp_b, epspdot, L_a, L_b = a.table[:, 1], b.table[:, 1], b.table[:, 2], a.table[:, 3:], b.table[:, 3:]
+        epsp_a, L_a = a.table[:, 1], a.table[:, 3:]
+        epsp_b, epspdot, L_b = b.table[:, 1], b.table[:, 2], b.table[:, 3:]
         assert np.all(epsp_b > epsp_a)      # plastic flow in this step
         assert np.allclose(epspdot, (epsp_b - epsp_a) / (b.time - a.time), rtol=1e-9, atol=0.0)
         assert np.allclose(epspdot, equivalent_rate(0.5 * (L_a + L_b)), rtol=1e-9, atol=0.0)
