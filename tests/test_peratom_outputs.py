@@ -414,3 +414,24 @@ def test_plastic_strain_rate_travels_with_migrating_atoms(tmp_path):
     assert np.array_equal(a[:, 2], 1e-3 * ids)
     assert np.array_equal(a[:, 3], 1e-3 * ids)
     assert np.array_equal(a[:, 4], 1e-3 * ids)
+
+
+def test_atoms_the_activity_flags_skip_have_zero_plastic_strain_rate(tmp_path):
+    """The impact scene with activity flags: the plate far from the
+    projectile is skipped (not integrated), so it has no plastic return in
+    the step and its rate is 0, even where a stale value was set; the
+    atoms that the step integrates get their own return's rate."""
+    script = scenes.impact("activity on") + f"""
+        magi/set group all epspdot 1.0
+        compute f all magi/atom epspdot epsp active
+        dump d all custom 1 {tmp_path / 'a.dump'} id c_f[*]
+        dump_modify d sort id format float %.17g
+        run 2
+    """
+    run_lmp(script, tmp_path)
+    frames = io.read_dump_frames(tmp_path / "a.dump")
+    assert np.all(frames[0].table[:, 1] == 1.0)       # the setup frame: as set
+    last = frames[-1].table
+    assert np.all(last[:, 1] != 1.0)                   # every atom's rate is this step's
+    assert np.all(last[:, 1][last[:, 3] == 0] == 0.0)  # inactive atoms: none
+    assert (last[:, 3] == 0).sum() > len(last) // 2    # most of the plate is at rest
