@@ -32,9 +32,9 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   // set sph/rho and the stock computes (sph/rho/atom, smd/plastic/strain,
   // smd/plastic/strain/rate) then work on them. esph/desph (the SPH
   // package's energy per particle, not per mass), cv (per particle, per
-  // energy/temperature) and vest (a full-step velocity estimate, where MAGI
-  // keeps the half-step one) mean other things and are not aliased
-  // (docs/atom_style_magi.md).
+  // energy/temperature) and vest (a full-step velocity estimate beside a
+  // half-step v, the other way round from MAGI's v and vhalf) mean other
+  // things and are not aliased (docs/atom_style_magi.md).
   atom->rho_flag = 1;
   atom->eff_plastic_strain_flag = 1;
   atom->eff_plastic_strain_rate_flag = 1;
