@@ -87,7 +87,7 @@ def test_plastic_strain_rate_is_the_step_increment_and_the_equivalent_strain_rat
       rate is no sharp reference for one step.)"""
     rate = -1e-3
     lmp = env.lammps_instance()
-    squeeze(lmp, "elastic-plastic shear 1.0 yield 0.01", rate=rate)
+    squeeze(lmp, "elastic/plastic shear 1.0 yield 0.01", rate=rate)
     lmp.command("run 20")               # yield at strain Y/(2G) = 0.005 (t = 5); t = 7.9
     dump = tmp_path / "flow.dump"
     lmp.commands_string(f"""
@@ -110,7 +110,7 @@ def test_plastic_strain_rate_is_the_step_increment_and_the_equivalent_strain_rat
 
 
 def test_elastic_steps_have_zero_plastic_strain_rate(lmp):
-    squeeze(lmp, "elastic-plastic shear 1.0 yield 0.01")
+    squeeze(lmp, "elastic/plastic shear 1.0 yield 0.01")
     lmp.command("run 5")                # strain 2e-3 < Y/(2G) = 0.005
     f = compute_array(lmp, "f", 6)
     assert np.all(f[:, 0] == 0.0) and np.all(f[:, 1] == 0.0)
@@ -118,7 +118,7 @@ def test_elastic_steps_have_zero_plastic_strain_rate(lmp):
 
 # ---------------------------------------------------------------- temperature
 
-JC = "johnson-cook shear 1.0 a 0.01 b 0.02 n 0.5 c 0.05 m 1.2 tmelt 1.0 epsdot0 1e-5"
+JC = "johnson/cook shear 1.0 a 0.01 b 0.02 n 0.5 c 0.05 m 1.2 tmelt 1.0 epsdot0 1e-5"
 
 
 def jc_yield(epsp, rate, T, troom=0.0):
@@ -231,12 +231,12 @@ JC_NO_T = ("eos linear rho0 1 c0 1 strength johnson/cook shear 1 a 1 b 1 n 1 c 0
 
 @pytest.mark.parametrize("coeff, message", [
     (f"{JC_NO_T} cv 1 troom 0 thermal cv 1 troom 0",
-     "pair_coeff magi: cv given twice, in johnson-cook and in thermal; give it once"),
+     "pair_coeff magi: cv given twice, in johnson/cook and in thermal; give it once"),
     (f"{JC_NO_T} troom 0 thermal cv 1 troom 0",
-     "pair_coeff magi: troom given twice, in johnson-cook and in thermal"),
+     "pair_coeff magi: troom given twice, in johnson/cook and in thermal"),
     (f"{JC_NO_T} cv 1", "pair_coeff magi: strength johnson/cook needs troom (or thermal cv C troom T0)"),
     (JC_NO_T, "pair_coeff magi: strength johnson/cook needs cv (or thermal cv C troom T0)"),
-    (f"{JC_NO_T} thermal cv 1 troom 3", "johnson-cook tmelt = 2 must be above troom = 3"),
+    (f"{JC_NO_T} thermal cv 1 troom 3", "johnson/cook tmelt = 2 must be above troom = 3"),
     ("eos ideal/gas 1.4 thermal cv 0 troom 1", "pair_coeff magi: thermal cv = 0 must be > 0"),
     ("eos ideal/gas 1.4 thermal cv 1", "pair_coeff magi: thermal needs troom: thermal cv C troom T0"),
     ("eos ideal/gas 1.4 thermal troom 1", "pair_coeff magi: thermal needs cv"),
@@ -349,7 +349,7 @@ def test_stock_computes_see_the_magi_fields():
     give compute magi/atom's rho, epsp and epspdot, in plastic flow; set
     sph/rho sets MAGI's rho."""
     lmp = env.lammps_instance()
-    squeeze(lmp, "elastic-plastic shear 1.0 yield 0.01")
+    squeeze(lmp, "elastic/plastic shear 1.0 yield 0.01")
     lmp.commands_string("""
         compute m all magi/atom rho epsp epspdot
         compute r all sph/rho/atom
