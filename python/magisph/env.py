@@ -1,22 +1,72 @@
-"""Where LAMMPS and the MAGI plugin are: the one place that knows.
+"""Where LAMMPS, the MAGI plugin and the built-in cases are: the one place
+that knows.
 
-Defaults follow the repo layout (``build/magiplugin.so`` beside ``python/``,
-``lmp`` in the virtual environment made by ``scripts/setup-venv.sh``).
-``MAGISPH_PLUGIN_DIR`` and ``MAGISPH_LMP`` override them for other installs.
+Everything is found from the MAGI-SPH checkout (:func:`checkout`): its
+``build/magiplugin.so``, its ``examples/`` and the ``lmp`` of its ``.venv``
+(made by ``scripts/setup-venv.sh``). The checkout is ``MAGISPH_ROOT`` if set,
+else the one this file lives in (the repo's editable install), else the one
+the package was pip-installed from (recorded at build time in
+``magisph/_checkout.py`` by ``python/setup.py``). ``MAGISPH_PLUGIN_DIR``,
+``MAGISPH_LMP`` and ``MAGISPH_EXAMPLES`` override the three parts one by one.
 """
 
 from __future__ import annotations
 
 import os
+import shutil
 import sys
 from pathlib import Path
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
+_HERE = Path(__file__).resolve().parents[2]
+
+
+class NotFound(RuntimeError):
+    """A part of the install (checkout, plugin, lmp, examples) that is not
+    where it should be; the message says what to set."""
+
+
+def _is_checkout(path: Path) -> bool:
+    return (path / "examples").is_dir() and (path / "python" / "magisph").is_dir()
+
+
+def checkout() -> Path | None:
+    """The MAGI-SPH checkout (see the module doc), None where there is none."""
+    root = os.environ.get("MAGISPH_ROOT")
+    if root:
+        if not _is_checkout(Path(root)):
+            raise NotFound(f"MAGISPH_ROOT={root} is not a MAGI-SPH checkout (no examples/ and python/magisph/ there)")
+        return Path(root).resolve()
+    if _is_checkout(_HERE):
+        return _HERE
+    try:
+        from ._checkout import ROOT  # written by python/setup.py into installed copies
+    except ImportError:
+        return None
+    return Path(ROOT) if _is_checkout(Path(ROOT)) else None
+
+
+# The checkout (the folder above python/ where there is none: old callers
+# build paths from it and get a clear "not found" from the file they open)
+REPO_ROOT = checkout() or _HERE
+
+_SET_ROOT = "set MAGISPH_ROOT to the MAGI-SPH checkout"
+
+
+def _need_checkout(what: str, var: str) -> Path:
+    root = checkout()
+    if root is None:
+        raise NotFound(f"{what} not found: {_SET_ROOT} (or {var}); this magisph is installed "
+                       f"at {Path(__file__).resolve().parent} without one")
+    return root
 
 
 def plugin_dir() -> Path:
-    """Folder holding magiplugin.so."""
-    return Path(os.environ.get("MAGISPH_PLUGIN_DIR", REPO_ROOT / "build"))
+    """Folder holding magiplugin.so (MAGISPH_PLUGIN_DIR, else the checkout's
+    build/)."""
+    if os.environ.get("MAGISPH_PLUGIN_DIR"):
+        return Path(os.environ["MAGISPH_PLUGIN_DIR"])
+    root = checkout()
+    return (root or _HERE) / "build"
 
 
 def plugin_path() -> Path:
@@ -24,9 +74,33 @@ def plugin_path() -> Path:
     return plugin_dir() / "magiplugin.so"
 
 
+def examples_dir() -> Path:
+    """The examples/ folder holding the built-in cases' input scripts
+    (MAGISPH_EXAMPLES, else the checkout's)."""
+    if os.environ.get("MAGISPH_EXAMPLES"):
+        return Path(os.environ["MAGISPH_EXAMPLES"])
+    return _need_checkout("the built-in cases' input scripts (examples/)", "MAGISPH_EXAMPLES") / "examples"
+
+
 def lmp_executable() -> Path:
-    """The ``lmp`` binary to run input scripts with."""
-    return Path(os.environ.get("MAGISPH_LMP", Path(sys.prefix) / "bin" / "lmp"))
+    """The ``lmp`` binary to run input scripts with: MAGISPH_LMP, else the
+    ``lmp`` of this Python's environment (the repo venv's wrapper), else the
+    checkout's ``.venv/bin/lmp`` (a package installed into another venv),
+    else ``lmp`` on PATH. The plugin must be built against the same LAMMPS
+    as that binary."""
+    if os.environ.get("MAGISPH_LMP"):
+        return Path(os.environ["MAGISPH_LMP"])
+    candidates = [Path(sys.prefix) / "bin" / "lmp"]
+    root = checkout()
+    if root is not None:
+        candidates.append(root / ".venv" / "bin" / "lmp")
+    on_path = shutil.which("lmp")
+    if on_path:
+        candidates.append(Path(on_path))
+    for c in candidates:
+        if c.is_file() and os.access(c, os.X_OK):
+            return c
+    return candidates[0]
 
 
 def ensure_plugin_path() -> None:
