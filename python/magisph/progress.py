@@ -207,7 +207,7 @@ class Lines(Quiet):
             elapsed = now - self._t0
             eta = f"{_clock(elapsed * (1 - frac) / frac)}" if frac > 0 else "?"
             unit = "t" if seg.kind == "time" else "step"
-            self._say(f"run {seg.index}: {unit} {seg.value:g} / {seg.end:g} ({100 * frac:3.0f} %), "
+            self._say(f"run {seg.index}: {unit} {seg.value:g} / {seg.end:g} ({100 * frac:.0f} %), "
                       f"elapsed {_clock(elapsed)}, ETA {eta}")
 
     def end(self, seg):
