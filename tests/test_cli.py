@@ -81,7 +81,6 @@ fix step all magi/leapfrog cfl 0.3 tstop ${T}
 thermo_style custom step dt time
 thermo_modify colname dt Dt_now
 thermo 2
-print "fix magi/leapfrog: simulated time 0 -> ${T}"
 run 100000
 run 0 post no
 """)
@@ -147,12 +146,40 @@ run 120 upto
     assert lines[-1].startswith("done: 2 run(s), 120 steps, 100 particles, ")
 
 
+def test_user_script_steps_then_magi_run(tmp_path):
+    # run N in steps, then magi/run in simulated time, from where it is
+    (tmp_path / "in.mix").write_text(SCENE + """\
+fix step all magi/leapfrog cfl 0.3
+thermo_style custom step time dt
+thermo 5
+run 20
+magi/run 2.0
+magi/run 8.0 upto
+""")
+    proc = magisph("run", tmp_path / "in.mix")
+    assert proc.returncode == 0, proc.stderr
+    rows = thermo_rows(tmp_path / "log.mix.lammps")
+    t20 = next(r["Time"] for r in rows if r["Step"] == 20)
+    lines = progress_lines(proc.stderr, "magisph: in.mix")
+    assert lines[0] == "run 1: step 0 -> 20"
+    assert [re.sub(r"\d\d:\d\d", "MM:SS", ln) for ln in lines[1:6]] == \
+           [f"run 1: step {s} / 20 ({5 * s} %), elapsed MM:SS, ETA MM:SS" for s in (5, 10, 15, 20)] + \
+           ["run 1: ended at step 20 after MM:SS"]
+    targets = [(int(m.group(1)), float(m.group(2)), float(m.group(3)))
+               for m in map(re.compile(r"run (\d+): t (\S+) -> (\S+)$").match, lines) if m]
+    assert [k for k, _, _ in targets] == [2, 3]
+    assert targets[0][1:] == pytest.approx((t20, t20 + 2.0), rel=1e-5)
+    assert targets[1][1:] == pytest.approx((t20 + 2.0, 8.0), rel=1e-5)
+    ended = [float(m.group(1)) for m in map(re.compile(r"run [23]: ended at t (\S+) after").match, lines) if m]
+    assert ended == pytest.approx([t20 + 2.0, 8.0], rel=1e-5)
+    assert rows[-1]["Time"] == pytest.approx(8.0, rel=1e-12)
+
+
 def test_user_script_on_two_ranks_and_quiet(tmp_path):
     (tmp_path / "in.gas").write_text("variable T index 4.0\n" + SCENE + """\
 fix step all magi/leapfrog cfl 0.3 tstop ${T}
 thermo_style custom step time
 thermo 1
-print "fix magi/leapfrog: simulated time 0 -> ${T}"
 run 100000
 """)
     proc = magisph("run", tmp_path / "in.gas", "--np", "2", "--quiet")

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 
 _RUN = re.compile(r"\s*run\s+(\S+)(.*)$")
 _TARGET = re.compile(r"fix magi/leapfrog: simulated time (\S+) -> (\S+)\s*$")
-_REACHED = re.compile(r"fix magi/leapfrog: reached tstop (\S+)")
+_REACHED = re.compile(r"fix magi/leapfrog: reached (?:tstop|simulated time) (\S+)")
 _LOOP = re.compile(r"Loop time of \S+ on \d+ procs for (\d+) steps with (\d+) atoms")
 
 
