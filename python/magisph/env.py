@@ -47,7 +47,10 @@ def checkout() -> Path | None:
 
 # The checkout (the folder above python/ where there is none: old callers
 # build paths from it and get a clear "not found" from the file they open)
-REPO_ROOT = checkout() or _HERE
+try:
+    REPO_ROOT = checkout() or _HERE
+except NotFound:            # a bad MAGISPH_ROOT: said where it is used
+    REPO_ROOT = _HERE
 
 _SET_ROOT = "set MAGISPH_ROOT to the MAGI-SPH checkout"
 
