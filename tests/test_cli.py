@@ -118,7 +118,8 @@ run 0 post no
 
 def test_user_script_in_steps_without_time_column(tmp_path):
     # no Time column (renamed), no tstop: the run N targets, in steps, also
-    # "run N upto" from the step the first run ended at; a line at each
+    # "run N upto" from the step the first run ended at, and a run without
+    # setup; a line at each
     # tenth of a run's steps (run 2: the first row past 50 + 7 k)
     (tmp_path / "in.steps").write_text(SCENE + """\
 fix step all magi/leapfrog cfl 0.3
@@ -127,6 +128,7 @@ thermo_modify colname time simtime
 thermo 5
 run 50
 run 120 upto
+run 30 pre no post no
 """)
     out = tmp_path / "out"
     proc = magisph("run", tmp_path / "in.steps", "--outdir", out)
@@ -140,10 +142,15 @@ run 120 upto
            [str(s) for s in range(5, 51, 5)]
     assert lines[11].startswith("run 1: ended at step 50 after ")
     assert lines[12] == "run 2: step 50 -> 120"
-    assert [re.match(r"run 2: step (\d+) / 120", ln).group(1) for ln in lines[13:-2]] == \
+    assert [re.match(r"run 2: step (\d+) / 120", ln).group(1) for ln in lines[13:-10]] == \
            ["60", "65", "75", "80", "85", "95", "100", "110", "115", "120"]
-    assert lines[-2].startswith("run 2: ended at step 120 after ")
-    assert lines[-1].startswith("done: 2 run(s), 120 steps, 100 particles, ")
+    assert lines[-10].startswith("run 2: ended at step 120 after ")
+    # a run without setup: no memory line before its header, no Current step
+    assert lines[-9] == "run 3: step 120 -> 150"
+    assert [re.match(r"run 3: step (\d+) / 150", ln).group(1) for ln in lines[-8:-2]] == \
+           [str(s) for s in range(125, 151, 5)]
+    assert lines[-2].startswith("run 3: ended at step 150 after ")
+    assert lines[-1].startswith("done: 3 run(s), 150 steps, 100 particles, ")
 
 
 def test_user_script_steps_then_magi_run(tmp_path):

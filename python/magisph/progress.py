@@ -11,9 +11,13 @@ for each ``run`` of the script, what it runs to and how far it is:
   ``Current step`` of the "Setting up Verlet run" block, and the thermo
   column named ``Step``;
 
-(both targets are forgotten at the end of each run, "Loop time of ...");
 * else no target (a minimize, a thermo without those columns): the run
   is still counted.
+
+A run with setup ("Setting up Verlet run") forgets the last time target; a
+run without setup (``run N pre no``, the further runs of magi/run) keeps
+it, and starts from the last step seen; its header is recognised as the
+previous header again (LAMMPS prints no memory line before it).
 
 The thermo header is the line after "Per MPI rank memory allocation", so
 columns renamed with thermo_modify colname are found by their new names.
@@ -76,6 +80,8 @@ class ScreenFollower:
         self._time_target = None
         self._header_next = False
         self._cols: list[str] | None = None
+        self._last_header: list[str] | None = None
+        self._last_step = None
 
     def feed(self, line: str) -> None:
         words = line.split()
@@ -87,9 +93,17 @@ class ScreenFollower:
                 and _number(words[0]) is not None):
             self._row(words)
             return
+        if self._cols is None and words and words == self._last_header:
+            # a run without setup (run ... pre no, magi/run's further runs):
+            # no memory line before its header, no new targets
+            self._begin(words)
+            return
         m = _RUN.match(line)
         if m and _number(m.group(1)) is not None:
             self._run_cmd = (int(float(m.group(1))), "upto" in m.group(2).split())
+            return
+        if line.startswith("Setting up Verlet run"):
+            self._time_target = None
             return
         m = re.match(r"\s*Current step\s*:\s*(\d+)", line)
         if m:
@@ -118,10 +132,12 @@ class ScreenFollower:
             if self.segment is not None:
                 self.show.end(self.segment)
             self.segment = None
-            self._run_cmd = self._time_target = None
+            self._run_cmd = None
+            if self._last_step is not None:
+                self._step0 = self._last_step    # where a run without setup starts
 
     def _begin(self, cols: list[str]) -> None:
-        self._cols = cols
+        self._cols = self._last_header = cols
         self.runs += 1
         seg = Segment(self.runs)
         self._time_col = cols.index("Time") if "Time" in cols else None
@@ -137,6 +153,8 @@ class ScreenFollower:
 
     def _row(self, words: list[str]) -> None:
         seg = self.segment
+        if self._step_col is not None and _number(words[self._step_col]) is not None:
+            self._last_step = int(float(words[self._step_col]))
         if self._time_col is not None:
             t = _number(words[self._time_col])
             if t is None:
