@@ -182,6 +182,25 @@ magi/run 8.0 upto
     assert rows[-1]["Time"] == pytest.approx(8.0, rel=1e-12)
 
 
+def test_lammps_warnings_are_shown(tmp_path):
+    # h = 0.6 of the spacing: 4 neighbours within 2h inside, fewer at the
+    # edges, below the 2-d kernel's 4 on average: the setup check warns
+    (tmp_path / "in.thin").write_text(SCENE.replace("h 1.0", "h 0.6") + """\
+fix step all magi/leapfrog cfl 0.3
+thermo 1
+run 2
+""")
+    proc = magisph("run", tmp_path / "in.thin")
+    assert proc.returncode == 0, proc.stderr
+    warnings = [ln for ln in proc.stderr.splitlines() if ln.startswith("WARNING")]
+    assert len(warnings) == 1
+    assert warnings[0].startswith("WARNING: pair_style magi: atoms of type 1 have 3.6 neighbors within 2h")
+    assert warnings[0] in (tmp_path / "log.thin.lammps").read_text()
+    assert proc.stderr.splitlines().index(warnings[0]) == 0      # at the setup, before the run's lines
+    proc = magisph("run", tmp_path / "in.thin", "--quiet")
+    assert proc.returncode == 0 and proc.stderr == ""
+
+
 def test_user_script_on_two_ranks_and_quiet(tmp_path):
     (tmp_path / "in.gas").write_text("variable T index 4.0\n" + SCENE + """\
 fix step all magi/leapfrog cfl 0.3 tstop ${T}

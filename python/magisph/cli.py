@@ -9,7 +9,8 @@
 mpirun for --np > 1; the plugin auto-loaded) and shows how far it is: a bar
 in simulated time where fix magi/leapfrog has a target time (tstop or
 magi/run), else in steps of `run N`, with rate and ETA; plain lines every
-10 % (or 30 s) when stderr is not a terminal; nothing with --quiet. A
+10 % (or 30 s) when stderr is not a terminal; nothing with --quiet.
+LAMMPS's warnings are shown, the rest of its output is in the log. A
 failing run exits with LAMMPS's status, its last lines and the log path.
 
 SCRIPT (a path to an existing file) runs in its own folder, as

@@ -23,7 +23,9 @@ The thermo header is the line after "Per MPI rank memory allocation", so
 columns renamed with thermo_modify colname are found by their new names.
 
 :func:`display` gives a tqdm bar on a terminal, plain lines (every 10 % or
-every 30 s, no carriage returns) otherwise, or nothing (quiet).
+every 30 s, no carriage returns) otherwise, or nothing (quiet). LAMMPS's
+warnings are passed on (not when quiet); the rest of its output is in the
+log.
 """
 
 from __future__ import annotations
@@ -85,6 +87,9 @@ class ScreenFollower:
 
     def feed(self, line: str) -> None:
         words = line.split()
+        if line.startswith("WARNING"):
+            self.show.message(line)
+            return
         if self._header_next:
             self._header_next = False
             self._begin(words)
@@ -192,6 +197,9 @@ class Quiet:
     def end(self, seg):
         pass
 
+    def message(self, line: str):
+        """A line of LAMMPS's output the user should see (a warning)."""
+
     def close(self):
         pass
 
@@ -206,6 +214,10 @@ class Lines(Quiet):
 
     def _say(self, text: str) -> None:
         self.stream.write(f"{self.label}: {text}\n")
+        self.stream.flush()
+
+    def message(self, line: str):
+        self.stream.write(line)
         self.stream.flush()
 
     def begin(self, seg):
@@ -276,6 +288,13 @@ class Bar(Quiet):
             self.update(seg, force=True)
             self.bar.close()
             self.bar = None
+
+    def message(self, line: str):
+        if self.bar is not None:
+            self.bar.write(line.rstrip("\n"), file=self.stream)      # above the bar
+        else:
+            self.stream.write(line)
+            self.stream.flush()
 
     def close(self):
         if self.bar is not None:
