@@ -9,6 +9,7 @@ import os
 import re
 import subprocess
 import sys
+import time
 import tomllib
 from importlib import metadata
 from pathlib import Path
@@ -180,6 +181,26 @@ magi/run 8.0 upto
     ended = [float(m.group(1)) for m in map(re.compile(r"run [23]: ended at t (\S+) after").match, lines) if m]
     assert ended == pytest.approx([t20 + 2.0, 8.0], rel=1e-5)
     assert rows[-1]["Time"] == pytest.approx(8.0, rel=1e-12)
+
+
+def test_progress_arrives_while_lammps_runs(tmp_path):
+    # no thermo_modify flush: LAMMPS's stdout to a pipe is block-buffered
+    # unless magisph run makes it line-buffered; the first run's lines must
+    # arrive while the shell command after it still sleeps
+    (tmp_path / "in.slow").write_text(SCENE + """\
+fix step all magi/leapfrog cfl 0.3
+thermo 5
+run 20
+shell sleep 3
+run 5
+""")
+    cmd = [sys.executable, "-m", "magisph.cli", "run", str(tmp_path / "in.slow")]
+    with subprocess.Popen(cmd, stderr=subprocess.PIPE, stdout=subprocess.DEVNULL, text=True) as proc:
+        arrived = [(line, time.monotonic()) for line in proc.stderr]
+    end = time.monotonic()
+    assert proc.returncode == 0
+    ended = [t for line, t in arrived if line.startswith("magisph: in.slow: run 1: ended at step 20 after ")]
+    assert len(ended) == 1 and end - ended[0] > 2.0, arrived
 
 
 def test_lammps_warnings_are_shown(tmp_path):

@@ -129,6 +129,12 @@ def run_script(script: Path, outdir: Path, nprocs: int, overrides: dict[str, str
     cmd = [str(lmp), "-in", script.name, "-log", log, "-echo", "both", "-nocite"]
     for k, v in overrides.items():
         cmd += ["-var", k, v]
+    # LAMMPS's stdout into a pipe is block-buffered (without thermo_modify
+    # flush yes the progress would come in lumps of 4 kB): line-buffered by
+    # coreutils' stdbuf, inside mpirun so that it reaches the ranks
+    stdbuf = shutil.which("stdbuf")
+    if stdbuf:
+        cmd = [stdbuf, "-oL"] + cmd
     if nprocs > 1:
         mpirun = shutil.which("mpirun")
         if mpirun is None:

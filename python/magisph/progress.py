@@ -265,7 +265,8 @@ class Bar(Quiet):
         self.bar = tqdm(total=seg.end, initial=seg.start, file=self.stream, desc=f"{self.label} run {seg.index}",
                         unit=unit, ncols=size.columns, nrows=size.lines, leave=True,
                         bar_format="{desc}: {percentage:3.0f}%|{bar}| " + unit
-                        + " {n:.4g}/{total:.4g} [{elapsed}<{remaining}{postfix}]")
+                        + (" {n:.4g}/{total:.4g}" if seg.kind == "time" else " {n:.0f}/{total:.0f}")
+                        + " [{elapsed}<{remaining}{postfix}]")
         self._t0 = self._shown = time.monotonic()
         self.bar.set_postfix_str("? " + unit + "/s", refresh=False)
 
