@@ -327,3 +327,28 @@ def test_env_error_names_what_to_set(tmp_path, monkeypatch):
     monkeypatch.setenv("MAGISPH_EXAMPLES", str(tmp_path))
     with pytest.raises(env.NotFound, match=r"^case noh2d: no input script .*/noh/in.noh2d: set MAGISPH_ROOT"):
         cli.case_scripts("noh2d")
+
+
+def test_env_finds_the_parts_in_the_checkout(tmp_path, monkeypatch):
+    # a checkout elsewhere (MAGISPH_ROOT) with its venv's lmp; this Python's
+    # environment without one: the checkout's lmp, plugin folder, examples
+    root = tmp_path / "checkout"
+    for d in ("examples/noh", "python/magisph", ".venv/bin", "build"):
+        (root / d).mkdir(parents=True)
+    lmp = root / ".venv" / "bin" / "lmp"
+    lmp.write_text("#!/bin/sh\n")
+    lmp.chmod(0o755)
+    for var in ("MAGISPH_LMP", "MAGISPH_PLUGIN_DIR", "MAGISPH_EXAMPLES"):
+        monkeypatch.delenv(var, raising=False)
+    monkeypatch.setenv("MAGISPH_ROOT", str(root))
+    monkeypatch.setattr(sys, "prefix", str(tmp_path / "other-venv"))
+    assert env.lmp_executable() == lmp
+    assert env.plugin_dir() == root / "build"
+    assert env.examples_dir() == root / "examples"
+    # no checkout at all (an installed copy without a record): what to set
+    monkeypatch.delenv("MAGISPH_ROOT")
+    monkeypatch.setattr(env, "_HERE", tmp_path / "site-packages")
+    assert env.checkout() is None
+    with pytest.raises(env.NotFound, match=r"^the built-in cases' input scripts \(examples/\) not found: "
+                                           r"set MAGISPH_ROOT to the MAGI-SPH checkout \(or MAGISPH_EXAMPLES\)"):
+        env.examples_dir()
