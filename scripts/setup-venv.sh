@@ -47,7 +47,7 @@ if ! grep -q LAMMPS_PLUGIN_PATH "$VENV_DIR/bin/activate"; then
   printf '\nexport LAMMPS_PLUGIN_PATH="%s"\n' "$PLUGIN_BUILD_DIR" >>"$VENV_DIR/bin/activate"
 fi
 
-"$VENV_DIR/bin/python" -c 'import lammps, mpi4py, numpy, scipy, matplotlib, magisph' ||
+"$VENV_DIR/bin/python" -c 'import lammps, mpi4py, numpy, scipy, matplotlib, tqdm, magisph' ||
   die "Python environment check failed"
 echo "$want" >"$stamp"
 log "Python environment ready: $VENV_DIR"

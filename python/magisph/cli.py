@@ -311,6 +311,9 @@ def main(argv=None):
     except env.NotFound as exc:
         sys.stderr.write(f"magisph {args.command}: {exc}\n")
         sys.exit(2)
+    except KeyboardInterrupt:     # lmp got the same SIGINT and stopped
+        sys.stderr.write(f"\nmagisph {args.command}: interrupted\n")
+        sys.exit(130)
     for k in m.get("summary", []):
         if isinstance(m.get(k), (int, float)):
             print(f"  {k:22s} {m[k]:.4g}")
