@@ -39,6 +39,25 @@ class CubicSpline {
     return sigma * f / hpow(h);
   }
 
+  // dW/dh at fixed r = -(sigma_d / h^(d+1)) [d f(q) + q f'(q)]: the change
+  // of a kernel value with the smoothing length (grad-h terms; zero-mean
+  // over space, because the integral of W is 1 for every h)
+  double dw_dh(double r, double h) const
+  {
+    const double q = r / h;
+    double f, fp;
+    if (q < 1.0) {
+      f = 2.0 / 3.0 - q * q + 0.5 * q * q * q;
+      fp = -2.0 * q + 1.5 * q * q;
+    } else if (q < 2.0) {
+      const double t = 2.0 - q;
+      f = t * t * t / 6.0;
+      fp = -0.5 * t * t;
+    } else
+      return 0.0;
+    return -sigma * (dim * f + q * fp) / (hpow(h) * h);
+  }
+
   // (dW/dr)/r from r, its inverse and the inverse of h: the form the pair
   // loop uses (no division inside). Same value as grad_over_r(r, h).
   double grad_over_r_inv(double r, double inv_r, double h, double inv_h) const

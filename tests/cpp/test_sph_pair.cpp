@@ -101,7 +101,64 @@ template <int DENS> void check_balance()
   EXPECT_GT(approaching, 100);    // the viscosity was exercised
 }
 
+// per-pair balance with h_a != h_b (variable smoothing length, formulation
+// R: the kernel at the mean h of the pair, support h_a + h_b), for one
+// combination of the terms; ratio: h_b / h_a
+template <int DENS, int VISC, int HEAT, int STRENGTH> void check_unequal_h(double ratio)
+{
+  const CubicSpline kern(3);
+  const PairTerms t = terms(kern);
+  std::mt19937 gen(11 + DENS + 3 * VISC + 5 * HEAT + 7 * STRENGTH);
+  int inside = 0;
+  for (int trial = 0; trial < 300; trial++) {
+    Particle pa = random_particle(gen, 1.0), pb = random_particle(gen, ratio);
+    const Records a = records(t, pa), b = records(t, pb);
+    double rsq = 0.0;
+    for (int k = 0; k < 3; k++) rsq += (pa.x[k] - pb.x[k]) * (pa.x[k] - pb.x[k]);
+    const double hij = 0.5 * (pa.h + pb.h);
+    if (rsq >= 4.0 * hij * hij) continue;
+    inside++;
+    double ca[acc::SIZE] = {0.0}, cb[acc::SIZE] = {0.0};
+    sph_pair<DENS, VISC, HEAT, STRENGTH>(t, a.w, b.w, rsq, hij, ca, cb, a.as, b.as);
+    double power = 0.0, scale = 0.0;
+    for (int k = 0; k < 3; k++) {
+      EXPECT_EQ(cb[acc::F + k], -ca[acc::F + k]);
+      power += ca[acc::F + k] * (pa.v[k] - pb.v[k]);
+      scale += std::fabs(ca[acc::F + k] * (pa.v[k] - pb.v[k]));
+    }
+    const double de = pa.m * ca[acc::DE] + pb.m * cb[acc::DE];
+    scale += std::fabs(pa.m * ca[acc::DE]) + std::fabs(pb.m * cb[acc::DE]);
+    EXPECT_NEAR(power + de, 0.0, 1e-13 * scale) << "trial " << trial << " ratio " << ratio;
+    // something was computed: the pair is within the support
+    EXPECT_GT(scale, 0.0);
+  }
+  EXPECT_GT(inside, 100);
+}
+
+template <int DENS, int VISC, int HEAT> void check_unequal_h_strength(double ratio)
+{
+  check_unequal_h<DENS, VISC, HEAT, 0>(ratio);
+  check_unequal_h<DENS, VISC, HEAT, 1>(ratio);
+  check_unequal_h<DENS, VISC, HEAT, 2>(ratio);
+}
+
+template <int DENS> void check_unequal_h_all(double ratio)
+{
+  check_unequal_h_strength<DENS, 0, 0>(ratio);
+  check_unequal_h_strength<DENS, 0, 1>(ratio);
+  check_unequal_h_strength<DENS, 1, 0>(ratio);
+  check_unequal_h_strength<DENS, 1, 1>(ratio);
+}
+
 }    // namespace
+
+TEST(SphPair, BalanceWithUnequalSmoothingLengths)
+{
+  for (double ratio : {1.7, 4.0}) {
+    check_unequal_h_all<CONTINUITY>(ratio);
+    check_unequal_h_all<CONTINUITY_VOLUME>(ratio);
+  }
+}
 
 TEST(SphPair, MomentumAndEnergyBalanceEq24)
 {
