@@ -43,6 +43,7 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   register_field("e", &e, Atom::DOUBLE, 0);
   register_field("de", &de, Atom::DOUBLE, 0);
   register_field("h", &h, Atom::DOUBLE, 0);
+  register_field("eta", &eta, Atom::DOUBLE, 0);
   register_field("s", &s, Atom::DOUBLE, 6, {"sxx", "syy", "szz", "sxy", "sxz", "syz"});
   register_field("vhalf", &vhalf, Atom::DOUBLE, 3, {"vhx", "vhy", "vhz"});
   register_field("rhoh", &rhoh, Atom::DOUBLE, 0);
@@ -71,7 +72,7 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
                  "magi_h",    "magi_s",     "magi_vhalf", "magi_rhoh",   "magi_eh",
                  "magi_sh",   "magi_vgrad", "magi_p",     "magi_cs",     "eff_plastic_strain",
                  "magi_divv", "magi_active", "magi_voff", "magi_rhooff", "magi_eoff",
-                 "magi_soff", "magi_divvoff", "eff_plastic_strain_rate"};
+                 "magi_soff", "magi_divvoff", "eff_plastic_strain_rate", "magi_eta", "radius"};
   fields_copy = fields_grow;
   fields_comm = {};
   fields_comm_vel = {};
@@ -89,11 +90,17 @@ AtomVecMagi::AtomVecMagi(LAMMPS *lmp) : AtomVec(lmp)
   // it would make older restart files unreadable.
   fields_restart = {"rmass",     "rho",         "magi_e",    "magi_h",     "magi_s",
                     "magi_p",    "magi_cs",     "eff_plastic_strain", "magi_divv", "magi_active",
-                    "magi_voff", "magi_rhooff", "magi_eoff", "magi_soff", "magi_divvoff"};
+                    "magi_voff", "magi_rhooff", "magi_eoff", "magi_soff", "magi_divvoff", "magi_eta"};
   fields_exchange = fields_restart;
   fields_exchange.insert(fields_exchange.end(), {"magi_vhalf", "magi_rhoh", "magi_eh", "magi_sh",
                                                  "eff_plastic_strain_rate"});
   fields_create = fields_grow;
+  // eta (smoothing density) is last in the restart layout: a file written
+  // before it is read without it (unpack_restart). radius is LAMMPS's
+  // per-atom neighbor radius of size lists, which fix magi/leapfrog sets to
+  // h before every build under smoothing density: memory only (not in
+  // restart, borders or data), and Atom::radius_flag stays 0, so that no
+  // stock command (set diameter, set density) takes it for a particle size.
   // Data files hold the physical state; the integrator's half-step velocity,
   // the EOS outputs and the rates are derived when a run starts. read_data
   // reads at most 254 characters of a line (MAXLINE 256 of read_data.cpp, a
@@ -222,7 +229,7 @@ std::string AtomVecMagi::check_value(const std::string &component, double value)
   if (!std::isfinite(value)) return "must be finite";
   if ((component == "rho" || component == "h" || component == "mass") && value <= 0.0)
     return "must be > 0";
-  if ((component == "epsp" || component == "epspdot") && value < 0.0) return "must be >= 0";
+  if ((component == "epsp" || component == "epspdot" || component == "eta") && value < 0.0) return "must be >= 0";
   if (component == "active" && value != 0.0 && value != 1.0) return "must be 0 or 1";
   return {};
 }
@@ -259,7 +266,7 @@ void AtomVecMagi::data_atom_post(int ilocal)
   drho[ilocal] = de[ilocal] = 0.0;
   for (int k = 0; k < 9; ++k) vgrad[ilocal][k] = 0.0;
   vhalf[ilocal][0] = vhalf[ilocal][1] = vhalf[ilocal][2] = 0.0;
-  p[ilocal] = cs[ilocal] = divv[ilocal] = epspdot[ilocal] = 0.0;
+  p[ilocal] = cs[ilocal] = divv[ilocal] = epspdot[ilocal] = eta[ilocal] = 0.0;
   rhooff[ilocal] = eoff[ilocal] = divvoff[ilocal] = 0.0;
   for (int k = 0; k < 3; ++k) voff[ilocal][k] = 0.0;
   for (int k = 0; k < 6; ++k) soff[ilocal][k] = 0.0;
@@ -271,6 +278,17 @@ void AtomVecMagi::data_atom_post(int ilocal)
    (rates, half-step values, the plastic strain rate) start at zero, not
    at leftover memory
 ------------------------------------------------------------------------- */
+
+int AtomVecMagi::unpack_restart(double *buf)
+{
+  if (!restart_without_eta) return AtomVec::unpack_restart(buf);
+  const int ilocal = atom->nlocal;
+  nrestart--;    // magi_eta, the last field, is not in the file
+  const int m = AtomVec::unpack_restart(buf);
+  nrestart++;
+  eta[ilocal] = 0.0;
+  return m;
+}
 
 void AtomVecMagi::unpack_restart_init(int ilocal)
 {

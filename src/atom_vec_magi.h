@@ -26,6 +26,7 @@ struct AtomVecMagiStorage {
   double *e = nullptr;        // specific internal energy
   double *de = nullptr;       // d e / dt (accumulated over pairs)
   double *h = nullptr;        // smoothing length
+  double *eta = nullptr;      // h in units of (m/rho)^(1/d) (smoothing density; 0 = unset)
   double **s = nullptr;       // deviatoric stress: xx yy zz xy xz yz
   double **vhalf = nullptr;   // half-step velocity v^{n+1/2} of the current step
   double *rhoh = nullptr;     // rho, e, S at the half step (time-centred scheme):
@@ -74,6 +75,7 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
   void create_atom_post(int) override;
   void data_atom_post(int) override;
   void unpack_restart_init(int) override;
+  int unpack_restart(double *) override;
   void pack_data(double **) override;
   void write_data(FILE *, int, double **) override;
   void pack_vel(double **) override;
@@ -92,6 +94,10 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
   // Check a value for a named component; returns an empty string when valid,
   // else the reason. Used by read_data checks and magi/set.
   static std::string check_value(const std::string &component, double value);
+
+  // the restart file being read was written before eta existed (its pair
+  // settings say so; pair_style magi reads them before the atoms)
+  bool restart_without_eta = false;
 
  private:
   std::vector<Field> fields;

@@ -8,11 +8,12 @@
 #include "atom_vec_magi.h"
 #include "material.h"
 #include "output.h"
+#include "smoothing.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 
-void MagiContinuation::apply(double sign, int groupbit, const MagiMaterials &mat)
+void MagiContinuation::apply(double sign, int groupbit, const MagiMaterials &mat, const MagiSmoothing *sm)
 {
   auto avec = static_cast<AtomVecMagi *>(atom->avec);
   const int nlocal = atom->nlocal;
@@ -22,6 +23,7 @@ void MagiContinuation::apply(double sign, int groupbit, const MagiMaterials &mat
     if (mask[i] & groupbit) {
       for (int k = 0; k < 3; k++) v[i][k] += sign * avec->voff[i][k];
       avec->rho[i] += sign * avec->rhooff[i];
+      if (sm && avec->rhooff[i] != 0.0) sm->set_h(i);
       avec->e[i] += sign * avec->eoff[i];
       for (int k = 0; k < 6; k++) avec->s[i][k] += sign * avec->soff[i][k];
     }

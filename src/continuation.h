@@ -22,7 +22,9 @@ class MagiContinuation : protected Pointers {
   // Add (sign +1: before the setup force) or take away (-1: after it) the
   // offsets of the atoms of groupbit, then P and c from the materials. The
   // divergence offset applies to every atom (the wall heating reads it).
-  void apply(double sign, int groupbit, const class MagiMaterials &mat);
+  // Smoothing density (sm not null): h follows the density put back (an
+  // atom whose density has no offset keeps its h).
+  void apply(double sign, int groupbit, const class MagiMaterials &mat, const class MagiSmoothing *sm = nullptr);
 
   // Must this step store its offsets? Only where a later setup can follow:
   // the last step of the run, a step that writes a restart file, the step

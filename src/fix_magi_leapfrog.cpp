@@ -46,11 +46,11 @@
 #include "neighbor.h"
 #include "output.h"
 #include "pair_magi.h"
+#include "setup_checks.h"
+#include "smoothing.h"
 #include "step_control.h"
 #include "timer.h"
 #include "update.h"
-
-#include "physics/state_check.h"
 
 #include <cmath>
 #include <cstring>
@@ -89,7 +89,9 @@ FixMagiLeapfrog::~FixMagiLeapfrog() = default;
 int FixMagiLeapfrog::setmask()
 {
   // the activity unit marks the updated set before every force
-  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_EXCHANGE | (activity ? PRE_FORCE : 0);
+  // (the neighbor hooks serve smoothing density; with fixed h they return)
+  return INITIAL_INTEGRATE | FINAL_INTEGRATE | END_OF_STEP | PRE_EXCHANGE | PRE_NEIGHBOR | POST_NEIGHBOR |
+      (activity ? PRE_FORCE : 0);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -127,6 +129,17 @@ void FixMagiLeapfrog::init()
   for (const auto &f : modify->get_fix_by_style("^wall/reflect"))
     error->all(FLERR, "fix magi/leapfrog cannot use fix {} {}: it reverses v, not the half-step velocity; "
                "use fix magi/mirror", f->style, f->id);
+  // smoothing density: h from rho, the list radii, the reneighbor trigger
+  // (Neighbor::init, after this, lists the fix for next_reneighbor)
+  smoothing.reset();
+  force_reneighbor = 0;
+  if (pair->variable_h()) {
+    smoothing = std::make_unique<MagiSmoothing>(lmp);
+    const MagiPairSettings &ps = pair->settings();
+    smoothing->init(pair->kernel_dimension(), ps.eta, ps.hclamp, pair->materials(), pair->h_bounds());
+    force_reneighbor = 1;
+    next_reneighbor = -1;
+  }
   const auto mirrors = modify->get_fix_by_style("^magi/mirror$");
   mirror = mirrors.empty() ? nullptr : dynamic_cast<FixMagiMirror *>(mirrors.front());
 }
@@ -161,7 +174,8 @@ void FixMagiLeapfrog::setup_pre_exchange()
       for (int i = 0; i < atom->nlocal; i++) avec->active[i] = 1;
   };
   if (rates_valid) classify();
-  continuation.apply(1.0, groupbit, pair->materials());
+  if (smoothing) smoothing->assign_eta(groupbit);
+  continuation.apply(1.0, groupbit, pair->materials(), smoothing.get());
   if (!rates_valid) classify();
 }
 
@@ -177,11 +191,18 @@ void FixMagiLeapfrog::pre_force(int /*vflag*/)
   activity->prepare();
 }
 
+// smoothing density: the size list reads radius = h of owned and ghost
+// atoms (ghosts have theirs from the borders just before the build)
+void FixMagiLeapfrog::setup_pre_neighbor() { if (smoothing) smoothing->sync_radius(); }
+void FixMagiLeapfrog::pre_neighbor() { if (smoothing) smoothing->sync_radius(); }
+void FixMagiLeapfrog::setup_post_neighbor() { if (smoothing) smoothing->record_build(); }
+void FixMagiLeapfrog::post_neighbor() { if (smoothing) smoothing->record_build(); }
+
 /* ---------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::setup(int /*vflag*/)
 {
-  continuation.apply(-1.0, groupbit, pair->materials());
+  continuation.apply(-1.0, groupbit, pair->materials(), smoothing.get());
   const bool fresh = !rates_valid;
   // a fresh start has no divergence yet: take it from the setup force
   if (fresh && set.law.heat) update_divergence();
@@ -278,6 +299,12 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
     }
     mat.update_eos(i);
   }
+  // smoothing density: h from the new density; a drift plus growth of h
+  // beyond skin/2 since the last build forces one now
+  if (smoothing) {
+    smoothing->update(groupbit);
+    if (smoothing->must_rebuild()) next_reneighbor = update->ntimestep;
+  }
 }
 
 /* ----------------------------------------------------------------------
@@ -360,6 +387,7 @@ void FixMagiLeapfrog::final_integrate()
     // from rest by more than the threshold's scales is active too
     if (act && !active[i] && act->departed(i)) act->activate(i);
   }
+  if (smoothing) smoothing->update(groupbit);
   // the divergence feeds only the wall heating of the next step
   if (set.law.heat) update_divergence();
   check_state();
@@ -373,32 +401,7 @@ void FixMagiLeapfrog::final_integrate()
 
 void FixMagiLeapfrog::check_state()
 {
-  const int nlocal = atom->nlocal;
-  double **x = atom->x, **v = atom->v;
-  const double *rho = avec->rho, *e = avec->e, *p = avec->p, *cs = avec->cs;
-  const MagiMaterials &mat = pair->materials();
-  auto state_of = [&](int i) {
-    return magi::ParticleState{rho[i], e[i], p[i], cs[i], x[i], v[i], mat.admissible(i)};
-  };
-  // the particle to name: the root of the trouble first
-  int bad = -1, worst = 0;
-  for (int i = 0; i < nlocal && worst < 3; i++) {
-    const int sev = magi::state_severity(state_of(i));
-    if (sev > worst) worst = sev, bad = i;
-  }
-  struct {
-    int sev, rank;
-  } local = {worst, comm->me}, global;
-  MPI_Allreduce(&local, &global, 1, MPI_2INT, MPI_MAXLOC, world);
-  if (global.sev == 0) return;
-  if (comm->me == global.rank) {
-    const int i = bad;
-    const magi::BadState b = magi::describe_bad_state(state_of(i));
-    error->one(FLERR, "fix magi/leapfrog: atom {} (type {}) at step {} has {} (rho {:.6g}, e {:.6g}, h {:.6g}): {}",
-               atom->tag[i], atom->type[i], update->ntimestep, b.what, rho[i], e[i], avec->h[i], b.cause);
-  }
-  MPI_Barrier(world);
-  error->all(FLERR, "fix magi/leapfrog: unphysical particle state at step {}", update->ntimestep);
+  magi_check_particle_states(lmp, pair->materials());
 }
 
 void FixMagiLeapfrog::update_divergence()

@@ -29,6 +29,10 @@ class FixMagiLeapfrog : public Fix {
   void init() override;
   void setup_pre_exchange() override;
   void setup_pre_force(int) override;
+  void setup_pre_neighbor() override;
+  void setup_post_neighbor() override;
+  void pre_neighbor() override;
+  void post_neighbor() override;
   void setup(int) override;
   void initial_integrate(int) override;
   void pre_force(int) override;
@@ -67,6 +71,7 @@ class FixMagiLeapfrog : public Fix {
   MagiContinuation continuation;                  // the offsets of exact continuation
   MagiStepControl step;                           // the time step and the end time
   std::unique_ptr<class MagiActivity> activity;    // null: activity off
+  std::unique_ptr<class MagiSmoothing> smoothing;  // null: fixed h
   class PairMagi *pair;
   class FixMagiMirror *mirror;
   class AtomVecMagi *avec;

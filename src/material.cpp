@@ -24,6 +24,8 @@ void MagiMaterials::allocate(int ntypes)
   strength.resize(ntypes + 1);
   words.resize(ntypes + 1);
   htype.resize(ntypes + 1, 0.0);
+  hmin_type.resize(ntypes + 1, 0.0);
+  hmax_type.resize(ntypes + 1, 0.0);
   cv.resize(ntypes + 1, 0.0);
   troom.resize(ntypes + 1, 0.0);
 }
@@ -76,7 +78,8 @@ static void refuse_renamed(Error *error, const std::string &what, const std::str
 // or strength style run up to the next one
 static bool section(const std::string &word)
 {
-  return word == "h" || word == "eos" || word == "strength" || word == "thermal";
+  return word == "h" || word == "hmin" || word == "hmax" || word == "eos" || word == "strength" ||
+      word == "thermal";
 }
 
 // the johnson/cook parameters that the thermal keyword can give instead
@@ -94,7 +97,7 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
 {
   std::unique_ptr<magi::Eos> neweos;
   std::unique_ptr<magi::Strength> newstrength;
-  double hval = 0.0;
+  double hval = 0.0, hminval = 0.0, hmaxval = 0.0;
   double cvval = 0.0, t0 = 0.0;
 
   std::set<std::string> seen;
@@ -110,6 +113,9 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
         error->all(FLERR, "pair_coeff magi: h = {}: its kernel support (2h)^2 overflows",
                    args[k + 1]);
       k += 2;
+    } else if (key == "hmin" || key == "hmax") {
+      (key == "hmin" ? hminval : hmaxval) = positive(error, number(args, k + 1, key), key);
+      k += 2;
     } else if (key == "eos") {
       neweos = parse_eos(args, k);
     } else if (key == "strength") {
@@ -117,7 +123,7 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
     } else if (key == "thermal") {
       parse_thermal(args, k, cvval, t0);
     } else {
-      error->all(FLERR, "pair_coeff magi: unknown keyword {}; valid keywords are h, eos, strength, thermal",
+      error->all(FLERR, "pair_coeff magi: unknown keyword {}; valid keywords are h, hmin, hmax, eos, strength, thermal",
                  key);
     }
   }
@@ -132,6 +138,13 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
   troom[itype] = t0;
   strength[itype] = std::move(newstrength);
   htype[itype] = hval;
+  if (hminval > 0.0 && hmaxval > 0.0 && !(hminval < hmaxval))
+    error->all(FLERR, "pair_coeff magi: hmin {} must be below hmax {}", hminval, hmaxval);
+  const double support = magi::CubicSpline::support * hmaxval;
+  if (!std::isfinite(support * support))
+    error->all(FLERR, "pair_coeff magi: hmax = {}: its kernel support (2 hmax)^2 overflows", hmaxval);
+  hmin_type[itype] = hminval;
+  hmax_type[itype] = hmaxval;
   std::string joined;
   for (const auto &a : args) joined += (joined.empty() ? "" : " ") + a;
   words[itype] = joined;
@@ -397,9 +410,11 @@ std::string MagiMaterials::describe() const
   std::string out;
   for (int t = 1; t < static_cast<int>(eos.size()); t++) {
     if (!eos[t]) continue;
-    out += fmt::format("  type {}: eos {}, strength {}{}{}\n", t, eos[t]->describe(),
+    out += fmt::format("  type {}: eos {}, strength {}{}{}{}{}\n", t, eos[t]->describe(),
                        strength[t] ? strength[t]->describe() : "none",
                        htype[t] > 0.0 ? fmt::format(", h {}", htype[t]) : "",
+                       hmin_type[t] > 0.0 ? fmt::format(", hmin {}", hmin_type[t]) : "",
+                       hmax_type[t] > 0.0 ? fmt::format(", hmax {}", hmax_type[t]) : "",
                        cv[t] > 0.0 ? fmt::format(", thermal cv {} troom {}", cv[t], troom[t]) : "");
   }
   return out;

@@ -28,8 +28,8 @@ class MagiMaterials : protected Pointers {
 
   // size the table for types 1..ntypes (keeps what is set)
   void allocate(int ntypes);
-  // pair_coeff I I [h value] eos STYLE args [strength STYLE args]
-  // [thermal cv C troom T0]: the material of type itype from the words
+  // pair_coeff I I [h value] [hmin a] [hmax b] eos STYLE args [strength
+  // STYLE args] [thermal cv C troom T0]: the material of type itype from the words
   // after the type pair
   void parse(int itype, const std::vector<std::string> &args);
   // each type's pair_coeff words, re-parsed on reading
@@ -45,6 +45,10 @@ class MagiMaterials : protected Pointers {
   bool defined(int type) const { return eos[type] != nullptr; }
   // pair_coeff h of the type (0: the atoms' own h)
   double h(int type) const { return htype[type]; }
+  // pair_coeff hmin / hmax of the type, the bounds of smoothing density
+  // (0: not given)
+  double hmin(int type) const { return hmin_type[type]; }
+  double hmax(int type) const { return hmax_type[type]; }
   // the pair_coeff words of the type, for messages
   const std::string &words_of(int type) const { return words[type]; }
   double reference_density(int type) const { return eos[type]->reference_density(); }
@@ -102,6 +106,7 @@ class MagiMaterials : protected Pointers {
   std::vector<std::unique_ptr<magi::Strength>> strength;    // nullptr = none
   std::vector<std::string> words;                           // pair_coeff words, for restart
   std::vector<double> htype;                                // pair_coeff h (0 = per-atom h)
+  std::vector<double> hmin_type, hmax_type;                 // pair_coeff hmin, hmax (0 = none)
   std::vector<double> shear, strength_c2;                   // per type: G and 4G/3
   std::vector<double> cv, troom;                            // per type; cv 0 = none
   int nstrength = 0;

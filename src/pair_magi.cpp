@@ -24,6 +24,7 @@
 #include "neigh_list.h"
 #include "neighbor.h"
 #include "setup_checks.h"
+#include "smoothing.h"
 #include "update.h"
 
 #include <algorithm>
@@ -151,16 +152,20 @@ void PairMagi::init_style()
   if (!allocated) allocate();
   material->init();
 
-  // smoothing lengths: pair_coeff h overrides the per-atom values of a type
+  // smoothing lengths: pair_coeff h overrides the per-atom values of a
+  // type; with variable h only as the initial h (an atom without eta yet)
   double *h = avec->h;
   const int *type = atom->type;
+  const bool var = variable_h();
   std::vector<double> hloc(ntypes + 1, 0.0);
   for (int i = 0; i < atom->nlocal; i++)
-    if (material->h(type[i]) > 0.0) h[i] = material->h(type[i]);
+    if (material->h(type[i]) > 0.0 && (!var || avec->eta[i] == 0.0)) h[i] = material->h(type[i]);
   magi_check_atoms(lmp, *material, set.terms);
   for (int i = 0; i < atom->nlocal; i++) hloc[type[i]] = std::max(hloc[type[i]], h[i]);
   MPI_Allreduce(hloc.data(), hmax.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   magi_check_integrator(lmp);
+  magi_check_smoothing(lmp, set, *material);
+  if (var) magi_smoothing_bounds(lmp, *material, hmax, hcap);
 
   // fix magi/mirror sets the planes in its init(), which follows this one;
   // a fix that was removed leaves nothing behind
@@ -176,21 +181,25 @@ void PairMagi::init_style()
   }
   comm_forward = forward_size();
   comm_reverse = reverse_size();
-  if (!selection || !selection->own_lists()) neighbor->add_request(this);
+  // variable h: a size list, pairs within radius_i + radius_j + skin with
+  // radius = h (set by fix magi/leapfrog): the support h_i + h_j plus skin
+  if (!selection || !selection->own_lists()) neighbor->add_request(this, var ? NeighConst::REQ_SIZE : 0);
 }
 
 /* ---------------------------------------------------------------------- */
 
 double PairMagi::init_one(int i, int j)
 {
-  // kernel support is 2h; the pair's h is the mean of the two particles' h
+  // kernel support is 2h; the pair's h is the mean of the two particles' h.
+  // Variable h: the largest support the bounds allow (hence the ghost cutoff)
+  if (variable_h()) return hcap[i] + hcap[j];
   return CubicSpline::support * std::max(hmax[i], hmax[j]);
 }
 
 // doubles per atom of the state forward communication
 int PairMagi::forward_size() const
 {
-  return 4 + (material->count_strength() ? 6 : 0) + (set.wallheat ? 1 : 0);
+  return 4 + (material->count_strength() ? 6 : 0) + (set.wallheat ? 1 : 0) + (variable_h() ? 1 : 0);
 }
 
 // doubles per atom of the reverse communications: the velocity gradient
@@ -257,7 +266,7 @@ void PairMagi::count_neighbors()
 double PairMagi::mirror_reach() const
 {
   double hmax_all = 0.0;
-  for (double hm : hmax) hmax_all = std::max(hmax_all, hm);
+  for (double hm : variable_h() ? hcap : hmax) hmax_all = std::max(hmax_all, hm);
   return CubicSpline::support * hmax_all;
 }
 
@@ -489,6 +498,7 @@ int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
     if (strength)
       for (int c = 0; c < 6; c++) buf[m++] = avec->s[j][c];
     if (set.wallheat) buf[m++] = avec->divv[j];
+    if (set.smoothing) buf[m++] = avec->h[j];
   }
   return m;
 }
@@ -505,6 +515,7 @@ void PairMagi::unpack_forward_comm(int n, int first, double *buf)
     if (strength)
       for (int c = 0; c < 6; c++) avec->s[i][c] = buf[m++];
     if (set.wallheat) avec->divv[i] = buf[m++];
+    if (set.smoothing) avec->h[i] = buf[m++];
   }
 }
 
@@ -556,6 +567,7 @@ void PairMagi::write_restart(FILE *fp)
   material->write_restart(fp);
   // the mirror planes, so that a continuation without them is noticed
   magi_write_planes(fp, mirror.planes);
+  magi_write_h_bounds(lmp, fp, hcap);
 }
 
 void PairMagi::read_restart(FILE *fp)
@@ -564,6 +576,7 @@ void PairMagi::read_restart(FILE *fp)
   if (!allocated) allocate();
   material->read_restart(fp);
   planes_read = magi_read_planes(lmp, fp);
+  hcap = magi_read_h_bounds(lmp, fp, set.legacy_restart);
 }
 
 /* ---------------------------------------------------------------------- */

@@ -75,6 +75,12 @@ class PairMagi : public Pair {
   // and skipped because neither atom was in the updated set
   bigint pairs_computed() const { return npair_computed; }
   bigint pairs_skipped() const { return npair_skipped; }
+  // smoothing density (variable h): its settings, the kernel dimension and
+  // each type's largest h (the bound that sets the ghost cutoff)
+  bool variable_h() const { return set.smoothing == MagiPairSettings::DENSITY; }
+  const MagiPairSettings &settings() const { return set; }
+  int kernel_dimension() const { return dimension; }
+  const std::vector<double> &h_bounds() const { return hcap; }
   // materials and terms, for the scene account
   std::string describe() const;
 
@@ -84,6 +90,7 @@ class PairMagi : public Pair {
   std::unique_ptr<magi::CubicSpline> kernel;
   std::unique_ptr<MagiMaterials> material;
   std::vector<double> hmax;    // largest per-atom h of each type
+  std::vector<double> hcap;    // smoothing density: largest h each type may reach
   magi::MirrorPlanes mirror;
   std::vector<magi::Plane> planes_read;    // from a restart file
   double image_fn[3];                      // image_normal_force()

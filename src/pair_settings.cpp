@@ -7,14 +7,17 @@
 #include "comm.h"
 #include "error.h"
 
+#include <cmath>
 #include <cstring>
 #include <set>
 
 using namespace LAMMPS_NS;
 using namespace magi;
 
-// first word of the restart settings: this layout (with wall heating)
-static constexpr int RESTART_TAG = 0x4d414732;
+// first word of the restart settings: this layout (with the smoothing
+// length), and the one before it (wall heating, no smoothing: read as fixed h)
+static constexpr int RESTART_TAG = 0x4d414733;
+static constexpr int RESTART_TAG_FIXED_H = 0x4d414732;
 
 /* ---------------------------------------------------------------------- */
 
@@ -24,6 +27,9 @@ void MagiPairSettings::reset()
   viscosity = 1;
   wallheat = 0;
   kernel_dim = 0;
+  smoothing = FIXED;
+  eta = 0.0;
+  hclamp = 0;
   terms.kernel = nullptr;
   terms.alpha = 0.5;
   terms.beta = 1.0;
@@ -40,6 +46,7 @@ void MagiPairSettings::reset()
                    [viscosity alpha beta eps | viscosity off]
                    [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic]
                    [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
+                   [smoothing fixed | smoothing density [eta E|initial] [bound error|clamp]]
 ------------------------------------------------------------------------- */
 
 void MagiPairSettings::parse(int narg, char **arg)
@@ -138,12 +145,47 @@ void MagiPairSettings::parse(int narg, char **arg)
       if (strcmp(arg[iarg + 1], "cubic") != 0)
         error->all(FLERR, "pair_style magi: unknown kernel {}; available: cubic", arg[iarg + 1]);
       iarg += 2;
+    } else if (key == "smoothing") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi smoothing", error);
+      const std::string mode = arg[iarg + 1];
+      iarg += 2;
+      if (mode == "fixed") {
+        smoothing = FIXED;
+        continue;
+      }
+      if (mode != "density")
+        error->all(FLERR, "pair_style magi: unknown smoothing {}; use fixed or density", mode);
+      smoothing = DENSITY;
+      // its options follow it
+      std::set<std::string> opts;
+      while (iarg < narg && (strcmp(arg[iarg], "eta") == 0 || strcmp(arg[iarg], "bound") == 0)) {
+        const std::string opt = arg[iarg];
+        if (!opts.insert(opt).second) error->all(FLERR, "pair_style magi: smoothing {} given twice", opt);
+        if (iarg + 2 > narg) error->all(FLERR, "pair_style magi smoothing {} needs a value", opt);
+        const std::string val = arg[iarg + 1];
+        if (opt == "eta") {
+          if (val == "initial")
+            eta = 0.0;
+          else {
+            eta = number(iarg + 1);
+            if (!(eta > 0.0) || !std::isfinite(eta))
+              error->all(FLERR, "pair_style magi smoothing eta = {} must be > 0 (or initial)", val);
+          }
+        } else {
+          if (val != "error" && val != "clamp")
+            error->all(FLERR, "pair_style magi smoothing bound {} unknown; use error or clamp", val);
+          hclamp = val == "clamp" ? 1 : 0;
+        }
+        iarg += 2;
+      }
+    } else if (key == "eta" || key == "bound") {
+      error->all(FLERR, "pair_style magi: {} is an option of smoothing density: smoothing density {} ...", key, key);
     } else if (key == "artificial-stress") {
       error->all(FLERR, "pair_style magi: artificial-stress was renamed artificial/stress");
     } else {
       error->all(FLERR,
                  "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, "
-                 "wallheat, dimension, kernel, artificial/stress",
+                 "wallheat, dimension, kernel, artificial/stress, smoothing",
                  key);
     }
   }
@@ -155,34 +197,40 @@ void MagiPairSettings::parse(int narg, char **arg)
 
 void MagiPairSettings::write_restart(FILE *fp) const
 {
-  const int ival[6] = {RESTART_TAG, static_cast<int>(density), viscosity, kernel_dim, terms.astress_n, wallheat};
-  const double dval[7] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps,
-                          terms.g1,    terms.g2,   terms.eps_heat};
-  fwrite(ival, sizeof(int), 6, fp);
-  fwrite(dval, sizeof(double), 7, fp);
+  const int ival[8] = {RESTART_TAG, static_cast<int>(density), viscosity, kernel_dim, terms.astress_n,
+                       wallheat,    smoothing,                   hclamp};
+  const double dval[8] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps,
+                          terms.g1,    terms.g2,   terms.eps_heat, eta};
+  fwrite(ival, sizeof(int), 8, fp);
+  fwrite(dval, sizeof(double), 8, fp);
 }
 
 void MagiPairSettings::read_restart(FILE *fp)
 {
-  int ival[6];
-  double dval[7];
+  int ival[8] = {0, 0, 0, 0, 0, 0, FIXED, 0};
+  double dval[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   if (comm->me == 0) utils::sfread(FLERR, ival, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(ival, 1, MPI_INT, 0, world);
-  if (ival[0] != RESTART_TAG)
+  if (ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_FIXED_H)
     error->all(FLERR,
                "pair_style magi: the restart file's pair settings are of an older MAGI-SPH (wall "
                "heating was a fix magi/leapfrog keyword); re-run from the input script");
+  // a file of the layout before the smoothing length: fixed h
+  legacy_restart = ival[0] == RESTART_TAG_FIXED_H;
+  const int ni = legacy_restart ? 6 : 8, nd = legacy_restart ? 7 : 8;
   if (comm->me == 0) {
-    utils::sfread(FLERR, ival + 1, sizeof(int), 5, fp, nullptr, error);
-    utils::sfread(FLERR, dval, sizeof(double), 7, fp, nullptr, error);
+    utils::sfread(FLERR, ival + 1, sizeof(int), ni - 1, fp, nullptr, error);
+    utils::sfread(FLERR, dval, sizeof(double), nd, fp, nullptr, error);
   }
-  MPI_Bcast(ival, 6, MPI_INT, 0, world);
-  MPI_Bcast(dval, 7, MPI_DOUBLE, 0, world);
+  MPI_Bcast(ival, 8, MPI_INT, 0, world);
+  MPI_Bcast(dval, 8, MPI_DOUBLE, 0, world);
   density = static_cast<DensityForm>(ival[1]);
   viscosity = ival[2];
   kernel_dim = ival[3];
   terms.astress_n = ival[4];
   wallheat = ival[5];
+  smoothing = ival[6];
+  hclamp = ival[7];
   terms.alpha = dval[0];
   terms.beta = dval[1];
   terms.eps_visc = dval[2];
@@ -190,6 +238,7 @@ void MagiPairSettings::read_restart(FILE *fp)
   terms.g1 = dval[4];
   terms.g2 = dval[5];
   terms.eps_heat = dval[6];
+  eta = dval[7];
 }
 
 std::string MagiPairSettings::describe(int dimension) const
@@ -202,5 +251,9 @@ std::string MagiPairSettings::describe(int dimension) const
                    : std::string("  viscosity: off\n");
   out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", terms.g1, terms.g2, terms.eps_heat)
                   : std::string("  wall heating: off\n");
+  // (fixed h: no line, the account of fixed-h runs is as it was)
+  if (smoothing == DENSITY)
+    out += fmt::format("  smoothing length: density, h = eta (m/rho)^(1/{}), eta {}, bound {}\n", dimension,
+                       eta > 0.0 ? fmt::format("{}", eta) : std::string("initial"), hclamp ? "clamp" : "error");
   return out;
 }

@@ -1,7 +1,8 @@
 /* -*- c++ -*- ----------------------------------------------------------
    MAGI-SPH: the settings of pair_style magi (the keywords of the
    pair_style command): which density form, viscosity, wall heating,
-   artificial stress and kernel dimension, with their constants. Parsed
+   artificial stress, kernel dimension and smoothing length, with their
+   constants. Parsed
    from the command, stored in restart files, described in the account.
 ------------------------------------------------------------------------- */
 
@@ -24,6 +25,16 @@ class MagiPairSettings : protected Pointers {
   magi::DensityForm density;
   int viscosity, wallheat;
   int kernel_dim;           // 0 = the run's dimension, 1 = 1-D
+  // smoothing length: fixed (h as set) or density (h = eta (m/rho)^(1/d),
+  // physics/smoothing.h); eta 0 = initial (each atom's from its h at the
+  // first run); at a bound hmin/hmax: stop with an error or clamp
+  enum { FIXED = 0, DENSITY = 1 };
+  int smoothing;
+  double eta;
+  int hclamp;
+  // the restart file read was written before smoothing existed (its
+  // per-atom data have no eta)
+  bool legacy_restart = false;
   magi::PairTerms terms;    // the constants (terms.kernel: set by the pair)
 
   // the defaults (the report's viscosity, nothing else)

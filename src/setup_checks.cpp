@@ -13,8 +13,11 @@
 #include "lammps.h"
 #include "material.h"
 #include "modify.h"
+#include "pair_settings.h"
+#include "update.h"
 
 #include "physics/sph_pair.h"
+#include "physics/state_check.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +36,25 @@ void LAMMPS_NS::magi_check_integrator(LAMMPS *lmp)
                       "pair_style magi: fix {} ({}) moves atoms but leaves density, energy and stress "
                       "unintegrated: use fix magi/leapfrog",
                       f->id, f->style);
+}
+
+/* ---------------------------------------------------------------------- */
+
+void LAMMPS_NS::magi_check_smoothing(LAMMPS *lmp, const MagiPairSettings &set, const MagiMaterials &mat)
+{
+  if (set.smoothing == MagiPairSettings::FIXED) {
+    for (int t = 1; t <= lmp->atom->ntypes; t++)
+      if (mat.defined(t) && (mat.hmin(t) > 0.0 || mat.hmax(t) > 0.0))
+        lmp->error->all(FLERR, "pair_coeff magi {} {} hmin/hmax need pair_style magi smoothing density (h is fixed)",
+                        t, t);
+    return;
+  }
+  if (set.density == magi::SUMMATION)
+    lmp->error->all(FLERR, "pair_style magi smoothing density with density summation is not supported: h would "
+                           "lag the density it defines; use density continuity or continuity/volume");
+  if (lmp->modify->get_fix_by_style("^magi/leapfrog$").empty())
+    lmp->error->all(FLERR, "pair_style magi smoothing density needs fix magi/leapfrog: it sets h from the density "
+                           "and the neighbor radii");
 }
 
 /* ---------------------------------------------------------------------- */
@@ -149,4 +171,39 @@ void LAMMPS_NS::magi_check_states(LAMMPS *lmp, const MagiMaterials &mat)
       lmp->error->one(FLERR, "pair_style magi: atom {} has speed {}: too large for the sums (its 4th power overflows)",
                       atom->tag[i], std::sqrt(v2));
   }
+}
+
+/* ---------------------------------------------------------------------- */
+
+void LAMMPS_NS::magi_check_particle_states(LAMMPS *lmp, const MagiMaterials &mat)
+{
+  Atom *atom = lmp->atom;
+  auto avec = static_cast<AtomVecMagi *>(atom->avec);
+  const int nlocal = atom->nlocal;
+  double **x = atom->x, **v = atom->v;
+  const double *rho = avec->rho, *e = avec->e, *p = avec->p, *cs = avec->cs;
+  auto state_of = [&](int i) {
+    return magi::ParticleState{rho[i], e[i], p[i], cs[i], x[i], v[i], mat.admissible(i)};
+  };
+  // the particle to name: the root of the trouble first
+  int bad = -1, worst = 0;
+  for (int i = 0; i < nlocal && worst < 3; i++) {
+    const int sev = magi::state_severity(state_of(i));
+    if (sev > worst) worst = sev, bad = i;
+  }
+  struct {
+    int sev, rank;
+  } local = {worst, lmp->comm->me}, global;
+  MPI_Allreduce(&local, &global, 1, MPI_2INT, MPI_MAXLOC, lmp->world);
+  if (global.sev == 0) return;
+  const bigint step = lmp->update->ntimestep;
+  if (lmp->comm->me == global.rank) {
+    const int i = bad;
+    const magi::BadState b = magi::describe_bad_state(state_of(i));
+    lmp->error->one(FLERR,
+                    "fix magi/leapfrog: atom {} (type {}) at step {} has {} (rho {:.6g}, e {:.6g}, h {:.6g}): {}",
+                    atom->tag[i], atom->type[i], step, b.what, rho[i], e[i], avec->h[i], b.cause);
+  }
+  MPI_Barrier(lmp->world);
+  lmp->error->all(FLERR, "fix magi/leapfrog: unphysical particle state at step {}", step);
 }

@@ -18,6 +18,7 @@ namespace LAMMPS_NS {
 
 class LAMMPS;
 class MagiMaterials;
+class MagiPairSettings;
 
 // pair_style magi dimension 1: a 2d box with non-periodic y and every atom
 // on one line along x.
@@ -33,6 +34,11 @@ void magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const magi::PairTer
 // leaves density, energy and stress unintegrated: error naming it.
 void magi_check_integrator(LAMMPS *lmp);
 
+// The smoothing-length settings: smoothing density with density summation
+// (h would lag the density it defines), or without fix magi/leapfrog (which
+// sets h and the neighbor radii), and pair_coeff hmin/hmax with fixed h
+// (bounds that nothing would apply) are errors naming the keyword.
+void magi_check_smoothing(LAMMPS *lmp, const MagiPairSettings &set, const MagiMaterials &mat);
 // Neighbors within the kernel support, per owned atom (count), checked for
 // runs of more than 0 steps (run 0 may evaluate isolated atoms): an atom
 // type none of whose atoms has a neighbor is an error (h far below the
@@ -48,6 +54,10 @@ void magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dim
 // atom, its state and its material.
 void magi_check_states(LAMMPS *lmp, const MagiMaterials &mat);
 
+// After every step of fix magi/leapfrog: a particle whose state is
+// unphysical (physics/state_check.h) stops the run with an error that names
+// it, the quantity and the likely cause, the root of the trouble first.
+void magi_check_particle_states(LAMMPS *lmp, const MagiMaterials &mat);
 }    // namespace LAMMPS_NS
 
 #endif

@@ -15,7 +15,7 @@ from magisph import env, extract_atom, field_names, io
 import scenes
 from conftest import bits, lammps_error, run_lmp
 
-ALL_FIELDS = ["rho", "drho", "e", "de", "h", "s", "vhalf", "rhoh", "eh", "sh", "voff", "rhooff",
+ALL_FIELDS = ["rho", "drho", "e", "de", "h", "eta", "s", "vhalf", "rhoh", "eh", "sh", "voff", "rhooff",
               "eoff", "divvoff", "soff", "vgrad", "p", "cs", "epsp", "epspdot", "divv", "active"]
 
 

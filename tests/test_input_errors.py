@@ -115,8 +115,43 @@ RENAMED = [
     ("pair_style magi artificial-stress 0.3 4", r"pair_style magi: artificial-stress was renamed artificial/stress"),
 ]
 
+# the smoothing length (pair_style magi smoothing, pair_coeff hmin/hmax)
+VAR = "pair_style magi smoothing density\npair_coeff 1 1 eos ideal/gas 1.4"
+SMOOTHING = [
+    ("pair_style magi smoothing", r"Illegal pair_style magi smoothing command: missing argument"),
+    ("pair_style magi smoothing adaptive", r"pair_style magi: unknown smoothing adaptive; use fixed or density"),
+    ("pair_style magi smoothing density eta 0", r"pair_style magi smoothing eta = 0 must be > 0 \(or initial\)"),
+    ("pair_style magi smoothing density eta -1.2", r"pair_style magi smoothing eta = -1.2 must be > 0"),
+    ("pair_style magi smoothing density eta", r"pair_style magi smoothing eta needs a value"),
+    ("pair_style magi smoothing density bound wrap", r"pair_style magi smoothing bound wrap unknown; use error or clamp"),
+    ("pair_style magi smoothing density eta 1.2 eta 1.3", r"pair_style magi: smoothing eta given twice"),
+    ("pair_style magi smoothing fixed smoothing density", r"pair_style magi: smoothing given twice"),
+    ("pair_style magi eta 1.2", r"pair_style magi: eta is an option of smoothing density"),
+    ("pair_style magi bound clamp", r"pair_style magi: bound is an option of smoothing density"),
+    ("pair_style magi smoothing fixed eta 1.2", r"pair_style magi: eta is an option of smoothing density"),
+    ("pair_style magi\npair_coeff 1 1 hmax 0 eos ideal/gas 1.4", r"pair_coeff magi: hmax = 0 must be > 0"),
+    ("pair_style magi\npair_coeff 1 1 hmin 2 hmax 1 eos ideal/gas 1.4", r"pair_coeff magi: hmin 2 must be below hmax 1"),
+    ("pair_style magi\npair_coeff 1 1 hmax 1 hmax 2 eos ideal/gas 1.4", r"pair_coeff magi: hmax given twice"),
+    ("pair_style magi\npair_coeff 1 1 hmax 1e300 eos ideal/gas 1.4",
+     r"pair_coeff magi: hmax = 1e\+300: its kernel support \(2 hmax\)\^2 overflows"),
+    ("pair_style magi\npair_coeff 1 1 hmax 2 eos ideal/gas 1.4\nfix step all magi/leapfrog\nrun 0",
+     r"pair_coeff magi 1 1 hmin/hmax need pair_style magi smoothing density"),
+    ("pair_style magi density summation smoothing density\npair_coeff 1 1 eos ideal/gas 1.4\n"
+     "fix step all magi/leapfrog\nrun 0", r"smoothing density with density summation is not supported"),
+    (VAR + "\nrun 0", r"pair_style magi smoothing density needs fix magi/leapfrog"),
+    ("pair_style magi smoothing density\npair_coeff 1 1 hmax 1.0 eos ideal/gas 1.4\nfix step all magi/leapfrog\n"
+     "run 0", r"atom 1 \(type 1\) has h 1.2 above the type's hmax 1; give pair_coeff 1 1 hmax"),
+    # the default hmax is the largest h of the type's atoms
+    ("pair_style magi smoothing density\npair_coeff 1 1 hmin 1.5 eos ideal/gas 1.4\nfix step all magi/leapfrog\n"
+     "run 0", r"pair_coeff magi 1 1 hmin 1.5 must be below the type's hmax 1.2"),
+    ("pair_style magi smoothing density\npair_coeff 1 1 hmin 1.5 hmax 2 eos ideal/gas 1.4\n"
+     "fix step all magi/leapfrog\nrun 0",
+     r"pair_style magi smoothing density: atom 1 \(type 1\) has h 1.2 below pair_coeff hmin 1.5"),
+]
+
 TABLE = [("repeated", *r) for r in REPEATED] + [("missing", *r) for r in MISSING] + \
-    [("overflow", *r) for r in OVERFLOW] + [("renamed", *r) for r in RENAMED]
+    [("overflow", *r) for r in OVERFLOW] + [("renamed", *r) for r in RENAMED] + \
+    [("smoothing", *r) for r in SMOOTHING]
 
 
 @pytest.mark.parametrize("kind,commands,message", TABLE, ids=[f"{t[0]}: " + " / ".join(t[1].splitlines()) for t in TABLE])

@@ -1,0 +1,309 @@
+"""Variable smoothing length, pair_style magi smoothing density (formulation
+R of docs/theory.md): h = eta (m/rho)^(1/d) after every density update,
+pair kernels at the mean h of the pair, LAMMPS size lists with radius = h.
+
+* uniform compression v = -a x in 1-D, 2-D, 3-D: h^d rho conserved to
+  round-off, h(t) the continuum value h0 (1 - a t) within the continuity
+  sum's own consistency error;
+* no missed pairs: an expanding gas ball with a small skin and LAMMPS's own
+  rebuilds switched off (only the h-growth trigger rebuilds) against every
+  pair listed (a skin of 2 hmax, rebuilt every step): the same fields;
+* the bounds: error naming the atom, or clamp;
+* conservation on a 3-D ball with strength: momentum to round-off, energy
+  error second order in dt;
+* exact continuation: run N + run N and write_restart/read_restart equal
+  to run 2N to round-off (as with fixed h: a new run rebuilds the lists).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from magisph import env, extract_atom
+
+import scenes
+from conftest import bits, lammps_error
+
+
+def lattice(n, dim):
+    """Centred cell-centre lattice of spacing 1, n per side."""
+    x = scenes.cubic_lattice((n, n if dim > 1 else 1, n if dim > 2 else 1), 1.0, dim=3 if dim == 3 else 2)
+    x -= x.mean(axis=0)
+    if dim == 1:
+        x[:, 1] = 0.0
+    if dim < 3:
+        x[:, 2] = 0.0
+    return x
+
+
+def load(lmp, x, dim, L=30.0, **data):
+    hdr = scenes.header(dimension=2 if dim < 3 else 3, boundary={1: "s f p", 2: "s s p", 3: "s s s"}[dim])
+    box = ((-L, L), (-L, L), (-0.5, 0.5) if dim < 3 else (-L, L))
+    scenes.load(lmp, hdr, x=x, box=box, **data)
+
+
+def by_id(lmp, names=("x", "v", "rho", "e", "h", "eta", "s")):
+    n = lmp.extract_global("nlocal")
+    ids = np.array(lmp.numpy.extract_atom("id")[:n])
+    order = np.argsort(ids)
+    out = {"id": ids[order]}
+    for name in names:
+        if name in ("x", "v"):
+            out[name] = np.array(lmp.numpy.extract_atom(name)[:n])[order]
+        else:
+            out[name] = np.array(extract_atom(lmp, name))[order]
+    return out
+
+
+# ---------------------------------------------------------------- compression
+
+def lattice_consistency(q, dim):
+    """eps of the continuity sum on an infinite lattice of spacing 1 at
+    h = q: sum_b V_b (x_b - x_a) . grad_a W(r_ab, h) = d (1 + eps) (the
+    cubic spline of physics/kernel.h)."""
+    sigma = {1: 1.0, 2: 15.0 / (7.0 * math.pi), 3: 1.5 / math.pi}[dim]
+    k = int(2 * q) + 1
+    axes = [np.arange(-k, k + 1)] * dim
+    r = np.sqrt(sum(g.astype(float) ** 2 for g in np.meshgrid(*axes, indexing="ij"))).ravel()
+    u = r / q
+    fp = np.where(u < 1.0, -2.0 * u + 1.5 * u * u, np.where(u < 2.0, -0.5 * (2.0 - u) ** 2, 0.0))
+    return np.sum(-r * sigma * fp / q ** (dim + 1)) / dim - 1.0
+
+
+def compression_reference(a, t, h0, dim, steps=4000):
+    """h(t) of an interior particle of the lattice compressed by v = -a x:
+    spacing 1 - a t, drho/dt = a d (1 + eps(h/spacing)) / (1 - a t)^(d+1)
+    (the continuity sum on the scaled lattice), h = h0 rho^(-1/d) (rho0 =
+    1), integrated by RK4"""
+    def rate(tt, rho):
+        dx = 1.0 - a * tt
+        return a * dim * (1.0 + lattice_consistency(h0 * rho ** (-1.0 / dim) / dx, dim)) / dx ** (dim + 1)
+    rho, dt = 1.0, t / steps
+    for i in range(steps):
+        tt = i * dt
+        k1 = rate(tt, rho)
+        k2 = rate(tt + dt / 2, rho + dt / 2 * k1)
+        k3 = rate(tt + dt / 2, rho + dt / 2 * k2)
+        k4 = rate(tt + dt, rho + dt * k3)
+        rho += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return h0 * rho ** (-1.0 / dim)
+
+
+@pytest.mark.parametrize("dim,n", [(1, 40), (2, 20), (3, 12)])
+def test_uniform_compression_h_follows_density(dim, n):
+    # pressureless (e = 0) particles with v = -a x move on straight lines;
+    # the lattice shrinks as 1 - a t. h follows the SPH density, which the
+    # continuity sum gives to its lattice consistency error eps: h is the
+    # continuum h0 (1 - a t) to that error, and exactly (to the time
+    # integration error) the solution of the same sum on the scaled lattice
+    a, t, h0 = 0.5, 0.3, 1.3
+    x = lattice(n, dim)
+    lmp = env.lammps_instance()
+    load(lmp, x, dim, mass=1.0, rho=1.0, e=0.0, h=h0, v=-a * x)
+    lmp.commands_string(f"""
+        pair_style magi viscosity off {'dimension 1' if dim == 1 else ''} smoothing density
+        pair_coeff * * eos ideal/gas 1.4
+        fix 1 all magi/leapfrog dtmax 0.002
+        neighbor 0.3 bin
+        run 0
+    """)
+    s0 = by_id(lmp, ("rho", "drho", "h"))
+    lmp.command(f"magi/run {t}")
+    s = by_id(lmp, ("x", "rho", "h", "eta"))
+    lmp.close()
+    # h^d rho = eta^d m: conserved to round-off, for every atom
+    inv0, inv = s0["h"] ** dim * s0["rho"], s["h"] ** dim * s["rho"]
+    assert np.max(np.abs(inv / inv0 - 1.0)) < 4 * dim * 2.3e-16
+    assert np.all(s["eta"] == 1.3)
+    # interior atoms (beyond two supports from the edges)
+    inner = np.max(np.abs(x[:, :dim]), axis=1) < n / 2 - 4 * h0
+    assert inner.sum() >= 8
+    eps = s0["drho"][inner] / (s0["rho"][inner] * a * dim) - 1.0
+    assert np.max(np.abs(eps - lattice_consistency(h0, dim))) < 1e-12
+    ref = compression_reference(a, t, h0, dim)
+    continuum = h0 * (1.0 - a * t)
+    # the consistency error is visible (1e-3), the reference matches to 1e-5
+    assert abs(ref / continuum - 1.0) > 5e-4
+    assert np.max(np.abs(s["h"][inner] / ref - 1.0)) < 1e-5, (s["h"][inner], ref, continuum)
+
+
+# ---------------------------------------------------------------- lists
+
+BALL = """
+pair_style magi smoothing density {bound}
+pair_coeff * * hmax {hmax} eos ideal/gas 1.4
+fix 1 all magi/leapfrog
+"""
+
+
+def gas_ball(lmp, r=4.0, hmax=3.0, bound="", dim=3):
+    """A ball of hot gas (rho 1, e 1, h 1.3) expanding into vacuum."""
+    n = int(2 * r) + 2
+    x = lattice(n, dim)
+    x = x[np.linalg.norm(x, axis=1) < r]
+    load(lmp, x, dim, mass=1.0, rho=1.0, e=1.0, h=1.3)
+    lmp.commands_string(BALL.format(hmax=hmax, bound=bound))
+    return len(x)
+
+
+def test_no_missed_pairs_as_h_grows():
+    # only the trigger rebuilds the list (LAMMPS's own every 10000 steps):
+    # a pair that came within h_i + h_j unlisted would change the fields at
+    # O(1); listing every pair within 2 hmax + skin at every step is the
+    # reference
+    runs = {}
+    for name, neigh in (("trigger", "neighbor 0.05 bin\nneigh_modify every 10000 delay 0 check no"),
+                        ("all", "neighbor 6.5 bin\nneigh_modify every 1 delay 0 check no")):
+        lmp = env.lammps_instance()
+        gas_ball(lmp, hmax=3.0)
+        lmp.commands_string(neigh + "\nmagi/run 3.0")
+        runs[name] = by_id(lmp)
+        builds = lmp.extract_global("ntimestep")
+        lmp.close()
+    a, b = runs["trigger"], runs["all"]
+    # the ball expanded: h grew by more than the small skin many times over
+    assert np.max(a["h"]) > 1.3 + 5 * 0.05
+    for k in ("x", "v", "rho", "e", "h"):
+        scale = np.max(np.abs(b[k]))
+        assert np.max(np.abs(a[k] - b[k])) <= 1e-12 * scale, k
+    assert builds > 0
+
+
+def test_bound_error_names_the_atom():
+    err = lammps_error(["magi/run 3.0"], setup=lambda lmp: gas_ball(lmp, hmax=1.4))
+    assert "reached hmax 1.4 (h would be" in err and "raise pair_coeff 1 1 hmax" in err, err
+
+
+def test_bound_clamp_holds_h_at_hmax():
+    lmp = env.lammps_instance()
+    gas_ball(lmp, hmax=1.4, bound="bound clamp")
+    lmp.command("magi/run 2.0")
+    s = by_id(lmp, ("h", "rho", "eta"))
+    lmp.close()
+    assert np.max(s["h"]) == 1.4
+    # the outer atoms are held, the others follow their density
+    free = s["eta"] * (1.0 / s["rho"]) ** (1.0 / 3.0)
+    held = free > 1.4
+    assert held.any() and not held.all()
+    assert np.all(s["h"][held] == 1.4)
+    np.testing.assert_allclose(s["h"][~held], free[~held], rtol=4e-16, atol=0)
+
+
+# ---------------------------------------------------------------- conservation
+
+SOLID = """
+pair_style magi smoothing density
+pair_coeff * * hmax 2.0 eos linear rho0 1.0 c0 1.0 strength elastic shear 0.3
+fix 1 all magi/leapfrog cfl {cfl}
+compute g all magi/global
+thermo_style custom step c_g[1] c_g[2] c_g[3] c_g[4] c_g[5] c_g[6]
+"""
+
+
+def solid_ball(cfl, t=4.0):
+    """A 3-D elastic ball, expanding and spinning (h grows and shrinks as it
+    rings): total energy and momentum at t = 0 and t."""
+    lmp = env.lammps_instance()
+    x = lattice(8, 3)
+    x = x[np.linalg.norm(x, axis=1) < 3.6]
+    v = 0.08 * x + 0.05 * np.cross([0.0, 0.0, 1.0], x) + [0.01, -0.02, 0.03]
+    load(lmp, x, 3, mass=1.0, rho=1.0, e=0.0, h=1.3, v=v)
+    lmp.commands_string(SOLID.format(cfl=cfl) + "run 0")
+    g0 = [lmp.extract_compute("g", 0, 1)[k] for k in range(6)]
+    lmp.command(f"magi/run {t}")
+    g1 = [lmp.extract_compute("g", 0, 1)[k] for k in range(6)]
+    h = by_id(lmp, ("h",))["h"]
+    lmp.close()
+    return np.array(g0), np.array(g1), h
+
+
+def test_momentum_round_off_and_energy_second_order():
+    errs = []
+    for cfl in (0.2, 0.1):
+        g0, g1, h = solid_ball(cfl)
+        # h changed (it is not the fixed-h run)
+        assert np.ptp(h) > 0.05
+        # momentum: to round-off
+        assert np.max(np.abs(g1[3:] - g0[3:])) < 1e-13 * len(h), (g0[3:], g1[3:])
+        errs.append(abs(g1[2] - g0[2]) / g0[2])
+    # total energy: second order in the step, or better (8 measured: the
+    # ringing ball's error at t = 4 falls faster than dt^2)
+    assert errs[0] < 2e-3
+    assert errs[0] / errs[1] > 3.5, errs
+
+
+# ---------------------------------------------------------------- continuation
+
+def same_to_round_off(ref, got):
+    """As fixed h (tests/test_solver_3d.py): a new run rebuilds the lists,
+    so the sums run in another order; everything else is the same state"""
+    assert np.array_equal(ref["id"], got["id"])
+    for k in ref:
+        scale = np.max(np.abs(ref[k])) + 1e-300
+        assert np.max(np.abs(ref[k] - got[k])) <= 1e-12 * scale, k
+    # eta is set once and carried: exactly
+    assert np.array_equal(bits(ref["eta"]), bits(got["eta"]))
+
+
+def continuation_scene(lmp):
+    # the edge of the expanding ball is held at hmax: clamped atoms continue too
+    gas_ball(lmp, hmax=2.0, r=3.5, bound="bound clamp")
+    lmp.command("neighbor 0.3 bin")
+
+
+def test_run_n_plus_run_n_is_run_2n(tmp_path):
+    # (h is a function of the density put back by the continuation offsets)
+    whole = env.lammps_instance()
+    continuation_scene(whole)
+    whole.command("run 40")
+    ref = by_id(whole)
+    whole.close()
+    split = env.lammps_instance()
+    continuation_scene(split)
+    split.command("run 20")
+    split.command("run 20")
+    got = by_id(split)
+    split.command(f"write_restart {tmp_path / 'half.restart'}")
+    split.close()
+    same_to_round_off(ref, got)
+
+    # 20 steps, write_restart, read_restart, 20 steps
+    first = env.lammps_instance()
+    continuation_scene(first)
+    first.command("run 20")
+    first.command(f"write_restart {tmp_path / 'mid.restart'}")
+    first.close()
+    second = env.lammps_instance()
+    second.command(f"read_restart {tmp_path / 'mid.restart'}")
+    second.commands_string("neighbor 0.3 bin\nfix 1 all magi/leapfrog\nrun 20")
+    got = by_id(second)
+    second.close()
+    same_to_round_off(ref, got)
+
+
+def test_restart_keeps_settings_and_bounds(tmp_path):
+    lmp = env.lammps_instance()
+    x = lattice(6, 3)
+    load(lmp, x, 3, mass=1.0, rho=1.0, e=1.0, h=1.3)
+    # no pair_coeff hmax: the bound is the initial largest h, kept
+    lmp.commands_string("""
+        pair_style magi smoothing density eta 1.5 bound clamp
+        pair_coeff * * eos ideal/gas 1.4
+        fix 1 all magi/leapfrog
+        run 5
+    """)
+    lmp.command(f"write_restart {tmp_path / 'a.restart'}")
+    before = by_id(lmp, ("h", "eta"))
+    lmp.close()
+    assert np.all(before["eta"] == 1.5) and np.max(before["h"]) == 1.3
+    again = env.lammps_instance()
+    again.command(f"read_restart {tmp_path / 'a.restart'}")
+    again.commands_string("fix 1 all magi/leapfrog\nrun 20")
+    after = by_id(again, ("h", "eta"))
+    again.close()
+    np.testing.assert_array_equal(after["eta"], before["eta"])
+    # clamped at the bound kept from the first run (the expanding edge wants more)
+    assert np.max(after["h"]) == 1.3
