@@ -135,41 +135,66 @@ def test_uniform_compression_h_follows_density(dim, n):
 BALL = """
 pair_style magi smoothing density {bound}
 pair_coeff * * hmax {hmax} eos ideal/gas 1.4
-fix 1 all magi/leapfrog
+fix 1 all magi/leapfrog {fix}
 """
 
 
-def gas_ball(lmp, r=4.0, hmax=3.0, bound="", dim=3):
+def gas_ball(lmp, r=4.0, hmax=3.0, bound="", dim=3, fix=""):
     """A ball of hot gas (rho 1, e 1, h 1.3) expanding into vacuum."""
     n = int(2 * r) + 2
     x = lattice(n, dim)
     x = x[np.linalg.norm(x, axis=1) < r]
     load(lmp, x, dim, mass=1.0, rho=1.0, e=1.0, h=1.3)
-    lmp.commands_string(BALL.format(hmax=hmax, bound=bound))
+    lmp.commands_string(BALL.format(hmax=hmax, bound=bound, fix=fix))
     return len(x)
 
 
 def test_no_missed_pairs_as_h_grows():
-    # only the trigger rebuilds the list (LAMMPS's own every 10000 steps):
+    # only the trigger rebuilds the list (LAMMPS's own every 10000 steps;
+    # steps short against the skin, so that lists live several steps):
     # a pair that came within h_i + h_j unlisted would change the fields at
     # O(1); listing every pair within 2 hmax + skin at every step is the
     # reference
     runs = {}
-    for name, neigh in (("trigger", "neighbor 0.05 bin\nneigh_modify every 10000 delay 0 check no"),
+    for name, neigh in (("trigger", "neighbor 0.1 bin\nneigh_modify every 10000 delay 0 check no"),
                         ("all", "neighbor 6.5 bin\nneigh_modify every 1 delay 0 check no")):
         lmp = env.lammps_instance()
-        gas_ball(lmp, hmax=3.0)
+        gas_ball(lmp, hmax=3.0, fix="dtmax 0.01")
         lmp.commands_string(neigh + "\nmagi/run 3.0")
         runs[name] = by_id(lmp)
         builds = lmp.extract_global("ntimestep")
         lmp.close()
     a, b = runs["trigger"], runs["all"]
     # the ball expanded: h grew by more than the small skin many times over
-    assert np.max(a["h"]) > 1.3 + 5 * 0.05
+    assert np.max(a["h"]) > 1.3 + 3 * 0.1
     for k in ("x", "v", "rho", "e", "h"):
         scale = np.max(np.abs(b[k]))
         assert np.max(np.abs(a[k] - b[k])) <= 1e-12 * scale, k
     assert builds > 0
+
+
+def test_no_missed_pairs_periodic_wave():
+    # a periodic gas with a velocity wave: h grows where the gas expands,
+    # and ghosts (periodic images) carry h between the builds (the pair's
+    # forward communication)
+    runs = {}
+    for name, neigh in (("trigger", "neighbor 0.1 bin\nneigh_modify every 10000 delay 0 check no"),
+                        ("all", "neighbor 4.0 bin\nneigh_modify every 1 delay 0 check no")):
+        lmp = env.lammps_instance()
+        n = 8
+        x = scenes.cubic_lattice((n, n, 4), 1.0)
+        v = np.zeros_like(x)
+        v[:, 0] = 0.4 * np.sin(2 * np.pi * x[:, 0] / n)
+        scenes.load(lmp, scenes.header(boundary="p p p"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.3, v=v,
+                    box=((0, n), (0, n), (0, 4)))
+        lmp.commands_string(BALL.format(hmax=2.0, bound="", fix="dtmax 0.01") + neigh + "\nmagi/run 2.0")
+        runs[name] = by_id(lmp)
+        lmp.close()
+    a, b = runs["trigger"], runs["all"]
+    assert np.max(a["h"]) > 1.3 + 0.1
+    for k in ("x", "v", "rho", "e", "h"):
+        scale = np.max(np.abs(b[k]))
+        assert np.max(np.abs(a[k] - b[k])) <= 1e-12 * scale, k
 
 
 def test_bound_error_names_the_atom():
