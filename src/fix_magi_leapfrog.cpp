@@ -134,6 +134,10 @@ void FixMagiLeapfrog::init()
   smoothing.reset();
   force_reneighbor = 0;
   if (pair->variable_h()) {
+    // the activity unit reads ghost h before the pair sends it
+    if (activity)
+      error->all(FLERR, "fix magi/leapfrog activity on with pair_style magi smoothing density is not supported "
+                        "yet: use activity off");
     smoothing = std::make_unique<MagiSmoothing>(lmp);
     const MagiPairSettings &ps = pair->settings();
     smoothing->init(pair->kernel_dimension(), ps.eta, ps.hclamp, pair->materials(), pair->h_bounds());

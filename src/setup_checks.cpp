@@ -52,6 +52,10 @@ void LAMMPS_NS::magi_check_smoothing(LAMMPS *lmp, const MagiPairSettings &set, c
   if (set.density == magi::SUMMATION)
     lmp->error->all(FLERR, "pair_style magi smoothing density with density summation is not supported: h would "
                            "lag the density it defines; use density continuity or continuity/volume");
+  // its spacing (m/rho0)^(1/d) does not follow h: W(dp, h) reaches 0 under compression
+  if (set.terms.astress_eps > 0.0)
+    lmp->error->all(FLERR, "pair_style magi smoothing density with artificial/stress is not supported yet: its "
+                           "spacing (m/rho0)^(1/d) does not follow h");
   if (lmp->modify->get_fix_by_style("^magi/leapfrog$").empty())
     lmp->error->all(FLERR, "pair_style magi smoothing density needs fix magi/leapfrog: it sets h from the density "
                            "and the neighbor radii");

@@ -37,7 +37,8 @@ void magi_check_integrator(LAMMPS *lmp);
 // The smoothing-length settings: smoothing density with density summation
 // (h would lag the density it defines), or without fix magi/leapfrog (which
 // sets h and the neighbor radii), and pair_coeff hmin/hmax with fixed h
-// (bounds that nothing would apply) are errors naming the keyword.
+// (bounds that nothing would apply) are errors naming the keyword; so is
+// smoothing density with artificial/stress (its spacing is the type's).
 void magi_check_smoothing(LAMMPS *lmp, const MagiPairSettings &set, const MagiMaterials &mat);
 // Neighbors within the kernel support, per owned atom (count), checked for
 // runs of more than 0 steps (run 0 may evaluate isolated atoms): an atom
