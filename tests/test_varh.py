@@ -22,10 +22,10 @@ import math
 import numpy as np
 import pytest
 
-from magisph import env, extract_atom
+from magisph import env, extract_atom, io
 
 import scenes
-from conftest import bits, lammps_error
+from conftest import bits, lammps_error, run_lmp
 
 
 def lattice(n, dim):
@@ -332,3 +332,42 @@ def test_restart_keeps_settings_and_bounds(tmp_path):
     np.testing.assert_array_equal(after["eta"], before["eta"])
     # clamped at the bound kept from the first run (the expanding edge wants more)
     assert np.max(after["h"]) == 1.3
+
+
+# ---------------------------------------------------------------- MPI
+
+def test_two_ranks_match_serial(tmp_path):
+    # the periodic wave in a box split between 2 ranks: ghosts of the other
+    # rank carry h between builds, atoms migrate; to round-off as fixed h
+    # (tests/test_solver_3d.py: another summation order only)
+    n = 8
+    x = scenes.cubic_lattice((n, n, 4), 1.0)
+    v = np.zeros_like(x)
+    v[:, 0] = 0.4 * np.sin(2 * np.pi * x[:, 0] / n)
+    scenes.write_data(tmp_path / "wave.data", x, mass=1.0, rho=1.0, e=1.0, h=1.3, v=v,
+                      box=((0, n), (0, n), (0, 4)))
+    script = scenes.header(boundary="p p p", processors="* 1 1") + f"read_data {tmp_path / 'wave.data'}\n" + \
+        BALL.format(hmax=2.0, bound="", fix="dtmax 0.01") + """neighbor 0.1 bin
+neigh_modify every 10000 delay 0 check no
+magi/run 2.0
+compute q all property/atom rho e h eta
+dump d all custom 1 final.dump id x y z vx vy vz c_q[*]
+dump_modify d sort id format float %.17g
+run 0
+"""
+    dirs = []
+    for np_ in (1, 2):
+        d = tmp_path / f"np{np_}"
+        d.mkdir()
+        out = run_lmp(script, d, np_=np_).stdout
+        if np_ == 2:
+            assert "2 by 1 by 1" in out
+        dirs.append(d)
+    a, b = (io.dump_array(d / "final.dump") for d in dirs)
+    assert a.shape == b.shape
+    assert np.max(a[:, 9]) > 1.3 + 0.1    # h grew
+    # each column to the scale of its quantity (vy, vz are round-off only)
+    scale = np.abs(a).max(axis=0)
+    scale[1:4], scale[4:7] = scale[1:4].max(), scale[4:7].max()
+    assert np.all(np.abs(a - b).max(axis=0) <= 1e-11 * scale)
+
