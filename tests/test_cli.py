@@ -37,7 +37,7 @@ create_box 1 box
 create_atoms 1 region box
 magi/set group all mass 1.0 rho 1.0 e 1.0 h 1.0
 pair_style magi
-pair_coeff 1 1 eos ideal-gas 1.6666667
+pair_coeff 1 1 eos ideal/gas 1.6666667
 """
 
 
@@ -238,7 +238,7 @@ run 100000
 
 
 def test_failing_script_exit_status_tail_and_log(tmp_path):
-    (tmp_path / "in.bad").write_text(SCENE.replace("eos ideal-gas", "eos idealgas") + "run 10\n")
+    (tmp_path / "in.bad").write_text(SCENE.replace("eos ideal/gas", "eos idealgas") + "run 10\n")
     proc = magisph("run", tmp_path / "in.bad")
     assert proc.returncode == 1
     log = tmp_path / "log.bad.lammps"

@@ -165,7 +165,10 @@ def test_installed_package_says_what_to_set(fresh, tmp_path):
                           "(no examples/ and python/magisph/ there)\n"
     del e["MAGISPH_LMP"]
     e["MAGISPH_ROOT"] = str(CHECKOUT)
-    e["PATH"] = str(fresh / "bin")      # and no lmp anywhere
+    # no lmp on PATH (the system folders hold none; the checkout venv's lmp
+    # wrapper needs their bash)
+    e["PATH"] = os.pathsep.join([str(fresh / "bin"), "/usr/bin", "/bin"])
+    assert not any((Path(d) / "lmp").exists() for d in ("/usr/bin", "/bin"))
     proc = subprocess.run([fresh / "bin" / "magisph", "run", "noh2d", *TINY, "--outdir", tmp_path / "noh"],
                           capture_output=True, text=True, env=e, cwd=tmp_path, timeout=60)
     if (CHECKOUT / ".venv" / "bin" / "lmp").is_file():

@@ -219,7 +219,7 @@ def test_temperature_of_a_type_without_cv_is_an_init_error():
     n = lmp.extract_global("nlocal")
     t = np.array(lmp.numpy.extract_compute("t", 1, 1)[:n])
     types = np.array(lmp.numpy.extract_atom("type")[:n])
-    e = extract_atom(lmp, "e")
+    e = np.array(extract_atom(lmp, "e"))    # a copy: the view dies with the instance
     lmp.close()
     assert np.array_equal(t[types == 1], 300.0 + e[types == 1] / 2.5)
     assert np.all(t[types == 2] == 0.0)

@@ -251,13 +251,13 @@ def build_tube(lmp, spec, n=400):
 
 def build_input(lmp, spec):
     """An example input up to its output section, with index variables set
-    first (an index variable keeps its first value) and dtmin added to the
-    fix."""
+    first (an index variable keeps its first value) and tstop (the examples
+    end with magi/run, cut off here), dtmin added to the fix."""
     text = (REPO / spec["input"]).read_text()
     text = text[:text.index(spec["stop"])]
     fix = "fix step all magi/leapfrog"
     assert text.count(fix) == 1, spec["input"]
-    text = text.replace(fix, f"{fix} dtmin {spec['dtmin']} account no")
+    text = text.replace(fix, f"{fix} tstop {spec['T']} dtmin {spec['dtmin']} account no")
     pre = "".join(f"variable {k} index {v}\n" for k, v in spec.get("vars", {}).items())
     lmp.commands_string(pre + text)
     lmp.commands_string(TAIL)
