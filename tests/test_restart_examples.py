@@ -90,6 +90,8 @@ CASES = {
                                            "act": "on vref 0 0 -221.0 threshold 1e-6"}, "restart": 20},
     # an inclined plane (fix magi/mirror plane), re-issued after the restart
     "plate": {"example": "plate/in.plate", "vars": {"dx": "1.0", "T": "6", "every": "1000000"}, "restart": 16},
+    "vacuum": {"example": "vacuum/in.vacuum", "vars": {"dx": "0.01", "T": "0.3", "every": "1000000"},
+               "restart": 80},
     "hvi": {"example": "hvi/in.hvi", "vars": {"dx": "0.7", "Rb": "7", "T": "1.0", "every": "100"}, "restart": 19},
     "hvi-np2": {"example": "hvi/in.hvi", "vars": {"dx": "0.7", "Rb": "7", "T": "1.0", "every": "100"},
                 "restart": 19, "np": 2},

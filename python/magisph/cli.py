@@ -62,6 +62,8 @@ CASES = {
     "shocktube": {"folder": "shocktube", "inputs": ["in.shocktube_magi", "in.shocktube_stock"],
                   "analysis": "shocktube", "options": {"problem": "lammps"}, "resolution": "dx",
                   "about": "LAMMPS's 3-D shock tube, and the stock styles on it"},
+    "vacuum": {"folder": "vacuum", "analysis": "vacuum", "resolution": "dx",
+               "about": "rarefaction into vacuum (1-D): the front against the escape speed"},
     "taylor": {"folder": "taylor", "inputs": ["in.taylor", "in.taylor_smd"], "analysis": "taylor",
                "resolution": "dx", "about": "Taylor impact, ARMCO iron at 221 m/s (Figure 2), and smd/ulsph"},
 }

@@ -204,6 +204,38 @@ def noh_figure(png, r, rho, t: float, dim: int, exact_density, plateau_exact: fl
     plt.close(fig)
 
 
+def vacuum_figure(png, x, rho, u, t: float, exact, history: dict, m: dict):
+    """Rarefaction into vacuum: density and velocity of every particle
+    against x with the exact curves (exact(xx) -> dict of rho, u), and the
+    outermost particle's position against time with the exact front."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), layout="constrained")
+    xx = np.linspace(min(x.min(), m["exact_head"]) - 0.05, 1.05 * max(x.max(), m["exact_front"]), 2000)
+    ex = exact(xx)
+    for ax, name, data, label in ((axes[0], "rho", rho, "density"), (axes[1], "u", u, "velocity")):
+        ax.plot(xx, ex[name], "k-", lw=1.2, label="exact")
+        ax.plot(x, data, ".", ms=2.5, label=f"MAGI-SPH, {m['natoms']} particles")
+        ax.set_xlabel("x (length)")
+        ax.set_ylabel(f"{label} ({'mass/length' if name == 'rho' else 'length/time'})")
+        ax.axvline(m["exact_front"], color="0.6", ls=":", lw=1)
+    axes[0].legend(loc="upper right", fontsize=8)
+    axes[0].set_title(f"t = {t:g}: density", fontsize=10)
+    axes[1].set_title(f"velocity (escape speed {m['escape_speed']:.2f})", fontsize=10)
+    ax = axes[2]
+    if history and "front" in history:
+        ax.plot(history["Time"], history["front"], "-", label="outermost particle")
+    tt = np.linspace(0.0, t, 50)
+    ax.plot(tt, m["escape_speed"] * tt, "k--", lw=1, label="exact front")
+    ax.set_xlabel("time")
+    ax.set_ylabel("front position (length)")
+    speed = m.get("front_speed", float("nan"))
+    ax.set_title(f"front speed {speed:.2f}, {m['detached']} particles detached", fontsize=10)
+    ax.legend(loc="upper left", fontsize=8)
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
 # ---------------------------------------------------------------- shock tubes
 
 SHOCKTUBE_FIELDS = ("rho", "u", "p")
