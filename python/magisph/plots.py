@@ -129,7 +129,7 @@ def hvi_history_figure(series: dict, hist: dict, refs: dict, png, disk_diameter:
     a.plot(t, series["cu_radius"], ":", c=HVI_COLOURS["Cu"], lw=2, label="Cu radius")
     a.plot(t, series["al_radius"], ":", c=HVI_COLOURS["Al"], lw=2, label="Al debris radius")
     a.set_xlabel("t (us)")
-    a.set_ylabel("mm")
+    a.set_ylabel("position (mm)")
     a.set_title("extent of the debris cloud (99.5 % of the particles)")
     a.legend(fontsize=8)
     a = ax[0, 1]
@@ -151,7 +151,7 @@ def hvi_history_figure(series: dict, hist: dict, refs: dict, png, disk_diameter:
     a.plot(t, series["hole_diameter"], "k-o", ms=3, label="bumper hole")
     a.axhline(disk_diameter, c="0.5", ls="--", lw=0.8, label="disk diameter")
     a.set_xlabel("t (us)")
-    a.set_ylabel("mm")
+    a.set_ylabel("position (mm)")
     a.set_title("bumper hole diameter")
     a.legend(fontsize=8)
     hvi_early_panels(ax[1, 0], ax[1, 1], hist, refs)
@@ -161,6 +161,7 @@ def hvi_history_figure(series: dict, hist: dict, refs: dict, png, disk_diameter:
     a.semilogy(hist["t"], np.abs(hist["etot"] - e0) / e0 + 1e-17, label="|E - E0| / E0")
     a.semilogy(hist["t"], np.abs(hist["pz"] - hist["pz"][0]) / pz0 + 1e-17, label="|pz - pz0| / |pz0|")
     a.set_xlabel("t (us)")
+    a.set_ylabel("relative change (-)")
     a.set_title("conservation")
     a.legend(fontsize=8)
     fig.suptitle(title)
@@ -193,13 +194,45 @@ def noh_figure(png, r, rho, t: float, dim: int, exact_density, plateau_exact: fl
     ax.plot(r, rho, ".", ms=2, alpha=0.5, label=f"MAGI-SPH, {natoms} particles")
     rr = np.linspace(1e-3, r.max(), 2000)
     ax.plot(rr, exact_density(rr), "k-", lw=1.2, label="exact (Noh)")
-    ax.set_xlabel("radius")
-    ax.set_ylabel("density")
+    ax.set_xlabel("radius (lj units)")
+    ax.set_ylabel("density (lj units)")
     ax.set_title(f"Noh implosion, {dim}-D, t = {t:g}: plateau {plateau_mean:.2f} "
                  f"(exact {plateau_exact:g})")
     ax.set_ylim(0, 1.25 * plateau_exact)
     ax.legend(loc="upper right")
     fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def vacuum_figure(png, x, rho, u, t: float, exact, history: dict, m: dict):
+    """Rarefaction into vacuum: density and velocity of every particle
+    against x with the exact curves (exact(xx) -> dict of rho, u), and the
+    outermost particle's position against time with the exact front."""
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8), layout="constrained")
+    xx = np.linspace(min(x.min(), m["exact_head"]) - 0.05, 1.05 * max(x.max(), m["exact_front"]), 2000)
+    ex = exact(xx)
+    for ax, name, data, label in ((axes[0], "rho", rho, "density"), (axes[1], "u", u, "velocity")):
+        ax.plot(xx, ex[name], "k-", lw=1.2, label="exact")
+        ax.plot(x, data, ".", ms=2.5, label=f"MAGI-SPH, {m['natoms']} particles")
+        ax.set_xlabel("x (lj units)")
+        ax.set_ylabel(f"{label} (lj units)")
+        ax.axvline(m["exact_front"], color="0.6", ls=":", lw=1)
+    axes[0].legend(loc="upper right", fontsize=8)
+    axes[0].set_title(f"t = {t:g}: density", fontsize=10)
+    axes[1].set_title(f"velocity (escape speed {m['escape_speed']:.2f})", fontsize=10)
+    ax = axes[2]
+    if history and "front" in history:
+        ax.plot(history["Time"], history["front"], "-", label="outermost particle")
+    tt = np.linspace(0.0, t, 50)
+    ax.plot(tt, m["escape_speed"] * tt, "k--", lw=1, label="exact front")
+    ax.set_xlabel("time (lj units)")
+    ax.set_ylabel("front position (lj units)")
+    speed = m.get("front_speed", float("nan"))
+    ax.set_title(f"front speed {speed:.2f}, {m['detached']} particles detached", fontsize=10)
+    ax.legend(loc="upper left", fontsize=8)
     fig.savefig(png, dpi=120)
     plt.close(fig)
 
@@ -230,8 +263,8 @@ def shocktube_figure(png, styles: dict, curves: dict, xx, exact_fields, name: st
             ax.plot(d["x"][sel], d[f][sel], mk, ms=2.5, mfc="none", color=col, alpha=0.5, label=label)
     for ax, f, label, e in zip(axes, SHOCKTUBE_FIELDS, ("density", "velocity", "pressure"), exact_fields):
         ax.plot(xx, e, "k-", lw=1.1, label="exact")
-        ax.set_ylabel(label)
-    axes[-1].set_xlabel("x")
+        ax.set_ylabel(f"{label} (lj units)")
+    axes[-1].set_xlabel("x (lj units)")
     axes[-1].set_xlim(lo, hi)
     axes[0].set_title(f"{name}, t = {first['T']:g}, dx = {first['dx']:g}, {first['natoms']} particles")
     axes[0].legend(fontsize=8, loc="upper right")
@@ -263,7 +296,7 @@ def shocktube_series_figure(rows: list[dict], png):
                             textcoords="offset points", xytext=(4, 3))
         ax.set_xlabel(xlabel)
         ax.grid(True, which="both", alpha=0.3)
-    axes[0].set_ylabel("L1 density error")
+    axes[0].set_ylabel("L1 density error (-)")
     axes[0].legend(fontsize=8)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
