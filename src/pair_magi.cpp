@@ -181,8 +181,7 @@ void PairMagi::init_style()
   }
   comm_forward = forward_size();
   comm_reverse = reverse_size();
-  // variable h: a size list, pairs within radius_i + radius_j + skin with
-  // radius = h (set by fix magi/leapfrog): the support h_i + h_j plus skin
+  // variable h: a size list, radius_i + radius_j + skin = h_i + h_j + skin
   if (!selection || !selection->own_lists()) neighbor->add_request(this, var ? NeighConst::REQ_SIZE : 0);
 }
 
