@@ -42,6 +42,18 @@ def test_exact_solution():
     assert trapz(ex["rho"] * ex["u"], xx) == pytest.approx(t, rel=1e-6)
 
 
+def test_outermost_particle_holds_its_mass():
+    """outer_particle: the exact gas beyond it holds half the particle's
+    mass; it approaches the front as the mass goes to 0."""
+    t, m = 0.6, 0.0025
+    x0 = vacuum.outer_particle(m, t)
+    xf = vacuum.front_speed(1.0, 1.0, 1.4) * t
+    xx = np.linspace(x0, xf, 200001)
+    trapz = getattr(np, "trapezoid", None) or np.trapz
+    assert trapz(vacuum.exact(xx, t)["rho"], xx) == pytest.approx(m / 2, rel=1e-6)
+    assert x0 < vacuum.outer_particle(m / 8, t) < vacuum.outer_particle(m / 64, t) < xf
+
+
 def test_detached_particles():
     x = np.array([0.0, 1.0, 2.0, 10.0, 3.0])
     h = np.full(5, 0.6)

@@ -228,6 +228,8 @@ def vacuum_figure(png, x, rho, u, t: float, exact, history: dict, m: dict):
         ax.plot(history["Time"], history["front"], "-", label="outermost particle")
     tt = np.linspace(0.0, t, 50)
     ax.plot(tt, m["escape_speed"] * tt, "k--", lw=1, label="exact front")
+    if "outer" in m:
+        ax.axhline(m["outer"], color="C3", ls=":", lw=1, label="exact outermost particle at t")
     ax.set_xlabel("time (lj units)")
     ax.set_ylabel("front position (lj units)")
     speed = m.get("front_speed", float("nan"))

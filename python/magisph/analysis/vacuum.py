@@ -45,6 +45,20 @@ def exact(x, t: float, rho0: float = 1.0, p0: float = 1.0, gamma: float = 1.4) -
     return {"rho": rho, "u": u, "p": p0 * (rho / rho0) ** gamma}
 
 
+def outer_particle(mass: float, t: float, rho0: float = 1.0, p0: float = 1.0, gamma: float = 1.4) -> float:
+    """Where the exact solution puts the outermost particle of mass `mass`
+    at time t: the point with mass/2 of gas beyond it (its centre of mass
+    coordinate). The front itself holds no mass, so a particle method with
+    particles of finite mass approaches it only as the mass goes to 0
+    (here as mass^(1/k+1) = mass^((gamma-1)/(gamma+1))). With
+    c(x) = 2/(gamma+1) (c0 - (gamma-1)/2 x/t) the mass beyond x is
+    rho0 (gamma+1) t c^(k+1) / ((gamma-1) (k+1) c0^k), k = 2/(gamma-1)."""
+    c0 = sound_speed(rho0, p0, gamma)
+    k = 2.0 / (gamma - 1.0)
+    c = (0.5 * mass * (gamma - 1.0) * (k + 1.0) * c0 ** k / (rho0 * (gamma + 1.0) * t)) ** (1.0 / (k + 1.0))
+    return float(2.0 * t / (gamma - 1.0) * (c0 - 0.5 * (gamma + 1.0) * c))
+
+
 def detached(x, h) -> np.ndarray:
     """The particles of a 1-D set with no other particle within their
     kernel support (|x_i - x_j| < h_i + h_j): they no longer interact."""
@@ -72,7 +86,7 @@ def front_history_speed(t, front, t_from: float) -> float:
 
 
 def metrics(x, rho, u, h, t: float, rho0: float = 1.0, p0: float = 1.0, gamma: float = 1.4,
-            history: dict | None = None) -> dict:
+            history: dict | None = None, mass: float | None = None) -> dict:
     """Numbers against the exact solution:
 
     front            the outermost particle's position, against the exact
@@ -80,6 +94,9 @@ def metrics(x, rho, u, h, t: float, rho0: float = 1.0, p0: float = 1.0, gamma: f
     front_speed      the speed of the outermost particle over the second
                      half of the run (from the thermo history's front
                      column), against the escape speed
+    outer            (with the particle mass) the exact position of the
+                     outermost particle (outer_particle), and its speed over
+                     the second half: what the front can reach at this mass
     head             where the density first falls 1 % below rho0, against
                      the same point of the exact fan (just ahead of -c0 t)
     detached         particles with no neighbour within their support
@@ -103,13 +120,20 @@ def metrics(x, rho, u, h, t: float, rho0: float = 1.0, p0: float = 1.0, gamma: f
     out["L1_density"] = float(np.mean(np.abs(rho[fan] - ex["rho"][fan]))) / rho0 if fan.any() else float("nan")
     out["L1_velocity"] = float(np.mean(np.abs(u[fan] - ex["u"][fan]))) / vf if fan.any() else float("nan")
     out["detached"] = int(detached(x, h).sum())
+    if mass:
+        out["outer"] = outer_particle(mass, t, rho0, p0, gamma)
+        out["outer_error"] = out["front"] / out["outer"] - 1.0
+        out["outer_speed"] = (out["outer"] - outer_particle(mass, 0.5 * t, rho0, p0, gamma)) / (0.5 * t)
     if history and "front" in history and "Time" in history:
         out["front_speed"] = front_history_speed(history["Time"], history["front"], 0.5 * t)
         out["front_speed_error"] = out["front_speed"] / vf - 1.0
+        if mass:
+            out["front_speed_vs_outer"] = out["front_speed"] / out["outer_speed"] - 1.0
     return out
 
 
-SUMMARY = ("front", "exact_front", "front_error", "front_speed", "escape_speed", "front_speed_error", "head",
+SUMMARY = ("front", "exact_front", "front_error", "outer", "outer_error", "front_speed", "escape_speed",
+           "front_speed_error", "outer_speed", "front_speed_vs_outer", "head",
            "exact_head", "detached", "L1_density", "L1_velocity")
 
 
@@ -124,7 +148,9 @@ def analyze(case: str, outdir, info: dict) -> dict:
     log = outdir / runs.get("in.vacuum", {}).get("log", "log.vacuum.lammps")
     history = io.read_thermo(log) if log.exists() else {}
     x, u = data["x"][:, 0], data["v"][:, 0]
-    m = metrics(x, data["rho"], u, data["h"], t, history=history)
+    # equal masses: dx rho0 per particle (the example's magi/set)
+    mass = float(info["variables"]["dx"]) * 1.0
+    m = metrics(x, data["rho"], u, data["h"], t, history=history, mass=mass)
     png = outdir / "vacuum.png"
     plots.vacuum_figure(png, x, data["rho"], u, t, lambda xx: exact(xx, t), history, m)
     m["figures"] = [str(png)]
