@@ -32,6 +32,13 @@ SERIES = {
         "runs": [({"dx": "1.0"}, 1), ({"dx": "0.5"}, 1), ({"dx": "0.25"}, 2)],
         "metric": "plateau_error", "reference": "exact plateau 16",
     },
+    # the variable smoothing length (pair_style magi smoothing density,
+    # eta 1.3), drawn in the panel of the fixed-h series
+    "noh2d-varh": {
+        "runs": [("noh2d", {"dx": dx, "smoothing": "density", "hfac": "1.3"}, 1) for dx in ("1.0", "0.5")],
+        "metric": "plateau_error", "reference": "exact plateau 16", "panel": "noh2d",
+        "label": "MAGI-SPH, variable h (eta 1.3)",
+    },
     "noh3d": {
         "runs": [({"R": "40", "T": "24", "dx": dx}, 1) for dx in ("1.333", "1.0", "0.8")],
         "metric": "plateau_error", "reference": "exact plateau 64",

@@ -403,6 +403,12 @@ def accuracy_cost_figure(series: list[dict], spec: dict, png, machine: str = "2-
 
     series = [s for s in series if spec.get(s["case"], {}).get("plot", True)
               and any(s["metric"] in r for r in s["rows"])]
+    # series drawn in another case's panel (a variant of the method: its
+    # "panel" and "label" in the spec), beside that case's own line
+    guests = {}
+    for s in [s for s in series if spec.get(s["case"], {}).get("panel")]:
+        guests.setdefault(spec[s["case"]]["panel"], []).append(s)
+    series = [s for s in series if not spec.get(s["case"], {}).get("panel")]
     ncol = 4
     nrow = (len(series) + ncol - 1) // ncol
     fig, axes = plt.subplots(nrow, ncol, figsize=(3.6 * ncol, 3.1 * nrow), squeeze=False)
@@ -420,6 +426,13 @@ def accuracy_cost_figure(series: list[dict], spec: dict, png, machine: str = "2-
         for r, c, e in zip(rows, cost, err):
             ax.annotate(f"{r['natoms']}", (c, e), textcoords="offset points", xytext=(3, 3), fontsize=6.5,
                         color="C0")
+        for k, g in enumerate(guests.get(s["case"], [])):
+            grows = [r for r in g["rows"] if g["metric"] in r]
+            ax.loglog([r["cpu_s"] for r in grows], [abs(r[g["metric"]]) for r in grows], "D-", color=f"C{4 + k}",
+                      label=spec[g["case"]].get("label", g["case"]))
+            for r in grows:
+                ax.annotate(f"{r['natoms']}", (r["cpu_s"], abs(r[g["metric"]])), textcoords="offset points",
+                            xytext=(3, -8), fontsize=6.5, color=f"C{4 + k}")
         for key, ref in sp.get("extra_metrics", []):
             ex = [r for r in rows if key in r]
             ax.loglog([r["cpu_s"] for r in ex], [abs(r[key]) for r in ex], "^:", color="C2",
