@@ -118,6 +118,8 @@ void FixMagiLeapfrog::init()
   if (activity) {
     if (groupbit != 1) error->all(FLERR, "fix magi/leapfrog activity on needs the fix to act on group all");
     activity->init();
+    // the flags, and h with variable h (Comm::init, after this, sizes its buffers)
+    comm_forward = activity->forward_size();
   }
   if (neighbor->includegroup)
     error->all(FLERR,
@@ -134,10 +136,6 @@ void FixMagiLeapfrog::init()
   smoothing.reset();
   force_reneighbor = 0;
   if (pair->variable_h()) {
-    // the activity unit reads ghost h before the pair sends it
-    if (activity)
-      error->all(FLERR, "fix magi/leapfrog activity on with pair_style magi smoothing density is not supported "
-                        "yet: use activity off");
     smoothing = std::make_unique<MagiSmoothing>(lmp);
     const MagiPairSettings &ps = pair->settings();
     smoothing->init(pair->kernel_dimension(), ps.eta, ps.hclamp, pair->materials(), pair->h_bounds());

@@ -52,7 +52,7 @@ class MagiPairRecords : protected Pointers {
                                         divv[i], STRENGTH ? s[i] : nullptr, upd ? upd[i] : 1.0);
       if (STRENGTH == 2)
         magi::fill_astress(t, astress[i], s[i], p[i], rho[i], rmass[i], mat.reference_density(atom->type[i]),
-                           h[i]);
+                           h[i], avec->eta[i]);
     }
     const int ncols = columns(STRENGTH);
     for (int k = 0; k < ntouch; k++) {

@@ -39,6 +39,7 @@ void MagiPairSettings::reset()
   terms.eps_heat = 0.1;
   terms.astress_eps = 0.0;
   terms.astress_n = 4;
+  terms.astress_dp_h = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -151,11 +152,13 @@ void MagiPairSettings::parse(int narg, char **arg)
       iarg += 2;
       if (mode == "fixed") {
         smoothing = FIXED;
+        terms.astress_dp_h = 0;
         continue;
       }
       if (mode != "density")
         error->all(FLERR, "pair_style magi: unknown smoothing {}; use fixed or density", mode);
       smoothing = DENSITY;
+      terms.astress_dp_h = 1;
       // its options follow it
       std::set<std::string> opts;
       while (iarg < narg && (strcmp(arg[iarg], "eta") == 0 || strcmp(arg[iarg], "bound") == 0)) {
@@ -230,6 +233,7 @@ void MagiPairSettings::read_restart(FILE *fp)
   terms.astress_n = ival[4];
   wallheat = ival[5];
   smoothing = ival[6];
+  terms.astress_dp_h = smoothing == DENSITY ? 1 : 0;
   hclamp = ival[7];
   terms.alpha = dval[0];
   terms.beta = dval[1];

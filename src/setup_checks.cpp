@@ -16,6 +16,7 @@
 #include "pair_settings.h"
 #include "update.h"
 
+#include "physics/smoothing.h"
 #include "physics/sph_pair.h"
 #include "physics/state_check.h"
 
@@ -52,10 +53,26 @@ void LAMMPS_NS::magi_check_smoothing(LAMMPS *lmp, const MagiPairSettings &set, c
   if (set.density == magi::SUMMATION)
     lmp->error->all(FLERR, "pair_style magi smoothing density with density summation is not supported: h would "
                            "lag the density it defines; use density continuity or continuity/volume");
-  // its spacing (m/rho0)^(1/d) does not follow h: W(dp, h) reaches 0 under compression
-  if (set.terms.astress_eps > 0.0)
-    lmp->error->all(FLERR, "pair_style magi smoothing density with artificial/stress is not supported yet: its "
-                           "spacing (m/rho0)^(1/d) does not follow h");
+  // artificial stress: its spacing is dp = h/eta (physics/sph_pair.h
+  // fill_astress), inside the support 2h only if eta > 1/2; eta is the atom's,
+  // or the one it gets at the run's setup (the setting, or initial's
+  // h/(m/rho)^(1/d)). A fixed-h run's (m/rho0)^(1/d) is not checked here.
+  if (set.terms.astress_eps > 0.0) {
+    Atom *atom = lmp->atom;
+    auto avec = static_cast<AtomVecMagi *>(atom->avec);
+    magi::SmoothingLaw law;
+    law.dim = set.kernel_dim == 1 ? 1 : lmp->domain->dimension;
+    for (int i = 0; i < atom->nlocal; i++) {
+      const double eta = avec->eta[i] > 0.0 ? avec->eta[i]
+          : set.eta > 0.0                   ? set.eta
+                                            : law.eta_of(avec->h[i], atom->rmass[i], avec->rho[i]);
+      if (!(eta > 1.0 / magi::CubicSpline::support))
+        lmp->error->one(FLERR,
+                        "artificial/stress: atom {} (type {}) has eta {:.6g} <= 1/2: its spacing h/eta >= 2h, W = 0 "
+                        "there; raise h or smoothing density eta",
+                        atom->tag[i], atom->type[i], eta);
+    }
+  }
   if (lmp->modify->get_fix_by_style("^magi/leapfrog$").empty())
     lmp->error->all(FLERR, "pair_style magi smoothing density needs fix magi/leapfrog: it sets h from the density "
                            "and the neighbor radii");
@@ -102,11 +119,11 @@ void LAMMPS_NS::magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const ma
     if (!std::isfinite(support * support * h * h))
       lmp->error->one(FLERR, "pair_style magi: atom {} has h = {}: its kernel support (2h)^2 overflows",
                       atom->tag[i], h);
-    if (terms.astress_eps > 0.0) {
+    if (terms.astress_eps > 0.0 && !terms.astress_dp_h) {
       double as[magi::asr::SIZE];
       const double zero[6] = {0, 0, 0, 0, 0, 0};
       const int t = atom->type[i];
-      magi::fill_astress(terms, as, zero, 0.0, avec->rho[i], atom->rmass[i], mat.reference_density(t), h);
+      magi::fill_astress(terms, as, zero, 0.0, avec->rho[i], atom->rmass[i], mat.reference_density(t), h, 0.0);
       if (!(as[magi::asr::DP] < support * h))
         lmp->error->one(FLERR,
                         "artificial/stress: atom {} (type {}) has spacing {:.6g} >= 2h = {:.6g}: W = 0 there "

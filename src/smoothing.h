@@ -51,7 +51,10 @@ class MagiSmoothing : protected Pointers {
   // h of atom i from its density (clamped to the bounds); the bound it hit
   int set_h(int i) const;
   // h of the group's atoms from their densities after an update; an atom
-  // at a bound stops the run with its name unless the bounds clamp
+  // at a bound stops the run with its name unless the bounds clamp. Every
+  // atom, updated or not: an atom that activity skipped kept its rho bit
+  // for bit, so its h is the one it would get without activity (at the
+  // first step too, where eta initial's round trip may move h by round-off)
   void update(int groupbit);
   // neighbor radius = h of every atom, owned and ghost (before a build)
   void sync_radius();

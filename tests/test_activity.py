@@ -264,3 +264,65 @@ def test_bad_near_input(act, extra, message):
         run 1
     """)
     assert re.search(message, err), err
+
+
+# ------------------------------------------------ variable h (smoothing density)
+
+def varh_scene(act, hmax=0.55):
+    """The impact scene with pair_style magi smoothing density: the block
+    compresses the plate, whose h then shrinks (and grows a little at the
+    free edges: hmax above the initial 0.5); ghost cutoff and hops grow with
+    hmax, the supports do not"""
+    script = scenes.impact(act).replace("pair_style magi\n", "pair_style magi smoothing density\n")
+    script = script.replace(f"pair_coeff 1 1 {scenes.CU}", f"pair_coeff 1 1 {scenes.CU} hmax {hmax}")
+    script = script.replace(f"pair_coeff 2 2 {scenes.AL}", f"pair_coeff 2 2 {scenes.AL} hmax {hmax}")
+    return script
+
+
+def run_varh(tmp_path, act, n=4, np_=1, hmax=0.55):
+    tmp_path.mkdir(parents=True, exist_ok=True)
+    run_lmp(varh_scene(act, hmax) + FINAL.format(n=n), tmp_path, np_=np_)
+    return io.dump_array(tmp_path / "dump.final"), (tmp_path / "log.lammps").read_text()
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_exact_with_variable_h(tmp_path, np_):
+    """smoothing density: h changes every step, the activity unit sends it
+    with the flags (the pair sends it only in its force, after the updated
+    set is marked with the supports h_i + h_j): threshold 0 equals activity
+    off bit for bit, and the plate far from the block is still skipped."""
+    off, _ = run_varh(tmp_path / "off", "activity off", np_=np_)
+    on, log = run_varh(tmp_path / "on", "activity on", np_=np_)
+    assert np.array_equal(off, on)
+    # the plate under the block was compressed: its h shrank (h ~ rho^(-1/3))
+    rho = off[:, 7]
+    assert np.max(rho) > 1.001 * np.min(rho[rho > 0]), (rho.min(), rho.max())
+    comp, skip, done, uskip = account(log)
+    assert skip > 0.3 * (comp + skip), account(log)
+    assert uskip > 0.3 * (done + uskip), account(log)
+
+
+@pytest.mark.parametrize("np_", [1, 2])
+def test_near_lists_with_variable_h(tmp_path, np_):
+    """neighbors near with smoothing density: the same run as activity off
+    (the sums in another order: round-off, as with fixed h), and the near
+    lists keep a pair only within the two atoms' supports plus the skin
+    margins: with hmax 1.0 instead of 0.55 (ghost cutoff and hops about
+    twice as long, h about 0.5 in both) the pairs per listed atom stay the
+    same, where listing every pair within the cutoff would give about
+    (2 + skin)^3 / (1.1 + skin)^3 = 4.4 times as many (skin 0.3)."""
+    ref, _ = run_varh(tmp_path / "off", "activity off", n=8, np_=np_)
+    scale = np.abs(ref).max(axis=0)
+    for hmax in (0.55, 1.0):
+        near, log = run_varh(tmp_path / f"near{hmax}", "activity on neighbors near", n=8, np_=np_, hmax=hmax)
+        assert np.max(np.abs(near - ref) / scale) < 1e-12, (hmax, np.max(np.abs(near - ref) / scale))
+        # rebuilt between LAMMPS's builds too (margin of two skins)
+        assert near_account(log)[2] > int(re.findall(r"Neighbor list builds = (\d+)", log)[-1])
+    per_atom = []
+    for hmax in (0.55, 1.0):
+        _, log = run_varh(tmp_path / f"count{hmax}", "activity on neighbors near", n=2, np_=np_, hmax=hmax)
+        comp, skip, _, _ = account(log)
+        listed, natoms, _ = near_account(log)
+        assert skip > 0 and listed < 0.8 * natoms, (comp, skip, listed, natoms)
+        per_atom.append((comp + skip) / listed)
+    assert per_atom[1] < 1.25 * per_atom[0], per_atom

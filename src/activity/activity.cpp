@@ -95,6 +95,7 @@ void MagiActivity::init()
   }
   if (set.near && !force->newton_pair)
     error->all(FLERR, "fix magi/leapfrog activity neighbors near needs newton on");
+  varh = pair->variable_h();
   rebuild = 0;
 }
 
@@ -204,7 +205,9 @@ bigint MagiActivity::count_active() const
 
 void MagiActivity::prepare()
 {
-  // ghosts get their owners' flags
+  // ghosts get their owners' flags, and with variable h their owners' h:
+  // the pair sends h only in its force evaluation, after this, and dilate()
+  // needs the h of this force (a stale ghost h would miss or add pairs)
   stage = COMM_FLAGS;
   comm->forward_comm(owner);
 
@@ -222,12 +225,15 @@ void MagiActivity::prepare()
       const auto &mp = pair->mirror_planes();
       const int moving = mp.moving(set.vref);
       const double reach = pair->mirror_reach() + neighbor->skin;
+      // variable h: the lists keep a pair within the two atoms' supports
+      // plus the margin that rlist carries beyond the largest support
+      const double margin = varh ? rlist - (neighbor->cutneighmax - neighbor->skin) : -1.0;
       double **x = atom->x;
       const int *active = avec->active;
       const int nall = atom->nlocal + atom->nghost;
       seed.resize(nall);
       for (int i = 0; i < nall; i++) seed[i] = active[i] || (moving && (mp.mask(x[i], reach) & moving));
-      near.build(rlist, seed, [this]() { comm_levels(); });
+      near.build(rlist, seed, [this]() { comm_levels(); }, margin);
     }
     rebuild = 0;
   }
@@ -311,6 +317,13 @@ MagiHalfList MagiActivity::lists() const
 int MagiActivity::pack_forward_comm(int n, int *list, double *buf)
 {
   const double *level = near.levels();
+  if (stage == COMM_FLAGS && varh) {
+    for (int k = 0; k < n; k++) {
+      buf[2 * k] = avec->active[list[k]];
+      buf[2 * k + 1] = avec->h[list[k]];
+    }
+    return 2 * n;
+  }
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     buf[k] = stage == COMM_MARK ? mark[j] : stage == COMM_LEVEL ? level[j] : avec->active[j];
@@ -321,6 +334,13 @@ int MagiActivity::pack_forward_comm(int n, int *list, double *buf)
 void MagiActivity::unpack_forward_comm(int n, int first, double *buf)
 {
   double *level = near.levels();
+  if (stage == COMM_FLAGS && varh) {
+    for (int k = 0; k < n; k++) {
+      avec->active[first + k] = static_cast<int>(buf[2 * k]);
+      avec->h[first + k] = buf[2 * k + 1];
+    }
+    return;
+  }
   for (int k = 0; k < n; k++) {
     const int i = first + k;
     if (stage == COMM_MARK)

@@ -65,7 +65,10 @@ class MagiActivity : protected Pointers, public MagiSelection {
   MagiHalfList lists() const override;
   const std::vector<int> &touched() const override { return near.touched(); }
 
-  // communication, carried by the owning fix (one double per atom)
+  // doubles per atom of the forward communication: the flag, and h with
+  // pair_style magi smoothing density (known after init())
+  int forward_size() const { return varh ? 2 : 1; }
+  // communication, carried by the owning fix
   int pack_forward_comm(int, int *, double *);
   void unpack_forward_comm(int, int, double *);
   int pack_reverse_comm(int, int, double *);
@@ -81,6 +84,7 @@ class MagiActivity : protected Pointers, public MagiSelection {
   std::vector<char> seed;      // the near lists' level-0 atoms (kept: rebuilt every few steps)
   MagiNearLists near;
   int rebuild;                 // an atom became active beyond the near lists' first hop
+  bool varh = false;           // smoothing density: h changes every step
   int stage;
   enum { COMM_FLAGS, COMM_MARK, COMM_LEVEL };
 

@@ -5,7 +5,10 @@
 #include "activity/near_lists.h"
 
 #include "atom.h"
+#include "atom_vec_magi.h"
 #include "neighbor.h"
+
+#include <algorithm>
 
 using namespace LAMMPS_NS;
 
@@ -23,7 +26,7 @@ using namespace LAMMPS_NS;
 ------------------------------------------------------------------------- */
 
 void MagiNearLists::build(double rlist, const std::vector<char> &seed,
-                          const std::function<void()> &comm_levels)
+                          const std::function<void()> &comm_levels, double margin)
 {
   double **x = atom->x;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -58,6 +61,17 @@ void MagiNearLists::build(double rlist, const std::vector<char> &seed,
   }
   grid.mark(flag.data());
   const char *kd = kind.data();
+  // variable h: every pair within rlist would be every pair within 2 hmax.
+  // A pair can come within h_i + h_j before the next LAMMPS build only if it
+  // is within hb_i + hb_j + margin now: each atom's drift plus growth of h
+  // since that build stays below skin/2 (smoothing.cpp's trigger), and the
+  // margin holds the drift since it (rlist's room beyond 2 hmax).
+  const bool sized = margin >= 0.0;
+  if (sized) {
+    const double *h = static_cast<AtomVecMagi *>(atom->avec)->h, *radius = atom->radius;
+    hb.resize(nall);
+    for (int j = 0; j < nall; j++) hb[j] = std::max(h[j], radius[j]);
+  }
   ilist.clear();
   numneigh.assign(nlocal, 0);
   // the last list's size is a good guess for this one (no regrowth)
@@ -76,6 +90,11 @@ void MagiNearLists::build(double rlist, const std::vector<char> &seed,
           (x[j][2] < xi[2] ||
            (x[j][2] == xi[2] && (x[j][1] < xi[1] || (x[j][1] == xi[1] && x[j][0] < xi[0])))))
         return;
+      if (sized) {
+        const double dx = xi[0] - x[j][0], dy = xi[1] - x[j][1], dz = xi[2] - x[j][2];
+        const double reach = hb[i] + hb[j] + margin;
+        if (dx * dx + dy * dy + dz * dz > reach * reach) return;
+      }
       pairs.push_back(j);
     });
     ilist.push_back(i);
@@ -110,5 +129,6 @@ double MagiNearLists::memory_usage() const
   double bytes = static_cast<double>(pairs.capacity() + ilist.capacity() + numneigh.capacity()) * sizeof(int);
   bytes += static_cast<double>(firstneigh.capacity()) * sizeof(int *);
   bytes += static_cast<double>(level.capacity()) * (sizeof(double) + sizeof(char));
+  bytes += static_cast<double>(hb.capacity()) * sizeof(double);
   return bytes;
 }

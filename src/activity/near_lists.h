@@ -26,7 +26,10 @@ class MagiNearLists : protected Pointers {
   // Build the lists at cutoff rlist. seed[i] (locals and ghosts): the atom
   // is active or otherwise updated (level 0). comm_levels(): forward
   // communication of levels() to the ghosts, called after each hop.
-  void build(double rlist, const std::vector<char> &seed, const std::function<void()> &comm_levels);
+  // margin >= 0 (variable h): a pair is kept only within hb_i + hb_j +
+  // margin, hb = max(h now, h at LAMMPS's last build = atom->radius)
+  void build(double rlist, const std::vector<char> &seed, const std::function<void()> &comm_levels,
+             double margin = -1.0);
 
   // hops from the active set at the last build (0 active, 1 within half a
   // neighbor cutoff, 2 within a list cutoff more, 3 beyond), locals and
@@ -40,7 +43,7 @@ class MagiNearLists : protected Pointers {
   double memory_usage() const;
 
  private:
-  std::vector<double> level;
+  std::vector<double> level, hb;
   std::vector<char> flag, kind;
   std::vector<int> ilist, numneigh, pairs, touch;
   std::vector<int *> firstneigh;

@@ -59,6 +59,7 @@ struct PairTerms {
   double g1, g2, eps_heat;         // wall heating, eqs. 28-30
   double astress_eps;              // artificial stress: Gray et al.'s eps (0: off)
   int astress_n;                   //   and the power n of W(r)/W(dp)
+  int astress_dp_h = 0;            //   1 (variable h): dp = h/eta, the current spacing
 };
 
 // t . g for a symmetric tensor t (xx yy zz xy xz yz) and a vector g
@@ -97,15 +98,23 @@ MAGI_HOT_INLINE void fill_record(const PairTerms &t, double *w, const double *x,
 }
 
 // Fill the artificial-stress record as of a particle: R from its stress
-// (physics/artificial_stress.h), its spacing dp = (m/rho0)^(1/d) (rho0 of
-// its EOS; the current density if the EOS has none) and 1/W(dp, h).
+// (physics/artificial_stress.h), its spacing dp and 1/W(dp, h). Fixed h:
+// dp = (m/rho0)^(1/d) (rho0 of its EOS; the current density if the EOS has
+// none). Variable h (t.astress_dp_h): dp = h/eta, the current spacing of
+// the smoothing law (physics/smoothing.h), so dp/h = 1/eta and W(r, h)/W(dp, h)
+// does not change under compression; with a fixed spacing, dp would reach 2h
+// (W = 0) as h shrinks.
 inline void fill_astress(const PairTerms &t, double *as, const double *s, double p, double rho,
-                         double m, double rho0, double h)
+                         double m, double rho0, double h, double eta)
 {
   as[asr::ON] = artificial_stress(s, p, rho, t.astress_eps, as) ? 1.0 : 0.0;
-  const double vol = m / (rho0 > 0.0 ? rho0 : rho);
-  const int d = t.kernel->dimension();
-  as[asr::DP] = d == 3 ? std::cbrt(vol) : (d == 2 ? std::sqrt(vol) : vol);
+  if (t.astress_dp_h)
+    as[asr::DP] = h / eta;
+  else {
+    const double vol = m / (rho0 > 0.0 ? rho0 : rho);
+    const int d = t.kernel->dimension();
+    as[asr::DP] = d == 3 ? std::cbrt(vol) : (d == 2 ? std::sqrt(vol) : vol);
+  }
   as[asr::IWDP] = 1.0 / t.kernel->w(as[asr::DP], h);
 }
 

@@ -44,7 +44,7 @@ Records records(const PairTerms &t, const Particle &q)
 {
   Records r{};
   fill_record<1, 2>(t, r.w, q.x, q.v, q.m, q.rho, q.p, q.c, q.e, q.h, q.divv, q.s, 1.0);
-  fill_astress(t, r.as, q.s, q.p, q.rho, q.m, 0.0, q.h);
+  fill_astress(t, r.as, q.s, q.p, q.rho, q.m, 0.0, q.h, 0.0);
   return r;
 }
 
