@@ -141,10 +141,9 @@ SMOOTHING = [
     (VAR + "\nrun 0", r"pair_style magi smoothing density needs fix magi/leapfrog"),
     ("pair_style magi smoothing density\npair_coeff 1 1 hmax 1.0 eos ideal/gas 1.4\nfix step all magi/leapfrog\n"
      "run 0", r"atom 1 \(type 1\) has h 1.2 above the type's hmax 1; give pair_coeff 1 1 hmax"),
-    ("pair_style magi smoothing density artificial/stress 0.3 4\npair_coeff 1 1 eos ideal/gas 1.4\n"
-     "fix step all magi/leapfrog\nrun 0", r"smoothing density with artificial/stress is not supported yet"),
-    (VAR + "\nfix step all magi/leapfrog activity on\nrun 0",
-     r"fix magi/leapfrog activity on with pair_style magi smoothing density is not supported yet"),
+    # the artificial stress's spacing h/eta must lie inside the support 2h
+    ("pair_style magi smoothing density eta 0.4 artificial/stress 0.3 4\npair_coeff 1 1 eos ideal/gas 1.4\n"
+     "fix step all magi/leapfrog\nrun 0", r"artificial/stress: atom 1 \(type 1\) has eta 0.4 <= 1/2"),
     # the default hmax is the largest h of the type's atoms
     ("pair_style magi smoothing density\npair_coeff 1 1 hmin 1.5 eos ideal/gas 1.4\nfix step all magi/leapfrog\n"
      "run 0", r"pair_coeff magi 1 1 hmin 1.5 must be below the type's hmax 1.2"),

@@ -371,3 +371,24 @@ run 0
     scale[1:4], scale[4:7] = scale[1:4].max(), scale[4:7].max()
     assert np.all(np.abs(a - b).max(axis=0) <= 1e-11 * scale)
 
+
+
+# ---------------------------------------------------------------- artificial stress
+
+def test_artificial_stress_with_variable_h_cures_the_tensile_instability():
+    # the bar of tests/test_stability.py's
+    # test_artificial_stress_cures_the_tensile_instability_at_h_1p2_dx, with
+    # pair_style magi smoothing density: h follows the density and the
+    # artificial stress's spacing is h/eta, so W(r)/W(dp) does not change
+    # with compression. The same assertions. bound clamp: the stretched bar
+    # wants h above its initial 1.2 dx (the default hmax; the scene has no
+    # pair_coeff hmax) and stays there; springing back compresses it below.
+    from test_stability import tension
+    r = tension(1.2, pair="artificial/stress 1.0 4 smoothing density bound clamp", cfl=0.15)
+    assert r["finite"] and r["bad_atom"] is None and r["momentum_drift"] < 1e-10, r
+    assert r["outcome"] == "completed" and abs(r["energy_drift"]) < 1e-3, r
+    assert r["nn_min"] > 0.7, r
+    assert r["length_max"] > r["initial"]["length"] + 3.0
+    assert r["final"]["length"] < r["initial"]["length"], r["final"]
+    back = max(x["ke_over_ke0"] for x in r["history"] if x["time"] > 20.0)
+    assert back > 0.5, back

@@ -160,6 +160,33 @@ TEST(SphPair, BalanceWithUnequalSmoothingLengths)
   }
 }
 
+// Artificial stress with variable h: dp = h/eta, so W(dp, h) h^d (hence
+// W(r, h)/W(dp, h) at r/h fixed) is the same at every compression; the
+// fixed-h spacing (m/rho0)^(1/d) does not move with h.
+TEST(SphPair, ArtificialStressSpacingFollowsVariableH)
+{
+  for (int d : {1, 2, 3}) {
+    const CubicSpline kern(d);
+    PairTerms t = terms(kern);
+    t.astress_dp_h = 1;
+    const double s[6] = {0.1, -0.2, 0.05, 0.0, 0.0, 0.0}, eta = 1.3, m = 1.0;
+    double ref = 0.0;
+    for (double h : {1.3, 0.9, 0.4}) {
+      double as[asr::SIZE];
+      fill_astress(t, as, s, 0.0, 1.0, m, 1.0, h, eta);
+      EXPECT_DOUBLE_EQ(as[asr::DP], h / eta);
+      const double scaled = std::pow(h, d) / as[asr::IWDP];
+      if (ref == 0.0) ref = scaled;
+      EXPECT_NEAR(scaled, ref, 1e-14 * ref) << "d " << d << " h " << h;
+    }
+    // fixed h: (m/rho0)^(1/d), whatever h and eta
+    t.astress_dp_h = 0;
+    double as[asr::SIZE];
+    fill_astress(t, as, s, 0.0, 1.0, 8.0, 1.0, 0.4, eta);
+    EXPECT_DOUBLE_EQ(as[asr::DP], d == 3 ? 2.0 : d == 2 ? std::sqrt(8.0) : 8.0);
+  }
+}
+
 TEST(SphPair, MomentumAndEnergyBalanceEq24)
 {
   check_balance<CONTINUITY>();
