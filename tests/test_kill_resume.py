@@ -58,6 +58,14 @@ FILES = ("crash.a", "crash.b")
 START = scenes.impact(L=3.0) + f"""thermo_modify flush yes
 restart {EVERY} {FILES[0]} {FILES[1]}
 """
+# the same scene with a variable smoothing length (pair_style magi smoothing
+# density): h, eta and the bounds come back from the file, h from the
+# continuation's density. The plate breaks up and its fragments expand: h
+# is clamped at hmax 0.6 there (initial h 0.5)
+START_VARH = START.replace("pair_style magi\n", "pair_style magi smoothing density bound clamp\n").replace(
+    f"pair_coeff 1 1 {scenes.CU}", f"pair_coeff 1 1 {scenes.CU} hmax 0.6").replace(
+    f"pair_coeff 2 2 {scenes.AL}", f"pair_coeff 2 2 {scenes.AL} hmax 0.6")
+STARTS = {"fixed h": START, "variable h": START_VARH}
 FINAL = scenes.FINAL.format(n=f"{NSTEPS} upto")
 
 # the continuation: what a restart file does not store, and nothing else
@@ -138,7 +146,7 @@ def documented_probe() -> str:
     return next(block for block in doc.split("```")[1::2] if "-restart2info" in block)
 
 
-def resume_script(cwd: Path) -> tuple[str, str | None, int | None]:
+def resume_script(cwd: Path, start_script: str = START) -> tuple[str, str | None, int | None]:
     """The recipe: the documented probe picks the file; the other file
     first in the restart command; the start script without one."""
     e = dict(os.environ)
@@ -147,7 +155,7 @@ def resume_script(cwd: Path) -> tuple[str, str | None, int | None]:
                          timeout=120)
     assert out.returncode == 0, out.stderr
     if not out.stdout.strip():
-        return START + FINAL, None, None
+        return start_script + FINAL, None, None
     newest, step = out.stdout.split()
     # the probe agrees with read_restart on each file
     steps = {name: restart_step(cwd / name) for name in FILES}
@@ -156,7 +164,10 @@ def resume_script(cwd: Path) -> tuple[str, str | None, int | None]:
     return RESUME.format(file=newest, other=other, every=EVERY) + FINAL, newest, int(step)
 
 
-def test_killed_run_resumes_to_the_uninterrupted_state(tmp_path):
+@pytest.mark.parametrize("smoothing", list(STARTS))
+def test_killed_run_resumes_to_the_uninterrupted_state(tmp_path, smoothing):
+    START = STARTS[smoothing]
+    assert "smoothing density" in START or smoothing == "fixed h"
     ref = tmp_path / "ref"
     ref.mkdir()
     assert finish(start(START + FINAL, ref)) == 0
@@ -174,7 +185,7 @@ def test_killed_run_resumes_to_the_uninterrupted_state(tmp_path):
     proc = start(START + f"shell exec {sys.executable} {tmp_path / 'limit.py'} {cut}\n" + FINAL, run)
     assert finish(proc) == -signal.SIGXFSZ
     assert (run / FILES[0]).stat().st_size == cut and not (run / FILES[1]).exists()
-    script, _, step = resume_script(run)
+    script, _, step = resume_script(run, START)
     assert step is None and restart_step(run / FILES[0]) is None
     log.append(("write", 10, cut, None, step))
 
@@ -197,7 +208,7 @@ def test_killed_run_resumes_to_the_uninterrupted_state(tmp_path):
             # the limit came: the test may read the thermo lines late)
             sizes = sorted((run / name).stat().st_size for name in FILES)
             assert cut <= sizes[0] < full and sizes[1] == full, (cut, sizes)
-        script, newest, step = resume_script(run)
+        script, newest, step = resume_script(run, START)
         log.append((kind, at, cut if kind == "write" else None, newest, step))
         assert step is not None and step % EVERY == 0
         # the file being written was refused, the run resumes from the other

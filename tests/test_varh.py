@@ -18,6 +18,7 @@ pair kernels at the mean h of the pair, LAMMPS size lists with radius = h.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -392,3 +393,28 @@ def test_artificial_stress_with_variable_h_cures_the_tensile_instability():
     assert r["final"]["length"] < r["initial"]["length"], r["final"]
     back = max(x["ke_over_ke0"] for x in r["history"] if x["time"] > 20.0)
     assert back > 0.5, back
+
+
+# ---------------------------------------------------------------- 4 ranks
+
+def test_four_ranks_match_serial_with_strength(tmp_path):
+    # the impact scene of the activity tests (a copper block hitting an
+    # aluminium plate: strength, yield, mirror planes, atoms migrating)
+    # with smoothing density, serial against 4 ranks: to round-off, as the
+    # 2-rank wave above; and on 4 ranks exact activity (threshold 0) equals
+    # activity off bit for bit (h in the activity unit's communication)
+    from test_activity import run_varh
+    serial, _ = run_varh(tmp_path / "np1", "activity off", n=12)
+    par, log = run_varh(tmp_path / "np4", "activity off", n=12, np_=4)
+    assert re.search(r"\d+ by \d+ by \d+ MPI processor grid", log) and "1 by 1 by 1" not in log
+    act, _ = run_varh(tmp_path / "np4act", "activity on", n=12, np_=4)
+    assert serial.shape == par.shape
+    # columns: id x y z vx vy vz rho e p cs sxx syy szz sxy sxz syz epsp
+    assert serial[:, 17].max() > 0.0                      # the solids yielded
+    # the aluminium plate (rho0 2.7, copper 8.9) was compressed: its h shrank
+    al = serial[:, 7][serial[:, 7] < 5.0]
+    assert al.max() > 1.001 * al.min(), (al.min(), al.max())
+    scale = np.abs(serial).max(axis=0)
+    scale[1:4], scale[4:7], scale[11:17] = scale[1:4].max(), scale[4:7].max(), scale[11:17].max()
+    assert np.all(np.abs(serial - par).max(axis=0) <= 1e-11 * scale), np.abs(serial - par).max(axis=0) / scale
+    assert np.array_equal(par, act)
