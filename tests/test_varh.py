@@ -18,6 +18,7 @@ pair kernels at the mean h of the pair, LAMMPS size lists with radius = h.
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -371,3 +372,49 @@ run 0
     scale[1:4], scale[4:7] = scale[1:4].max(), scale[4:7].max()
     assert np.all(np.abs(a - b).max(axis=0) <= 1e-11 * scale)
 
+
+
+# ---------------------------------------------------------------- artificial stress
+
+def test_artificial_stress_with_variable_h_cures_the_tensile_instability():
+    # the bar of tests/test_stability.py's
+    # test_artificial_stress_cures_the_tensile_instability_at_h_1p2_dx, with
+    # pair_style magi smoothing density: h follows the density and the
+    # artificial stress's spacing is h/eta, so W(r)/W(dp) does not change
+    # with compression. The same assertions. bound clamp: the stretched bar
+    # wants h above its initial 1.2 dx (the default hmax; the scene has no
+    # pair_coeff hmax) and stays there; springing back compresses it below.
+    from test_stability import tension
+    r = tension(1.2, pair="artificial/stress 1.0 4 smoothing density bound clamp", cfl=0.15)
+    assert r["finite"] and r["bad_atom"] is None and r["momentum_drift"] < 1e-10, r
+    assert r["outcome"] == "completed" and abs(r["energy_drift"]) < 1e-3, r
+    assert r["nn_min"] > 0.7, r
+    assert r["length_max"] > r["initial"]["length"] + 3.0
+    assert r["final"]["length"] < r["initial"]["length"], r["final"]
+    back = max(x["ke_over_ke0"] for x in r["history"] if x["time"] > 20.0)
+    assert back > 0.5, back
+
+
+# ---------------------------------------------------------------- 4 ranks
+
+def test_four_ranks_match_serial_with_strength(tmp_path):
+    # the impact scene of the activity tests (a copper block hitting an
+    # aluminium plate: strength, yield, mirror planes, atoms migrating)
+    # with smoothing density, serial against 4 ranks: to round-off, as the
+    # 2-rank wave above; and on 4 ranks exact activity (threshold 0) equals
+    # activity off bit for bit (h in the activity unit's communication)
+    from test_activity import run_varh
+    serial, _ = run_varh(tmp_path / "np1", "activity off", n=12)
+    par, log = run_varh(tmp_path / "np4", "activity off", n=12, np_=4)
+    assert re.search(r"\d+ by \d+ by \d+ MPI processor grid", log) and "1 by 1 by 1" not in log
+    act, _ = run_varh(tmp_path / "np4act", "activity on", n=12, np_=4)
+    assert serial.shape == par.shape
+    # columns: id x y z vx vy vz rho e p cs sxx syy szz sxy sxz syz epsp
+    assert serial[:, 17].max() > 0.0                      # the solids yielded
+    # the aluminium plate (rho0 2.7, copper 8.9) was compressed: its h shrank
+    al = serial[:, 7][serial[:, 7] < 5.0]
+    assert al.max() > 1.001 * al.min(), (al.min(), al.max())
+    scale = np.abs(serial).max(axis=0)
+    scale[1:4], scale[4:7], scale[11:17] = scale[1:4].max(), scale[4:7].max(), scale[11:17].max()
+    assert np.all(np.abs(serial - par).max(axis=0) <= 1e-11 * scale), np.abs(serial - par).max(axis=0) / scale
+    assert np.array_equal(par, act)
