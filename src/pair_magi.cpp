@@ -181,11 +181,15 @@ void PairMagi::init_style()
   }
   comm_forward = forward_size();
   comm_reverse = reverse_size();
-  // variable h: a size list, radius_i + radius_j + skin = h_i + h_j + skin
+  // variable h: a size list, radius_i + radius_j + skin = h_i + h_j + skin;
+  // with neighbor multi and collection/interval, collections by support 2h
+  finitecutflag = var ? 1 : 0;
   if (!selection || !selection->own_lists()) neighbor->add_request(this, var ? NeighConst::REQ_SIZE : 0);
 }
 
 /* ---------------------------------------------------------------------- */
+
+double PairMagi::atom2cut(int i) { return 2.0 * atom->radius[i]; }
 
 double PairMagi::init_one(int i, int j)
 {

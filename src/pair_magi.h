@@ -78,6 +78,10 @@ class PairMagi : public Pair {
   // smoothing density (variable h): its settings, the kernel dimension and
   // each type's largest h (the bound that sets the ghost cutoff)
   bool variable_h() const { return set.smoothing == MagiPairSettings::DENSITY; }
+  // neighbor multi with collection/interval (variable h): an atom's class is
+  // its support 2h (atom->radius holds h at every build), a pair's h_i + h_j
+  double atom2cut(int i) override;
+  double radii2cut(double r1, double r2) override { return r1 + r2; }
   const MagiPairSettings &settings() const { return set; }
   int kernel_dimension() const { return dimension; }
   const std::vector<double> &h_bounds() const { return hcap; }

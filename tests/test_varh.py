@@ -261,6 +261,34 @@ def test_momentum_round_off_and_energy_second_order():
     assert errs[0] / errs[1] > 3.5, errs
 
 
+def test_neighbor_multi_by_support_matches_bin():
+    """neighbor multi with collection/interval sorts atoms by their support
+    2h (PairMagi::atom2cut) into size classes: the same pairs as the bin
+    lists, the same run to round-off, on a ball whose h grows through the
+    classes; an atom outgrowing the last class is LAMMPS's error."""
+    runs = {}
+    for name, neigh in (("bin", "neighbor 0.2 bin"),
+                        ("multi", "neighbor 0.2 multi\nneigh_modify collection/interval 3 2.8 4.0 6.1")):
+        lmp = env.lammps_instance()
+        gas_ball(lmp, hmax=3.0, fix="dtmax 0.01")
+        lmp.commands_string(neigh + "\nmagi/run 2.0")
+        runs[name] = by_id(lmp)
+        lmp.close()
+    a, b = runs["multi"], runs["bin"]
+    # h crossed from the first class (2h <= 2.8) into the second
+    assert np.max(a["h"]) > 1.4
+    for k in ("x", "v", "rho", "e", "h"):
+        scale = np.max(np.abs(b[k]))
+        assert np.max(np.abs(a[k] - b[k])) <= 1e-12 * scale, k
+    lmp = env.lammps_instance()
+    try:
+        gas_ball(lmp, hmax=3.0, fix="dtmax 0.01")
+        with pytest.raises(Exception, match="Atom cutoff exceeds interval cutoffs for multi"):
+            lmp.commands_string("neighbor 0.2 multi\nneigh_modify collection/interval 2 2.0 2.5\nrun 1")
+    finally:
+        lmp.close()
+
+
 # ---------------------------------------------------------------- continuation
 
 def same_to_round_off(ref, got):
