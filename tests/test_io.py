@@ -164,3 +164,16 @@ def test_named_columns_time_and_totals_read_back(tmp_path):
     etot = float(np.sum(m * (0.5 * np.sum(v * v, axis=1) + e)))
     assert etot > 60.0                                  # 64 atoms of e = 1: a total, not per atom
     assert block["etot"][-1] == pytest.approx(etot, rel=1e-5)     # thermo prints 6 digits
+
+
+def test_cpu_meter_counts_runs_without_statistics():
+    """magi/run's runs before its last are `post no`: a loop time without a
+    CPU-use line. They count, with the CPU use of the run that prints one."""
+    m = io.CpuMeter()
+    for line in ("Loop time of 2.0 on 1 procs for 10 steps with 8 atoms",
+                 "Loop time of 3.0 on 1 procs for 12 steps with 8 atoms",
+                 "50.0% CPU use with 1 MPI tasks x 1 OpenMP threads",
+                 "Loop time of 1.0 on 2 procs for 5 steps with 8 atoms"):
+        m.feed(line)
+    # (2 + 3) x 50 %, and the last run without a CPU-use line at 100 %
+    assert m.total == pytest.approx(2.5 + 2.0)

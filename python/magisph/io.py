@@ -241,21 +241,27 @@ def read_thermo(path) -> dict[str, np.ndarray]:
 class CpuMeter:
     """Cost in core-seconds, robust to a loaded machine: LAMMPS's loop time
     times its "% CPU use" times the ranks, summed over the runs of a log
-    fed line by line."""
+    fed line by line. A run with `post no` prints its loop time without the
+    CPU use (magi/run's runs before its last): it takes the CPU use of the
+    next run that prints one, or 100 % if none follows."""
 
     def __init__(self):
-        self.total, self._loop = 0.0, None
+        self._sum, self._pending = 0.0, []
+
+    @property
+    def total(self) -> float:
+        return self._sum + sum(self._pending)
 
     def feed(self, line: str) -> bool:
         """Take one output line; True if it was a loop-time or CPU-use line."""
         m = re.match(r"Loop time of (\S+) on (\d+) procs", line)
         if m:
-            self._loop = float(m.group(1)) * int(m.group(2))
+            self._pending.append(float(m.group(1)) * int(m.group(2)))
             return True
         m = re.match(r"\s*([\d.]+)% CPU use with", line)
-        if m and self._loop is not None:
-            self.total += self._loop * float(m.group(1)) / 100.0
-            self._loop = None
+        if m and self._pending:
+            self._sum += sum(self._pending) * float(m.group(1)) / 100.0
+            self._pending = []
             return True
         return False
 
