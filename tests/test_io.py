@@ -5,6 +5,9 @@ the log's thermo blocks read back as the runs' rows."""
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -75,7 +78,13 @@ def test_dump_and_log_read_back(tmp_path):
     assert blocks[1]["Time"][-1] == pytest.approx(t_end, rel=1e-5)     # thermo prints 6 digits
     thermo = io.read_thermo(log)
     assert np.array_equal(thermo["Step"], [0, 1, 2, 3, 4, 4, 5, 6])
-    assert io.cpu_seconds(log) > 0.0
+    # loop time x CPU use x ranks of each run (two microsecond runs: on a
+    # loaded machine LAMMPS may print 0.0 % CPU use, so compare, not > 0)
+    text = Path(log).read_text()
+    loops = [float(v) for v in re.findall(r"Loop time of (\S+) on 1 procs", text)]
+    cpu = [float(v) for v in re.findall(r"([\d.]+)% CPU use", text)]
+    assert len(loops) == len(cpu) == 2
+    assert io.cpu_seconds(log) == pytest.approx(sum(a * b / 100 for a, b in zip(loops, cpu)), rel=1e-12, abs=1e-15)
 
 
 def test_log_keeps_rows_with_nan_and_ends_blocks(tmp_path):
