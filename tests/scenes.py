@@ -8,6 +8,10 @@ particle sets that several tests share.
 * line_1d(), cubic_lattice(): particle positions;
 * impact(): the copper block on an aluminium plate of the activity,
   unphysical-state and MPI tests (materials COPPER_TESTS, ALUMINIUM_TESTS);
+  impact_varh(): the same with pair_style magi smoothing density;
+* stability_scene(), tension(): the stability suite's scenes
+  (magisph.stability) with changes, the free bar in tension, and
+  assert_tension_cured(), what a cure of its tensile instability shows;
 * the field lattice (build_lattice, lattice_expected, snapshot, ...): every
   atom_style magi field filled with values that are a pure function of the
   atom ID, so that any lost, swapped or stale value shows up (the atom
@@ -21,7 +25,7 @@ import tempfile
 
 import numpy as np
 
-from magisph import extract_atom
+from magisph import extract_atom, stability
 from magisph.materials import ALUMINIUM_TESTS, COPPER_TESTS, num
 from magisph.scene import header, load, write_data  # noqa: F401  (the tests' scene builders)
 
@@ -110,6 +114,47 @@ write_dump all custom dump.final id x y z vx vy vz c_q[*] modify sort id format 
 def impact(act: str = "activity off", L: float = 6.0, vz: float = -5.55) -> str:
     """The impact scene's input up to its run (IMPACT filled in)."""
     return IMPACT.format(L=L, L1=L + 1, vz=vz, act=act)
+
+
+def impact_varh(act: str, hmax: float = 0.55) -> str:
+    """The impact scene with pair_style magi smoothing density: the block
+    compresses the plate, whose h then shrinks (and grows a little at the
+    free edges: hmax above the initial 0.5); ghost cutoff and hops grow with
+    hmax, the supports do not"""
+    script = impact(act).replace("pair_style magi\n", "pair_style magi smoothing density\n")
+    script = script.replace(f"pair_coeff 1 1 {CU}", f"pair_coeff 1 1 {CU} hmax {hmax}")
+    return script.replace(f"pair_coeff 2 2 {AL}", f"pair_coeff 2 2 {AL} hmax {hmax}")
+
+
+# ------------------------------------------------------------ the stability suite's scenes
+
+def stability_scene(name, history=False, **changes) -> dict:
+    """A scene of magisph.stability run with its spec changed."""
+    spec = dict(stability.SCENES[name])
+    spec.update(changes)
+    return stability.run_scene(name, spec=spec, history=history)
+
+
+def tension(hfac, **changes) -> dict:
+    """The free elastic bar (24 x 4 x 4) stretched to about 8 % and let go,
+    to t = 40, with its history."""
+    spec = dict(nx=24, ny=4, hfac=hfac, T=40.0, run_through=True)
+    spec.update(changes)
+    return stability_scene("tension", history=True, **spec)
+
+
+def assert_tension_cured(r: dict) -> None:
+    """The bar's tensile instability cured: finite, momentum to round-off,
+    energy within 1e-3, no pairing (nearest neighbour > 0.7 dx), stretched
+    by more than 3 and back past its rest length, and its stored elastic
+    energy back as motion (KE/KE0 > 0.5 after t = 20)."""
+    assert r["finite"] and r["bad_atom"] is None and r["momentum_drift"] < 1e-10, r
+    assert r["outcome"] == "completed" and abs(r["energy_drift"]) < 1e-3, r
+    assert r["nn_min"] > 0.7, r
+    assert r["length_max"] > r["initial"]["length"] + 3.0
+    assert r["final"]["length"] < r["initial"]["length"], r["final"]
+    back = max(x["ke_over_ke0"] for x in r["history"] if x["time"] > 20.0)
+    assert back > 0.5, back
 
 
 # ------------------------------------------------------------ a small gas lattice

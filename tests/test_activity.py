@@ -268,20 +268,9 @@ def test_bad_near_input(act, extra, message):
 
 # ------------------------------------------------ variable h (smoothing density)
 
-def varh_scene(act, hmax=0.55):
-    """The impact scene with pair_style magi smoothing density: the block
-    compresses the plate, whose h then shrinks (and grows a little at the
-    free edges: hmax above the initial 0.5); ghost cutoff and hops grow with
-    hmax, the supports do not"""
-    script = scenes.impact(act).replace("pair_style magi\n", "pair_style magi smoothing density\n")
-    script = script.replace(f"pair_coeff 1 1 {scenes.CU}", f"pair_coeff 1 1 {scenes.CU} hmax {hmax}")
-    script = script.replace(f"pair_coeff 2 2 {scenes.AL}", f"pair_coeff 2 2 {scenes.AL} hmax {hmax}")
-    return script
-
-
 def run_varh(tmp_path, act, n=4, np_=1, hmax=0.55):
     tmp_path.mkdir(parents=True, exist_ok=True)
-    run_lmp(varh_scene(act, hmax) + FINAL.format(n=n), tmp_path, np_=np_)
+    run_lmp(scenes.impact_varh(act, hmax) + FINAL.format(n=n), tmp_path, np_=np_)
     return io.dump_array(tmp_path / "dump.final"), (tmp_path / "log.lammps").read_text()
 
 

@@ -15,12 +15,8 @@ import scenes
 from magisph import env, extract_atom, io
 
 
-def test_dump_and_log_read_back(tmp_path):
-    dump, log = tmp_path / "dump.t", tmp_path / "log.t"
-    lmp = env.lammps_instance()
-    try:
-        lmp.command(f"log {log}")
-        lmp.commands_string(scenes.header(boundary="p p s") + """
+# 64 gas atoms, thermal velocities, the integrator, per-atom fields and totals
+GAS = """
             lattice sc 1.0 origin 0.5 0.5 0.5
             region box block 0 4 0 4 0 4 units box
             create_box 1 box
@@ -32,6 +28,15 @@ def test_dump_and_log_read_back(tmp_path):
             fix step all magi/leapfrog cfl 0.3 account no
             compute q all property/atom rho e
             compute g all magi/global
+"""
+
+
+def test_dump_and_log_read_back(tmp_path):
+    dump, log = tmp_path / "dump.t", tmp_path / "log.t"
+    lmp = env.lammps_instance()
+    try:
+        lmp.command(f"log {log}")
+        lmp.commands_string(scenes.header(boundary="p p s") + GAS + """
             thermo_style custom step time dt c_g[3]
             thermo 1
         """)
@@ -126,18 +131,7 @@ def test_named_columns_time_and_totals_read_back(tmp_path):
     lmp = env.lammps_instance()
     try:
         lmp.command(f"log {log}")
-        lmp.commands_string(scenes.header(boundary="p p p") + """
-            lattice sc 1.0 origin 0.5 0.5 0.5
-            region box block 0 4 0 4 0 4 units box
-            create_box 1 box
-            create_atoms 1 box
-            magi/set group all mass 1.0 rho 1.0 e 1.0 h 1.2
-            velocity all create 0.1 4928459 dist gaussian
-            pair_style magi
-            pair_coeff 1 1 eos ideal/gas 1.4
-            fix step all magi/leapfrog cfl 0.3 account no
-            compute q all property/atom rho e
-            compute g all magi/global
+        lmp.commands_string(scenes.header(boundary="p p p") + GAS + """
             thermo_style custom step time dt c_g[1] c_g[3]
             thermo_modify norm no colname c_g[1] ke colname c_g[3] etot
             thermo 1

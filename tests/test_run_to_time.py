@@ -71,6 +71,20 @@ def test_ends_on_the_time_with_its_final_line(tmp_path):
     assert log.count("scene account of this run") == 1
 
 
+def assert_same_run(a, b, t_end):
+    """Two instances took the same steps to the same state, bit for bit,
+    and b's integrator is at t_end; both are closed."""
+    try:
+        assert a.extract_global("ntimestep") == b.extract_global("ntimestep")
+        sa, sb = state(a), state(b)
+        for k in ("x", "v", "rho", "e"):
+            assert np.array_equal(bits(sa[k]), bits(sb[k])), k
+        assert b.numpy.extract_fix("1", 0, 1, 1) == pytest.approx(t_end, rel=1e-12)
+    finally:
+        a.close()
+        b.close()
+
+
 def test_same_steps_as_a_run_with_tstop(tmp_path):
     """magi/run T and "run N" with fix magi/leapfrog tstop T take the same
     steps: bit-for-bit the same state."""
@@ -78,15 +92,7 @@ def test_same_steps_as_a_run_with_tstop(tmp_path):
     a.commands_string(SCENE + "fix 1 all magi/leapfrog tstop 1.0\nrun 100000\n")
     b = env.lammps_instance()
     b.commands_string(SCENE + "fix 1 all magi/leapfrog\nmagi/run 1.0\n")
-    try:
-        assert a.extract_global("ntimestep") == b.extract_global("ntimestep")
-        sa, sb = state(a), state(b)
-        for k in ("x", "v", "rho", "e"):
-            assert np.array_equal(bits(sa[k]), bits(sb[k])), k
-        assert b.numpy.extract_fix("1", 0, 1, 1) == pytest.approx(1.0, rel=1e-12)
-    finally:
-        a.close()
-        b.close()
+    assert_same_run(a, b, 1.0)
 
 
 def test_upto_across_a_restart_continues_exactly(tmp_path):
@@ -100,15 +106,7 @@ def test_upto_across_a_restart_continues_exactly(tmp_path):
     b.close()
     c = env.lammps_instance()
     c.commands_string(f"read_restart {restart}\nfix 1 all magi/leapfrog\nmagi/run 1.2 upto\n")
-    try:
-        assert a.extract_global("ntimestep") == c.extract_global("ntimestep")
-        sa, sc = state(a), state(c)
-        for k in ("x", "v", "rho", "e"):
-            assert np.array_equal(bits(sa[k]), bits(sc[k])), k
-        assert c.numpy.extract_fix("1", 0, 1, 1) == pytest.approx(1.2, rel=1e-12)
-    finally:
-        a.close()
-        c.close()
+    assert_same_run(a, c, 1.2)
 
 
 def test_more_runs_when_the_step_shrinks(tmp_path):

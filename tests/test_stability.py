@@ -16,10 +16,7 @@ from conftest import run_lmp
 from magisph import env, extract_atom, io, stability
 
 
-def run(name, history=False, **changes):
-    spec = dict(stability.SCENES[name])
-    spec.update(changes)
-    return stability.run_scene(name, spec=spec, history=history)
+run = scenes.stability_scene
 
 
 def assert_invariants(r, energy=None):
@@ -103,10 +100,7 @@ def test_disordered_solid_lattice():
 
 # ---------------------------------------------------------------- tension bar
 
-def tension(hfac, **changes):
-    spec = dict(nx=24, ny=4, hfac=hfac, T=40.0, run_through=True)
-    spec.update(changes)
-    return run("tension", history=True, **spec)
+tension = scenes.tension
 
 
 def test_tension_instability_at_h_1p2_dx_and_its_cure_at_2_dx():
@@ -142,16 +136,9 @@ def test_artificial_stress_cures_the_tensile_instability_at_h_1p2_dx():
     # neighbour >= 0.7 dx; 0.83 here), energy within its bound, and the bar
     # springs back past its rest length. (Their eps 0.3 is not enough for this bar;
     # eps 1 at cfl 0.3 leaves the energy bound: docs/stability.md.)
-    r = tension(1.2, pair="artificial/stress 1.0 4", cfl=0.15)
-    assert r["finite"] and r["bad_atom"] is None and r["momentum_drift"] < 1e-10, r
-    assert r["outcome"] == "completed" and abs(r["energy_drift"]) < 1e-3, r
-    assert r["nn_min"] > 0.7, r
-    assert r["length_max"] > r["initial"]["length"] + 3.0
-    assert r["final"]["length"] < r["initial"]["length"], r["final"]
-    # the stored elastic energy comes back as motion (KE/KE0 0.92 at t = 32,
-    # the bar then compressing again: 0.20 at t = 40)
-    back = max(x["ke_over_ke0"] for x in r["history"] if x["time"] > 20.0)
-    assert back > 0.5, back
+    # The stored elastic energy comes back as motion (KE/KE0 0.92 at t = 32,
+    # the bar then compressing again: 0.20 at t = 40).
+    scenes.assert_tension_cured(tension(1.2, pair="artificial/stress 1.0 4", cfl=0.15))
 
 
 # -------------------------------------------------------- impacts and Noh

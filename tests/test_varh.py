@@ -150,28 +150,36 @@ def gas_ball(lmp, r=4.0, hmax=3.0, bound="", dim=3, fix=""):
     return len(x)
 
 
+def ball_runs(neighs: dict[str, str], t: float) -> dict[str, dict]:
+    """The expanding gas ball (hmax 3, dtmax 0.01) run to t once per
+    neighbor setup (name -> commands): the atoms' state by ID of each, and
+    its step count ("ntimestep")."""
+    runs = {}
+    for name, neigh in neighs.items():
+        lmp = env.lammps_instance()
+        gas_ball(lmp, hmax=3.0, fix="dtmax 0.01")
+        lmp.commands_string(neigh + f"\nmagi/run {t}")
+        runs[name] = by_id(lmp)
+        runs[name]["ntimestep"] = lmp.extract_global("ntimestep")
+        lmp.close()
+    return runs
+
+
 def test_no_missed_pairs_as_h_grows():
     # only the trigger rebuilds the list (LAMMPS's own every 10000 steps;
     # steps short against the skin, so that lists live several steps):
     # a pair that came within h_i + h_j unlisted would change the fields at
     # O(1); listing every pair within 2 hmax + skin at every step is the
     # reference
-    runs = {}
-    for name, neigh in (("trigger", "neighbor 0.1 bin\nneigh_modify every 10000 delay 0 check no"),
-                        ("all", "neighbor 6.5 bin\nneigh_modify every 1 delay 0 check no")):
-        lmp = env.lammps_instance()
-        gas_ball(lmp, hmax=3.0, fix="dtmax 0.01")
-        lmp.commands_string(neigh + "\nmagi/run 3.0")
-        runs[name] = by_id(lmp)
-        builds = lmp.extract_global("ntimestep")
-        lmp.close()
+    runs = ball_runs({"trigger": "neighbor 0.1 bin\nneigh_modify every 10000 delay 0 check no",
+                      "all": "neighbor 6.5 bin\nneigh_modify every 1 delay 0 check no"}, 3.0)
     a, b = runs["trigger"], runs["all"]
     # the ball expanded: h grew by more than the small skin many times over
     assert np.max(a["h"]) > 1.3 + 3 * 0.1
     for k in ("x", "v", "rho", "e", "h"):
         scale = np.max(np.abs(b[k]))
         assert np.max(np.abs(a[k] - b[k])) <= 1e-12 * scale, k
-    assert builds > 0
+    assert a["ntimestep"] > 0
 
 
 def test_no_missed_pairs_periodic_wave():
@@ -266,14 +274,8 @@ def test_neighbor_multi_by_support_matches_bin():
     2h (PairMagi::atom2cut) into size classes: the same pairs as the bin
     lists, the same run to round-off, on a ball whose h grows through the
     classes; an atom outgrowing the last class is LAMMPS's error."""
-    runs = {}
-    for name, neigh in (("bin", "neighbor 0.2 bin"),
-                        ("multi", "neighbor 0.2 multi\nneigh_modify collection/interval 3 2.8 4.0 6.1")):
-        lmp = env.lammps_instance()
-        gas_ball(lmp, hmax=3.0, fix="dtmax 0.01")
-        lmp.commands_string(neigh + "\nmagi/run 2.0")
-        runs[name] = by_id(lmp)
-        lmp.close()
+    runs = ball_runs({"bin": "neighbor 0.2 bin",
+                      "multi": "neighbor 0.2 multi\nneigh_modify collection/interval 3 2.8 4.0 6.1"}, 2.0)
     a, b = runs["multi"], runs["bin"]
     # h crossed from the first class (2h <= 2.8) into the second
     assert np.max(a["h"]) > 1.4
@@ -412,15 +414,8 @@ def test_artificial_stress_with_variable_h_cures_the_tensile_instability():
     # with compression. The same assertions. bound clamp: the stretched bar
     # wants h above its initial 1.2 dx (the default hmax; the scene has no
     # pair_coeff hmax) and stays there; springing back compresses it below.
-    from test_stability import tension
-    r = tension(1.2, pair="artificial/stress 1.0 4 smoothing density bound clamp", cfl=0.15)
-    assert r["finite"] and r["bad_atom"] is None and r["momentum_drift"] < 1e-10, r
-    assert r["outcome"] == "completed" and abs(r["energy_drift"]) < 1e-3, r
-    assert r["nn_min"] > 0.7, r
-    assert r["length_max"] > r["initial"]["length"] + 3.0
-    assert r["final"]["length"] < r["initial"]["length"], r["final"]
-    back = max(x["ke_over_ke0"] for x in r["history"] if x["time"] > 20.0)
-    assert back > 0.5, back
+    scenes.assert_tension_cured(
+        scenes.tension(1.2, pair="artificial/stress 1.0 4 smoothing density bound clamp", cfl=0.15))
 
 
 # ---------------------------------------------------------------- 4 ranks
@@ -431,7 +426,11 @@ def test_four_ranks_match_serial_with_strength(tmp_path):
     # with smoothing density, serial against 4 ranks: to round-off, as the
     # 2-rank wave above; and on 4 ranks exact activity (threshold 0) equals
     # activity off bit for bit (h in the activity unit's communication)
-    from test_activity import run_varh
+    def run_varh(folder, act, n, np_=1):
+        folder.mkdir(parents=True, exist_ok=True)
+        run_lmp(scenes.impact_varh(act) + scenes.FINAL.format(n=n), folder, np_=np_)
+        return io.dump_array(folder / "dump.final"), (folder / "log.lammps").read_text()
+
     serial, _ = run_varh(tmp_path / "np1", "activity off", n=12)
     par, log = run_varh(tmp_path / "np4", "activity off", n=12, np_=4)
     assert re.search(r"\d+ by \d+ by \d+ MPI processor grid", log) and "1 by 1 by 1" not in log
