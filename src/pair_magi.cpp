@@ -148,21 +148,14 @@ void PairMagi::init_style()
   // the rates need the velocities of ghost atoms
   comm->ghost_velocity = 1;
 
-  const int ntypes = atom->ntypes;
   if (!allocated) allocate();
   material->init();
 
   // smoothing lengths: pair_coeff h overrides the per-atom values of a
   // type; with variable h only as the initial h (an atom without eta yet)
-  double *h = avec->h;
-  const int *type = atom->type;
   const bool var = variable_h();
-  std::vector<double> hloc(ntypes + 1, 0.0);
-  for (int i = 0; i < atom->nlocal; i++)
-    if (material->h(type[i]) > 0.0 && (!var || avec->eta[i] == 0.0)) h[i] = material->h(type[i]);
+  magi_type_smoothing(lmp, *material, var, hmax);
   magi_check_atoms(lmp, *material, set.terms);
-  for (int i = 0; i < atom->nlocal; i++) hloc[type[i]] = std::max(hloc[type[i]], h[i]);
-  MPI_Allreduce(hloc.data(), hmax.data(), ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
   magi_check_integrator(lmp);
   magi_check_smoothing(lmp, set, *material);
   if (var) magi_smoothing_bounds(lmp, *material, hmax, hcap);

@@ -16,6 +16,24 @@
 
 using namespace LAMMPS_NS;
 
+/* ----------------------------------------------------------------------
+   pair_coeff h onto the atoms, and each type's largest h (smoothing.h)
+------------------------------------------------------------------------- */
+
+void LAMMPS_NS::magi_type_smoothing(LAMMPS *lmp, const MagiMaterials &mat, bool variable, std::vector<double> &hmax)
+{
+  auto *avec = static_cast<AtomVecMagi *>(lmp->atom->avec);
+  const int *type = lmp->atom->type;
+  double *h = avec->h;
+  std::vector<double> hloc(lmp->atom->ntypes + 1, 0.0);
+  for (int i = 0; i < lmp->atom->nlocal; i++) {
+    if (mat.h(type[i]) > 0.0 && (!variable || avec->eta[i] == 0.0)) h[i] = mat.h(type[i]);
+    hloc[type[i]] = std::max(hloc[type[i]], h[i]);
+  }
+  hmax.assign(hloc.size(), 0.0);
+  MPI_Allreduce(hloc.data(), hmax.data(), static_cast<int>(hloc.size()), MPI_DOUBLE, MPI_MAX, lmp->world);
+}
+
 /* ---------------------------------------------------------------------- */
 
 void LAMMPS_NS::magi_smoothing_bounds(LAMMPS *lmp, const MagiMaterials &mat, const std::vector<double> &hmax_atoms,

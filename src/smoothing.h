@@ -22,6 +22,11 @@ namespace LAMMPS_NS {
 
 class MagiMaterials;
 
+// pair_coeff h onto the owned atoms of its type (with variable h only onto
+// atoms without an eta yet: there it is the initial h), and the largest h
+// of each type's atoms over all ranks (index = type) into hmax.
+void magi_type_smoothing(LAMMPS *lmp, const MagiMaterials &mat, bool variable, std::vector<double> &hmax);
+
 // The largest h each type may reach (index = type): pair_coeff hmax where
 // given, else the value already resolved (a previous run, a restart file),
 // else the largest h of the type's atoms now (hmax_atoms), so that h can
