@@ -78,3 +78,21 @@ def test_sod_star_plateaus(sod_runs):
     for name in ("u", "p", "rho_left", "rho_right"):
         assert s[f"star_{name}_n"] >= 10, name
         assert abs(s[f"star_{name}_error"]) < 0.03, (name, s[f"star_{name}"])
+
+
+def test_sod_1d_variable_h(tmp_path):
+    """Sod in 1-D SPH (examples/shocktube/in.sod1d_magi: periodic, equal
+    masses, spacing dx | 8 dx) with smoothing density, h = 1.5 local
+    spacings, eq. (19), at dx = 0.00125 (660 particles, 0.1 s). Measured:
+    L1 0.0071, 0.0124, 0.0084 (rho, u, p); plateaus p +0.14 %, u -0.39 %,
+    rho_L +0.53 %, rho_R -0.32 %. Bounds: 1.3 x L1, 1 % on the plateaus.
+    (The plateaus do not converge further: +1.0 / +1.2 % in rho_L at dx/2
+    and dx/4, docs/validation.md.)"""
+    s = run_magi("sod1d", tmp_path, {"dx": "0.00125"})
+    assert s["natoms"] == 660 and s["window_clear_of_ends"]
+    assert s["L1_rho"] < 0.0093
+    assert s["L1_u"] < 0.0161
+    assert s["L1_p"] < 0.0110
+    for name in ("u", "p", "rho_left", "rho_right"):
+        assert s[f"star_{name}_n"] >= 10, name
+        assert abs(s[f"star_{name}_error"]) < 0.01, (name, s[f"star_{name}"])

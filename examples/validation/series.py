@@ -63,6 +63,23 @@ SERIES = {
         "metric": "magi_L1_rho", "reference": "exact Riemann solution, L1 density",
         "stock_metric": "stock_L1_rho", "stock_cost": "stock_cpu_s", "stock_label": "sph/rhosum + sph/idealgas",
     },
+    # 1-D Sod with variable h (h = 1.5 local spacings, eq. 19), at the
+    # particle numbers of the 3-D column's series (1320 at dx 0.000625);
+    # drawn in the Sod panel
+    "sod1d": {
+        "runs": [({"dx": dx}, 1) for dx in ("0.00125", "0.000625", "0.0003125")],
+        "metric": "magi_L1_rho", "reference": "exact Riemann solution, L1 density",
+        "panel": "sod", "label": "1-D, variable h (eta 1.5, eq. 19)",
+    },
+    # the same tube at fixed h, summation density, h 5 dx left, 10 dx right
+    # (the best fixed-h set of a scan of hfac 3-5, hratio 2-8)
+    "sod1d-fixed": {
+        "runs": [("sod1d", {"dx": dx, "smoothing": "fixed", "hgrow": "0", "hfac": "5", "hratio": "2",
+                            "density": "summation"}, 1)
+                 for dx in ("0.00125", "0.000625", "0.0003125")],
+        "metric": "magi_L1_rho", "reference": "exact Riemann solution, L1 density",
+        "panel": "sod", "label": "1-D, fixed h (5 dx | 10 dx, summation)",
+    },
     "shocktube": {
         "runs": [({"dx": dx}, 1) for dx in ("2", "1", "0.5")],
         "metric": "magi_L1_rho", "reference": "LAMMPS's exact_solution.dat, L1 density",
