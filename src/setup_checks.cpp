@@ -50,9 +50,6 @@ void LAMMPS_NS::magi_check_smoothing(LAMMPS *lmp, const MagiPairSettings &set, c
                         t, t);
     return;
   }
-  if (set.density == magi::SUMMATION)
-    lmp->error->all(FLERR, "pair_style magi smoothing density with density summation is not supported: h would "
-                           "lag the density it defines; use density continuity or continuity/volume");
   // artificial stress: its spacing is dp = h/eta (physics/sph_pair.h
   // fill_astress), inside the support 2h only if eta > 1/2; eta is the atom's,
   // or the one it gets at the run's setup (the setting, or initial's

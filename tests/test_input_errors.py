@@ -136,8 +136,6 @@ SMOOTHING = [
      r"pair_coeff magi: hmax = 1e\+300: its kernel support \(2 hmax\)\^2 overflows"),
     ("pair_style magi\npair_coeff 1 1 hmax 2 eos ideal/gas 1.4\nfix step all magi/leapfrog\nrun 0",
      r"pair_coeff magi 1 1 hmin/hmax need pair_style magi smoothing density"),
-    ("pair_style magi density summation smoothing density\npair_coeff 1 1 eos ideal/gas 1.4\n"
-     "fix step all magi/leapfrog\nrun 0", r"smoothing density with density summation is not supported"),
     (VAR + "\nrun 0", r"pair_style magi smoothing density needs fix magi/leapfrog"),
     ("pair_style magi smoothing density\npair_coeff 1 1 hmax 1.0 eos ideal/gas 1.4\nfix step all magi/leapfrog\n"
      "run 0", r"atom 1 \(type 1\) has h 1.2 above the type's hmax 1; give pair_coeff 1 1 hmax"),

@@ -80,19 +80,25 @@ def test_sod_star_plateaus(sod_runs):
         assert abs(s[f"star_{name}_error"]) < 0.03, (name, s[f"star_{name}"])
 
 
-def test_sod_1d_variable_h(tmp_path):
+@pytest.mark.parametrize("density,hfac,bounds", [
+    # measured L1 0.0034, 0.0110, 0.0034; plateaus p -0.46 %, u +0.18 %,
+    # rho_L -0.58 %, rho_R -0.65 % (they halve at dx/2 and dx/4)
+    ("summation", "2.0", (0.0044, 0.0143, 0.0044)),
+    # measured L1 0.0071, 0.0124, 0.0084; plateaus +0.14, -0.39, +0.53,
+    # -0.32 % (they do not converge: rho_L +1.0 / +1.2 % at dx/2 and dx/4)
+    ("continuity/volume", "1.5", (0.0093, 0.0161, 0.0110)),
+])
+def test_sod_1d_variable_h(tmp_path, density, hfac, bounds):
     """Sod in 1-D SPH (examples/shocktube/in.sod1d_magi: periodic, equal
-    masses, spacing dx | 8 dx) with smoothing density, h = 1.5 local
-    spacings, eq. (19), at dx = 0.00125 (660 particles, 0.1 s). Measured:
-    L1 0.0071, 0.0124, 0.0084 (rho, u, p); plateaus p +0.14 %, u -0.39 %,
-    rho_L +0.53 %, rho_R -0.32 %. Bounds: 1.3 x L1, 1 % on the plateaus.
-    (The plateaus do not converge further: +1.0 / +1.2 % in rho_L at dx/2
-    and dx/4, docs/validation.md.)"""
-    s = run_magi("sod1d", tmp_path, {"dx": "0.00125"})
+    masses, spacing dx | 8 dx) with smoothing density at dx = 0.00125 (660
+    particles, 0.1 s): summation density at h = 2 local spacings (the
+    script's default) and eq. (19) at 1.5. Bounds: 1.3 x the measured L1,
+    1 % on the plateaus (docs/validation.md)."""
+    s = run_magi("sod1d", tmp_path, {"dx": "0.00125", "density": density, "hfac": hfac})
     assert s["natoms"] == 660 and s["window_clear_of_ends"]
-    assert s["L1_rho"] < 0.0093
-    assert s["L1_u"] < 0.0161
-    assert s["L1_p"] < 0.0110
+    assert s["L1_rho"] < bounds[0]
+    assert s["L1_u"] < bounds[1]
+    assert s["L1_p"] < bounds[2]
     for name in ("u", "p", "rho_left", "rho_right"):
         assert s[f"star_{name}_n"] >= 10, name
         assert abs(s[f"star_{name}_error"]) < 0.01, (name, s[f"star_{name}"])

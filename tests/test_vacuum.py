@@ -93,3 +93,22 @@ def test_vacuum_run(tmp_path):
     # no particle outruns the escape speed (with fixed h the front lags far
     # behind it: the target of the variable smoothing length)
     assert 0.0 < m["front_speed"] < 1.05 * m["escape_speed"], m
+
+
+def test_vacuum_variable_h_summation_follows_the_outermost_mass(tmp_path):
+    """Variable h with summation density, 400 particles to t = 0.6 (0.5 s):
+    no particle detaches, the outermost particle follows the exact
+    trajectory of its mass (measured +0.7 % in position, +2.0 % in speed
+    over the second half; 2.070 and 3.75 exact) and the fan's density
+    error is 0.0007 (fixed h: 0.072). Bounds: 1.5 % and 4 %, 0.001."""
+    out = tmp_path / "vacuum"
+    cli.run("vacuum", out, 1, {"smoothing": "density bound clamp density summation", "hbounds": "hmax 0.2"},
+            quiet=True)
+    m = cli.analyze("vacuum", out)
+    assert m["natoms"] == 400 and m["detached"] == 0, m
+    assert abs(m["outer_error"]) < 0.015, m
+    assert abs(m["front_speed"] / m["outer_speed"] - 1.0) < 0.04, m
+    assert m["L1_density"] < 0.001, m
+    th = io.read_thermo(out / "log.vacuum.lammps")
+    assert th["px"] == pytest.approx(th["Time"], rel=1e-3, abs=1e-6)
+    assert np.max(np.abs(th["etot"] / th["etot"][0] - 1)) < 1e-4

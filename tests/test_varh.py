@@ -11,6 +11,9 @@ pair kernels at the mean h of the pair, LAMMPS size lists with radius = h.
 * the bounds: error naming the atom, or clamp;
 * conservation on a 3-D ball with strength: momentum to round-off, energy
   error second order in dt;
+* summation density with variable h (h from the last step's summed
+  density): h at the lattice sum's fixed point under compression, momentum
+  to round-off and energy error second order in dt, 2 ranks = 1 rank;
 * exact continuation: run N + run N and write_restart/read_restart equal
   to run 2N to round-off (as with fixed h: a new run rebuilds the lists).
 """
@@ -129,6 +132,58 @@ def test_uniform_compression_h_follows_density(dim, n):
     # the consistency error is visible (1e-3), the reference matches to 1e-5
     assert abs(ref / continuum - 1.0) > 5e-4
     assert np.max(np.abs(s["h"][inner] / ref - 1.0)) < 1e-5, (s["h"][inner], ref, continuum)
+
+
+def lattice_sum(q, dim):
+    """sum_b V_b W(r_ab, h) on an infinite lattice of spacing 1 at h = q
+    (the summation density of an interior particle over rho: 1 + its error)."""
+    sigma = {1: 1.0, 2: 15.0 / (7.0 * math.pi), 3: 1.5 / math.pi}[dim]
+    k = int(2 * q) + 1
+    axes = [np.arange(-k, k + 1)] * dim
+    r = np.sqrt(sum(g.astype(float) ** 2 for g in np.meshgrid(*axes, indexing="ij"))).ravel()
+    u = r / q
+    f = np.where(u < 1.0, 2.0 / 3.0 - u * u + 0.5 * u ** 3, np.where(u < 2.0, (2.0 - u) ** 3 / 6.0, 0.0))
+    return np.sum(sigma * f / q ** dim)
+
+
+@pytest.mark.parametrize("dim,n", [(1, 40), (2, 20), (3, 12)])
+def test_summation_h_follows_the_summed_density(dim, n):
+    # summation density with variable h: h = eta (m/rho)^(1/d) from the
+    # density summed at the last force evaluation (one pass a step). On the
+    # uniformly compressed lattice (spacing s = 1 - a t) an interior
+    # particle's h/s then sits at the fixed point q = eta S(q)^(-1/d) of the
+    # lattice sum S (the summed density is S m/s^d), behind by the one-step
+    # lag of a step's compression; h^d rho = eta^d m holds to round-off.
+    a, t, h0 = 0.5, 0.3, 1.3
+    x = lattice(n, dim)
+    lmp = env.lammps_instance()
+    load(lmp, x, dim, mass=1.0, rho=1.0, e=0.0, h=h0, v=-a * x)
+    lmp.commands_string(f"""
+        pair_style magi viscosity off density summation {'dimension 1' if dim == 1 else ''} smoothing density
+        pair_coeff * * hmax 4.0 eos ideal/gas 1.4
+        fix 1 all magi/leapfrog dtmax 0.002
+        neighbor 0.3 bin
+        magi/run {t}
+    """)
+    s = by_id(lmp, ("x", "rho", "h", "eta"))
+    lmp.close()
+    assert np.max(np.abs(s["h"] ** dim * s["rho"] / 1.3 ** dim - 1.0)) < 4 * dim * 2.3e-16
+    spacing = 1.0 - a * t
+    inner = np.max(np.abs(x[:, :dim]), axis=1) < n / 2 - 4 * h0
+    assert inner.sum() >= 8
+    q = h0
+    for _ in range(100):
+        q = h0 * lattice_sum(q, dim) ** (-1.0 / dim)
+    # h/s matches it (measured: 6.4e-4, 2.4e-5, 3.3e-6 in 1-D, 2-D, 3-D:
+    # the lag of one step), and in 1-D and 3-D the fixed point is told
+    # apart from eta itself (the lattice sum's error: -3.4e-3, +9.2e-4)
+    tol = {1: 1e-3, 2: 1e-4, 3: 1e-5}[dim]
+    np.testing.assert_allclose(s["h"][inner] / spacing, q, rtol=tol)
+    if dim != 2:
+        assert abs(q / h0 - 1.0) > 3 * tol
+    # the density is the summed one at that h: S(q) m / s^d
+    np.testing.assert_allclose(s["rho"][inner], lattice_sum(s["h"][inner][0] / spacing, dim) / spacing ** dim,
+                               rtol=2e-3)
 
 
 # ---------------------------------------------------------------- lists
@@ -269,6 +324,38 @@ def test_momentum_round_off_and_energy_second_order():
     assert errs[0] / errs[1] > 3.5, errs
 
 
+def gas_ball_energy(cfl, density, t=3.0):
+    """The expanding 3-D gas ball (hmax 3) to t: total energy and momentum
+    at 0 and t, and the final h."""
+    lmp = env.lammps_instance()
+    gas_ball(lmp, r=4.0, hmax=3.0, bound=f"density {density}", fix=f"cfl {cfl}")
+    lmp.commands_string("velocity all set 0.1 -0.2 0.05 sum yes units box\ncompute g all magi/global\n"
+                        "thermo_style custom step c_g[1] c_g[2] c_g[3] c_g[4] c_g[5] c_g[6]\nrun 0")
+    g0 = np.array([lmp.extract_compute("g", 0, 1)[k] for k in range(6)])
+    lmp.command(f"magi/run {t}")
+    g1 = np.array([lmp.extract_compute("g", 0, 1)[k] for k in range(6)])
+    h = by_id(lmp, ("h",))["h"]
+    lmp.close()
+    return g0, g1, h
+
+
+def test_summation_conserves_momentum_and_energy_to_time_integration_error():
+    # summation density with variable h, without grad-h terms: momentum is
+    # conserved pair by pair; the energy equation uses the continuity rate,
+    # which misses the dW/dh part of the summed density's change, so the
+    # error must be shown to shrink with the step: measured |dE|/E 7.2e-4,
+    # 2.0e-4, 5.2e-5 at cfl 0.2, 0.1, 0.05 (second order; continuity
+    # density: 2.8e-4, 7.3e-5, 1.9e-5), h from 1.3 to 1.38-2.88
+    errs = []
+    for cfl in (0.2, 0.1):
+        g0, g1, h = gas_ball_energy(cfl, "summation")
+        assert np.ptp(h) > 0.5
+        assert np.max(np.abs(g1[3:] - g0[3:])) < 1e-13 * len(h), (g0[3:], g1[3:])
+        errs.append(abs(g1[2] - g0[2]) / g0[2])
+    assert errs[0] < 9.4e-4, errs
+    assert errs[0] / errs[1] > 3.0, errs
+
+
 def test_neighbor_multi_by_support_matches_bin():
     """neighbor multi with collection/interval sorts atoms by their support
     2h (PairMagi::atom2cut) into size classes: the same pairs as the bin
@@ -367,10 +454,12 @@ def test_restart_keeps_settings_and_bounds(tmp_path):
 
 # ---------------------------------------------------------------- MPI
 
-def test_two_ranks_match_serial(tmp_path):
+@pytest.mark.parametrize("density", ["continuity", "summation"])
+def test_two_ranks_match_serial(tmp_path, density):
     # the periodic wave in a box split between 2 ranks: ghosts of the other
     # rank carry h between builds, atoms migrate; to round-off as fixed h
-    # (tests/test_solver_3d.py: another summation order only)
+    # (tests/test_solver_3d.py: another summation order only). Summation:
+    # the ghosts' partial density sums return to their owners too.
     n = 8
     x = scenes.cubic_lattice((n, n, 4), 1.0)
     v = np.zeros_like(x)
@@ -378,7 +467,7 @@ def test_two_ranks_match_serial(tmp_path):
     scenes.write_data(tmp_path / "wave.data", x, mass=1.0, rho=1.0, e=1.0, h=1.3, v=v,
                       box=((0, n), (0, n), (0, 4)))
     script = scenes.header(boundary="p p p", processors="* 1 1") + f"read_data {tmp_path / 'wave.data'}\n" + \
-        BALL.format(hmax=2.0, bound="", fix="dtmax 0.01") + """neighbor 0.1 bin
+        BALL.format(hmax=2.0, bound=f"density {density}", fix="dtmax 0.01") + """neighbor 0.1 bin
 neigh_modify every 10000 delay 0 check no
 magi/run 2.0
 compute q all property/atom rho e h eta

@@ -63,11 +63,18 @@ SERIES = {
         "metric": "magi_L1_rho", "reference": "exact Riemann solution, L1 density",
         "stock_metric": "stock_L1_rho", "stock_cost": "stock_cpu_s", "stock_label": "sph/rhosum + sph/idealgas",
     },
-    # 1-D Sod with variable h (h = 1.5 local spacings, eq. 19), at the
+    # 1-D Sod with variable h (h = 2 local spacings, summation), at the
     # particle numbers of the 3-D column's series (1320 at dx 0.000625);
     # drawn in the Sod panel
     "sod1d": {
         "runs": [({"dx": dx}, 1) for dx in ("0.00125", "0.000625", "0.0003125")],
+        "metric": "magi_L1_rho", "reference": "exact Riemann solution, L1 density",
+        "panel": "sod", "label": "1-D, variable h (eta 2, summation)",
+    },
+    # the same with eq. (19)'s continuity density, h = 1.5 spacings
+    "sod1d-volume": {
+        "runs": [("sod1d", {"dx": dx, "hfac": "1.5", "density": "continuity/volume"}, 1)
+                 for dx in ("0.00125", "0.000625", "0.0003125")],
         "metric": "magi_L1_rho", "reference": "exact Riemann solution, L1 density",
         "panel": "sod", "label": "1-D, variable h (eta 1.5, eq. 19)",
     },
