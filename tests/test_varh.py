@@ -391,21 +391,24 @@ def same_to_round_off(ref, got):
     assert np.array_equal(bits(ref["eta"]), bits(got["eta"]))
 
 
-def continuation_scene(lmp):
+def continuation_scene(lmp, density="continuity"):
     # the edge of the expanding ball is held at hmax: clamped atoms continue too
-    gas_ball(lmp, hmax=2.0, r=3.5, bound="bound clamp")
+    gas_ball(lmp, hmax=2.0, r=3.5, bound=f"bound clamp density {density}")
     lmp.command("neighbor 0.3 bin")
 
 
-def test_run_n_plus_run_n_is_run_2n(tmp_path):
-    # (h is a function of the density put back by the continuation offsets)
+@pytest.mark.parametrize("density", ["continuity", "summation"])
+def test_run_n_plus_run_n_is_run_2n(tmp_path, density):
+    # (h is a function of the density put back by the continuation offsets;
+    # summation: the density summed again at the next run's setup, with the
+    # h the last step left)
     whole = env.lammps_instance()
-    continuation_scene(whole)
+    continuation_scene(whole, density)
     whole.command("run 40")
     ref = by_id(whole)
     whole.close()
     split = env.lammps_instance()
-    continuation_scene(split)
+    continuation_scene(split, density)
     split.command("run 20")
     split.command("run 20")
     got = by_id(split)
@@ -415,7 +418,7 @@ def test_run_n_plus_run_n_is_run_2n(tmp_path):
 
     # 20 steps, write_restart, read_restart, 20 steps
     first = env.lammps_instance()
-    continuation_scene(first)
+    continuation_scene(first, density)
     first.command("run 20")
     first.command(f"write_restart {tmp_path / 'mid.restart'}")
     first.close()
