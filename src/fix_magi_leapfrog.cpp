@@ -138,7 +138,7 @@ void FixMagiLeapfrog::init()
   if (pair->variable_h()) {
     smoothing = std::make_unique<MagiSmoothing>(lmp);
     const MagiPairSettings &ps = pair->settings();
-    smoothing->init(pair->kernel_dimension(), ps.eta, ps.hclamp, pair->materials(), pair->h_bounds());
+    smoothing->init(pair->kernel_of(), ps.eta, ps.hclamp, pair->materials(), pair->h_bounds());
     force_reneighbor = 1;
     next_reneighbor = -1;
   }

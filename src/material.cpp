@@ -7,7 +7,6 @@
 #include "comm.h"
 #include "error.h"
 
-#include "physics/kernel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -108,10 +107,9 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
     if (key == "h") {
       hval = positive(error, number(args, k + 1, "h"), "h");
       // as the setup check of the atoms' own h (the neighbor cutoff)
-      const double support = magi::CubicSpline::support * hval;
-      if (!std::isfinite(support * support))
-        error->all(FLERR, "pair_coeff magi: h = {}: its kernel support (2h)^2 overflows",
-                   args[k + 1]);
+      const double sh = support * hval;
+      if (!std::isfinite(sh * sh))
+        error->all(FLERR, "pair_coeff magi: h = {}: its kernel support ({}h)^2 overflows", args[k + 1], support);
       k += 2;
     } else if (key == "hmin" || key == "hmax") {
       (key == "hmin" ? hminval : hmaxval) = positive(error, number(args, k + 1, key), key);
@@ -140,9 +138,9 @@ void MagiMaterials::parse(int itype, const std::vector<std::string> &args)
   htype[itype] = hval;
   if (hminval > 0.0 && hmaxval > 0.0 && !(hminval < hmaxval))
     error->all(FLERR, "pair_coeff magi: hmin {} must be below hmax {}", hminval, hmaxval);
-  const double support = magi::CubicSpline::support * hmaxval;
-  if (!std::isfinite(support * support))
-    error->all(FLERR, "pair_coeff magi: hmax = {}: its kernel support (2 hmax)^2 overflows", hmaxval);
+  const double shmax = support * hmaxval;
+  if (!std::isfinite(shmax * shmax))
+    error->all(FLERR, "pair_coeff magi: hmax = {}: its kernel support ({} hmax)^2 overflows", hmaxval, support);
   hmin_type[itype] = hminval;
   hmax_type[itype] = hmaxval;
   std::string joined;

@@ -32,6 +32,9 @@ class MagiMaterials : protected Pointers {
   // STYLE args] [thermal cv C troom T0]: the material of type itype from the words
   // after the type pair
   void parse(int itype, const std::vector<std::string> &args);
+  // the kernel's support in units of h (pair_style magi kernel), for the
+  // overflow checks of h and hmax
+  void set_support(double s) { support = s; }
   // each type's pair_coeff words, re-parsed on reading
   void write_restart(FILE *fp) const;
   void read_restart(FILE *fp);
@@ -110,6 +113,7 @@ class MagiMaterials : protected Pointers {
   std::vector<double> shear, strength_c2;                   // per type: G and 4G/3
   std::vector<double> cv, troom;                            // per type; cv 0 = none
   int nstrength = 0;
+  double support = 2.0;    // of the kernel, in units of h (cubic until set)
   AtomVecMagi *avec = nullptr;
 
   std::unique_ptr<magi::Eos> parse_eos(const std::vector<std::string> &args, size_t &k);

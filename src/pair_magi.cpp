@@ -81,10 +81,7 @@ void PairMagi::allocate()
 }
 
 /* ----------------------------------------------------------------------
-   pair_style magi [density continuity|continuity/volume|summation]
-                   [viscosity alpha beta eps | viscosity off]
-                   [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic]
-                   [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
+   pair_style magi keywords (pair_settings.cpp)
 ------------------------------------------------------------------------- */
 
 void PairMagi::settings(int narg, char **arg)
@@ -93,6 +90,7 @@ void PairMagi::settings(int narg, char **arg)
   // named error of init_style() rather than a generic one
   if (!allocated && domain->box_exist) allocate();
   set.parse(narg, arg);
+  material->set_support(Kernel::support_of(set.kernel));
 }
 
 /* ----------------------------------------------------------------------
@@ -142,8 +140,8 @@ void PairMagi::init_style()
     magi_check_line(lmp);
     dimension = 1;
   }
-  kernel = std::make_unique<CubicSpline>(dimension);
-  set.terms.kernel = kernel.get();
+  kernel = Kernel(set.kernel, dimension);
+  set.terms.kernel = &kernel;
 
   // the rates need the velocities of ghost atoms
   comm->ghost_velocity = 1;
@@ -174,8 +172,8 @@ void PairMagi::init_style()
   }
   comm_forward = forward_size();
   comm_reverse = reverse_size();
-  // variable h: a size list, radius_i + radius_j + skin = h_i + h_j + skin;
-  // with neighbor multi and collection/interval, collections by support 2h
+  // variable h: a size list, radius = half the support, radius_i + radius_j
+  // + skin; with neighbor multi and collection/interval, classes by support
   finitecutflag = var ? 1 : 0;
   if (!selection || !selection->own_lists()) neighbor->add_request(this, var ? NeighConst::REQ_SIZE : 0);
 }
@@ -186,10 +184,11 @@ double PairMagi::atom2cut(int i) { return 2.0 * atom->radius[i]; }
 
 double PairMagi::init_one(int i, int j)
 {
-  // kernel support is 2h; the pair's h is the mean of the two particles' h.
-  // Variable h: the largest support the bounds allow (hence the ghost cutoff)
-  if (variable_h()) return hcap[i] + hcap[j];
-  return CubicSpline::support * std::max(hmax[i], hmax[j]);
+  // kernel support is support() h; the pair's h is the mean of the two
+  // particles' h. Variable h: the largest support the bounds allow (hence
+  // the ghost cutoff)
+  if (variable_h()) return 0.5 * kernel.support() * (hcap[i] + hcap[j]);
+  return kernel.support() * std::max(hmax[i], hmax[j]);
 }
 
 // doubles per atom of the state forward communication
@@ -222,7 +221,7 @@ void PairMagi::setup()
   // on; a run of 0 steps only evaluates (isolated atoms there are by design)
   if ((!selection || !selection->own_lists()) && update->nsteps > 0) {
     count_neighbors();
-    magi_check_neighbors(lmp, nneigh, dimension, *std::max_element(hmax.begin(), hmax.end()));
+    magi_check_neighbors(lmp, nneigh, kernel, *std::max_element(hmax.begin(), hmax.end()));
   }
 }
 
@@ -236,6 +235,7 @@ void PairMagi::count_neighbors()
   double **x = atom->x;
   const double *h = avec->h;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const double s2 = kernel.support() * kernel.support();
   nneigh.assign(atom->nmax, 0.0);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
@@ -243,7 +243,7 @@ void PairMagi::count_neighbors()
       const int j = list->firstneigh[i][jj] & NEIGHMASK;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double hij = 0.5 * (h[i] + h[j]);
-      if (dx * dx + dy * dy + dz * dz >= 4.0 * hij * hij) continue;
+      if (dx * dx + dy * dy + dz * dz >= s2 * hij * hij) continue;
       nneigh[i] += 1.0;
       if (j < nall && (force->newton_pair || j < nlocal)) nneigh[j] += 1.0;
     }
@@ -263,7 +263,7 @@ double PairMagi::mirror_reach() const
 {
   double hmax_all = 0.0;
   for (double hm : variable_h() ? hcap : hmax) hmax_all = std::max(hmax_all, hm);
-  return CubicSpline::support * hmax_all;
+  return kernel.support() * hmax_all;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -335,7 +335,7 @@ void PairMagi::eval()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const PairTerms &pt = set.terms;
-  const double reach = mirror_reach();
+  const double reach = mirror_reach(), s2 = kernel.support() * kernel.support();
   // activity: a pair of two atoms outside the updated set is skipped (both
   // at rest, zero stress, P = 0, away from moving images: exactly zero)
   const double *upd = selection ? selection->updated() : nullptr;
@@ -383,7 +383,7 @@ void PairMagi::eval()
       const double rsq = dx * dx + dy * dy + dz * dz;
       const double hij = 0.5 * (wi[rec::H] + wj[rec::H]);
       // the kernel's support; images are never closer than the particle itself
-      if (rsq >= 4.0 * hij * hij) continue;
+      if (rsq >= s2 * hij * hij) continue;
       double *cj = (NEWTON || j < nlocal) ? accum[j] : discard;
       const double *asj = STRENGTH == 2 ? astress[j] : nullptr;
       sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, wj, rsq, hij, ci, cj, asi, asj);
@@ -391,7 +391,7 @@ void PairMagi::eval()
         const int common = maski & mirror.mask(wj + rec::X, reach);
         for (int P = common; P; P = (P - 1) & common) {
           const double d2 = mirror.image_distsq(wi + rec::X, wj + rec::X, P);
-          if (d2 >= 4.0 * hij * hij) continue;
+          if (d2 >= s2 * hij * hij) continue;
           mirror.reflect_record<STRENGTH>(wj, P, img);
           if (STRENGTH == 2) mirror.reflect_astress(asj, P, asimg);
           for (int k = 0; k < acc::SIZE; k++) cimg[k] = 0.0;
@@ -407,7 +407,7 @@ void PairMagi::eval()
     if (MIRROR && wi[rec::ACT] != 0.0)
       for (int P = maski; P; P = (P - 1) & maski) {
         const double d2 = mirror.image_distsq(wi + rec::X, wi + rec::X, P);
-        if (d2 >= 4.0 * wi[rec::H] * wi[rec::H]) continue;
+        if (d2 >= s2 * wi[rec::H] * wi[rec::H]) continue;
         mirror.reflect_record<STRENGTH>(wi, P, img);
         if (STRENGTH == 2) mirror.reflect_astress(asi, P, asimg);
         const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
@@ -436,7 +436,7 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
   double *rho = avec->rho;
   const double *h = avec->h;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  const CubicSpline &kern = *kernel;
+  const Kernel &kern = kernel;
   const double reach = mirror_reach();
 
   for (int i = 0; i < (NEWTON ? nall : nlocal); i++) rho[i] = 0.0;
@@ -570,6 +570,7 @@ void PairMagi::read_restart(FILE *fp)
 {
   read_restart_settings(fp);
   if (!allocated) allocate();
+  material->set_support(Kernel::support_of(set.kernel));
   material->read_restart(fp);
   planes_read = magi_read_planes(lmp, fp);
   hcap = magi_read_h_bounds(lmp, fp, set.legacy_restart);

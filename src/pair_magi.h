@@ -79,11 +79,14 @@ class PairMagi : public Pair {
   // each type's largest h (the bound that sets the ghost cutoff)
   bool variable_h() const { return set.smoothing == MagiPairSettings::DENSITY; }
   // neighbor multi with collection/interval (variable h): an atom's class is
-  // its support 2h (atom->radius holds h at every build), a pair's h_i + h_j
+  // its support (atom->radius holds half the support, h for the cubic, at
+  // every build), a pair's radius_i + radius_j
   double atom2cut(int i) override;
   double radii2cut(double r1, double r2) override { return r1 + r2; }
   const MagiPairSettings &settings() const { return set; }
   int kernel_dimension() const { return dimension; }
+  // the run's kernel (set by init_style), its support in units of h
+  const magi::Kernel &kernel_of() const { return kernel; }
   const std::vector<double> &h_bounds() const { return hcap; }
   // materials and terms, for the scene account
   std::string describe() const;
@@ -91,14 +94,14 @@ class PairMagi : public Pair {
  protected:
   MagiPairSettings set;    // the pair_style keywords
   int dimension;           // of the kernel: the run's, or 1
-  std::unique_ptr<magi::CubicSpline> kernel;
+  magi::Kernel kernel{magi::KernelType::CUBIC, 3};
   std::unique_ptr<MagiMaterials> material;
   std::vector<double> hmax;    // largest per-atom h of each type
   std::vector<double> hcap;    // smoothing density: largest h each type may reach
   magi::MirrorPlanes mirror;
   std::vector<magi::Plane> planes_read;    // from a restart file
   double image_fn[3];                      // image_normal_force()
-  std::vector<double> nneigh;              // neighbors within 2h per atom (setup check)
+  std::vector<double> nneigh;              // neighbors within the support (setup check)
   // the activity unit, when fix magi/leapfrog has activity on (else null):
   // the updated set, and maybe the half list
   const class MagiSelection *selection;

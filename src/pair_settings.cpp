@@ -18,6 +18,8 @@ using namespace magi;
 // length), and the one before it (wall heating, no smoothing: read as fixed h)
 static constexpr int RESTART_TAG = 0x4d414733;
 static constexpr int RESTART_TAG_FIXED_H = 0x4d414732;
+// the kernel's share of the restart's kernel dimension word
+static constexpr int KERNEL_CODE = 16;
 
 /* ---------------------------------------------------------------------- */
 
@@ -27,6 +29,7 @@ void MagiPairSettings::reset()
   viscosity = 1;
   wallheat = 0;
   kernel_dim = 0;
+  kernel = KernelType::CUBIC;
   smoothing = FIXED;
   eta = 0.0;
   hclamp = 0;
@@ -45,7 +48,7 @@ void MagiPairSettings::reset()
 /* ----------------------------------------------------------------------
    pair_style magi [density continuity|continuity/volume|summation]
                    [viscosity alpha beta eps | viscosity off]
-                   [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic]
+                   [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic|quintic|wendland/c2|wendland/c4]
                    [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
                    [smoothing fixed | smoothing density [eta E|initial] [bound error|clamp]]
 ------------------------------------------------------------------------- */
@@ -143,8 +146,9 @@ void MagiPairSettings::parse(int narg, char **arg)
       iarg += 3;
     } else if (key == "kernel") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi kernel", error);
-      if (strcmp(arg[iarg + 1], "cubic") != 0)
-        error->all(FLERR, "pair_style magi: unknown kernel {}; available: cubic", arg[iarg + 1]);
+      if (!Kernel::parse(arg[iarg + 1], kernel))
+        error->all(FLERR, "pair_style magi: unknown kernel {}; use cubic, quintic, wendland/c2 or wendland/c4",
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (key == "smoothing") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi smoothing", error);
@@ -200,7 +204,10 @@ void MagiPairSettings::parse(int narg, char **arg)
 
 void MagiPairSettings::write_restart(FILE *fp) const
 {
-  const int ival[8] = {RESTART_TAG, static_cast<int>(density), viscosity, kernel_dim, terms.astress_n,
+  // ival[3]: the kernel dimension (0 or 1) plus KERNEL_CODE times the
+  // kernel; files from before the kernel choice hold 0 or 1 there: cubic
+  const int kcode = kernel_dim + KERNEL_CODE * static_cast<int>(kernel);
+  const int ival[8] = {RESTART_TAG, static_cast<int>(density), viscosity, kcode, terms.astress_n,
                        wallheat,    smoothing,                   hclamp};
   const double dval[8] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps,
                           terms.g1,    terms.g2,   terms.eps_heat, eta};
@@ -229,7 +236,12 @@ void MagiPairSettings::read_restart(FILE *fp)
   MPI_Bcast(dval, 8, MPI_DOUBLE, 0, world);
   density = static_cast<DensityForm>(ival[1]);
   viscosity = ival[2];
-  kernel_dim = ival[3];
+  kernel_dim = ival[3] % KERNEL_CODE;
+  const int k = ival[3] / KERNEL_CODE;
+  if (k < 0 || k >= NKERNELS || kernel_dim < 0 || kernel_dim > 1)
+    error->all(FLERR, "pair_style magi: the restart file's kernel code {} is unknown; re-run from the input script",
+               ival[3]);
+  kernel = static_cast<KernelType>(k);
   terms.astress_n = ival[4];
   wallheat = ival[5];
   smoothing = ival[6];
@@ -250,7 +262,7 @@ std::string MagiPairSettings::describe(int dimension) const
   const char *dens = density == CONTINUITY ? "continuity (eq. 24)"
       : density == CONTINUITY_VOLUME       ? "continuity/volume (eq. 19)"
                                            : "summation (eq. 23)";
-  std::string out = fmt::format("  kernel: cubic B-spline, {}-d\n  density: {}\n", dimension, dens);
+  std::string out = fmt::format("  kernel: {}, {}-d\n  density: {}\n", Kernel::description(kernel), dimension, dens);
   out += viscosity ? fmt::format("  viscosity: alpha {} beta {} eps {}\n", terms.alpha, terms.beta, terms.eps_visc)
                    : std::string("  viscosity: off\n");
   out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", terms.g1, terms.g2, terms.eps_heat)

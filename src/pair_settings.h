@@ -1,7 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    MAGI-SPH: the settings of pair_style magi (the keywords of the
    pair_style command): which density form, viscosity, wall heating,
-   artificial stress, kernel dimension and smoothing length, with their
+   artificial stress, kernel and its dimension and smoothing length, with their
    constants. Parsed
    from the command, stored in restart files, described in the account.
 ------------------------------------------------------------------------- */
@@ -25,6 +25,7 @@ class MagiPairSettings : protected Pointers {
   magi::DensityForm density;
   int viscosity, wallheat;
   int kernel_dim;           // 0 = the run's dimension, 1 = 1-D
+  magi::KernelType kernel;  // the kernel keyword (physics/kernel.h)
   // smoothing length: fixed (h as set) or density (h = eta (m/rho)^(1/d),
   // physics/smoothing.h); eta 0 = initial (each atom's from its h at the
   // first run); at a bound hmin/hmax: stop with an error or clamp

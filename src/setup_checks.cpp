@@ -51,7 +51,7 @@ void LAMMPS_NS::magi_check_smoothing(LAMMPS *lmp, const MagiPairSettings &set, c
     return;
   }
   // artificial stress: its spacing is dp = h/eta (physics/sph_pair.h
-  // fill_astress), inside the support 2h only if eta > 1/2; eta is the atom's,
+  // fill_astress), inside the support S h only if eta > 1/S; eta is the atom's,
   // or the one it gets at the run's setup (the setting, or initial's
   // h/(m/rho)^(1/d)). A fixed-h run's (m/rho0)^(1/d) is not checked here.
   if (set.terms.astress_eps > 0.0) {
@@ -59,15 +59,16 @@ void LAMMPS_NS::magi_check_smoothing(LAMMPS *lmp, const MagiPairSettings &set, c
     auto avec = static_cast<AtomVecMagi *>(atom->avec);
     magi::SmoothingLaw law;
     law.dim = set.kernel_dim == 1 ? 1 : lmp->domain->dimension;
+    const double support = magi::Kernel::support_of(set.kernel);
     for (int i = 0; i < atom->nlocal; i++) {
       const double eta = avec->eta[i] > 0.0 ? avec->eta[i]
           : set.eta > 0.0                   ? set.eta
                                             : law.eta_of(avec->h[i], atom->rmass[i], avec->rho[i]);
-      if (!(eta > 1.0 / magi::CubicSpline::support))
+      if (!(eta > 1.0 / support))
         lmp->error->one(FLERR,
-                        "artificial/stress: atom {} (type {}) has eta {:.6g} <= 1/2: its spacing h/eta >= 2h, W = 0 "
+                        "artificial/stress: atom {} (type {}) has eta {:.6g} <= 1/{}: its spacing h/eta >= {}h, W = 0 "
                         "there; raise h or smoothing density eta",
-                        atom->tag[i], atom->type[i], eta);
+                        atom->tag[i], atom->type[i], eta, support, support);
     }
   }
   if (lmp->modify->get_fix_by_style("^magi/leapfrog$").empty())
@@ -101,7 +102,7 @@ void LAMMPS_NS::magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const ma
 {
   Atom *atom = lmp->atom;
   auto avec = static_cast<AtomVecMagi *>(atom->avec);
-  const double support = magi::CubicSpline::support;
+  const double support = terms.kernel->support();
   for (int i = 0; i < atom->nlocal; i++) {
     const double h = avec->h[i];
     if (!(h > 0.0))
@@ -114,8 +115,8 @@ void LAMMPS_NS::magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const ma
       lmp->error->one(FLERR, "pair_style magi: atom {} has mass = {}; set it with magi/set or set mass",
                       atom->tag[i], atom->rmass[i]);
     if (!std::isfinite(support * support * h * h))
-      lmp->error->one(FLERR, "pair_style magi: atom {} has h = {}: its kernel support (2h)^2 overflows",
-                      atom->tag[i], h);
+      lmp->error->one(FLERR, "pair_style magi: atom {} has h = {}: its kernel support ({}h)^2 overflows",
+                      atom->tag[i], h, support);
     if (terms.astress_eps > 0.0 && !terms.astress_dp_h) {
       double as[magi::asr::SIZE];
       const double zero[6] = {0, 0, 0, 0, 0, 0};
@@ -123,17 +124,20 @@ void LAMMPS_NS::magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const ma
       magi::fill_astress(terms, as, zero, 0.0, avec->rho[i], atom->rmass[i], mat.reference_density(t), h, 0.0);
       if (!(as[magi::asr::DP] < support * h))
         lmp->error->one(FLERR,
-                        "artificial/stress: atom {} (type {}) has spacing {:.6g} >= 2h = {:.6g}: W = 0 there "
+                        "artificial/stress: atom {} (type {}) has spacing {:.6g} >= {}h = {:.6g}: W = 0 there "
                         "(spacing (m/rho0)^(1/d)); raise h",
-                        atom->tag[i], t, as[magi::asr::DP], support * h);
+                        atom->tag[i], t, as[magi::asr::DP], support, support * h);
     }
   }
 }
 
 /* ---------------------------------------------------------------------- */
 
-void LAMMPS_NS::magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dimension, double hmax)
+void LAMMPS_NS::magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, const magi::Kernel &kernel,
+                                     double hmax)
 {
+  const int dimension = kernel.dimension();
+  const double support = kernel.support();
   Atom *atom = lmp->atom;
   const int ntypes = atom->ntypes;
   // per type: atoms, neighbors, atoms with a neighbor
@@ -151,14 +155,14 @@ void LAMMPS_NS::magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &cou
     if (n < 2.0) continue;    // a lone particle is isolated by design
     if (all[3 * t + 2] == 0.0)
       lmp->error->all(FLERR,
-                      "pair_style magi: none of the {} atoms of type {} has a neighbor within 2h (largest "
+                      "pair_style magi: none of the {} atoms of type {} has a neighbor within {}h (largest "
                       "h {}): h is far below the particle spacing",
-                      static_cast<long>(n), t, hmax);
+                      static_cast<long>(n), t, support, hmax);
     if (mean < needs && lmp->comm->me == 0)
       lmp->error->warning(FLERR,
-                          "pair_style magi: atoms of type {} have {:.3g} neighbors within 2h on average; "
-                          "the {}-d kernel needs {} or more (h = spacing gives {}): raise h",
-                          t, mean, dimension, needs, 2.0 * needs);
+                          "pair_style magi: atoms of type {} have {:.3g} neighbors within {}h on average; "
+                          "the {}-d kernel needs {} or more ({}h = 2 spacings gives {}): raise h",
+                          t, mean, support, dimension, needs, support, 2.0 * needs);
   }
 }
 

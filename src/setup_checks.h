@@ -12,6 +12,7 @@
 
 namespace magi {
 struct PairTerms;
+class Kernel;
 }
 
 namespace LAMMPS_NS {
@@ -26,8 +27,8 @@ void magi_check_line(LAMMPS *lmp);
 
 // Per atom: positive h, density and mass; a smoothing length whose support
 // squared overflows; with the artificial stress, a particle spacing
-// (m/rho0)^(1/d) at or beyond the support 2h (W(dp) = 0: the term divides
-// by it).
+// (m/rho0)^(1/d) at or beyond the support (2h for the cubic; W(dp) = 0:
+// the term divides by it).
 void magi_check_atoms(LAMMPS *lmp, const MagiMaterials &mat, const magi::PairTerms &terms);
 
 // A fix that moves the atoms (fix nve, ...) without fix magi/leapfrog
@@ -44,10 +45,10 @@ void magi_check_smoothing(LAMMPS *lmp, const MagiPairSettings &set, const MagiMa
 // runs of more than 0 steps (run 0 may evaluate isolated atoms): an atom
 // type none of whose atoms has a neighbor is an error (h far below the
 // spacing); a type whose mean is below what the kernel needs in this
-// dimension (half the count of a lattice at h = spacing: 1, 4, 13) is
-// warned about.
-// hmax: the largest h (for the message).
-void magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, int dimension, double hmax);
+// dimension (half the count of a lattice with a support of 2 spacings: 1,
+// 4, 13) is warned about. kernel: its dimension and support; hmax: the
+// largest h (for the message).
+void magi_check_neighbors(LAMMPS *lmp, const std::vector<double> &count, const magi::Kernel &kernel, double hmax);
 
 // Pressure and sound speed finite for every owned atom, and sound speed
 // and speed small enough that the sums' products do not overflow (a value

@@ -88,9 +88,11 @@ std::vector<double> LAMMPS_NS::magi_read_h_bounds(LAMMPS *lmp, FILE *fp, bool le
 
 /* ---------------------------------------------------------------------- */
 
-void MagiSmoothing::init(int dimension, double eta, int clamp_bounds, const MagiMaterials &mat,
+void MagiSmoothing::init(const magi::Kernel &kernel, double eta, int clamp_bounds, const MagiMaterials &mat,
                          const std::vector<double> &hcap)
 {
+  const int dimension = kernel.dimension();
+  half_support = 0.5 * kernel.support();
   eta_set = eta;
   clamp = clamp_bounds;
   law.assign(atom->ntypes + 1, magi::SmoothingLaw());
@@ -144,7 +146,7 @@ void MagiSmoothing::update(int groupbit)
     if (badbound > 0)
       error->one(FLERR,
                  "atom {} (type {}) reached hmax {} (h would be {:.6g}): raise pair_coeff {} {} hmax "
-                 "(the ghost cutoff is 2 hmax + skin), or smoothing density bound clamp",
+                 "(the ghost cutoff is support * hmax + skin), or smoothing density bound clamp",
                  atom->tag[bad], t, l.hmax, hfree, t, t);
     error->one(FLERR,
                "atom {} (type {}) reached hmin {} (h would be {:.6g}): lower pair_coeff {} {} hmin, or "
@@ -162,7 +164,7 @@ void MagiSmoothing::sync_radius()
   const double *h = static_cast<AtomVecMagi *>(atom->avec)->h;
   double *radius = atom->radius;
   const int nall = atom->nlocal + atom->nghost;
-  for (int i = 0; i < nall; i++) radius[i] = h[i];
+  for (int i = 0; i < nall; i++) radius[i] = half_support * h[i];
 }
 
 void MagiSmoothing::record_build()
@@ -179,9 +181,10 @@ void MagiSmoothing::record_build()
 }
 
 /* ----------------------------------------------------------------------
-   a pair within h_i + h_j now was within h_i^b + h_j^b + skin at the build
-   while every atom's |x - x^b| + max(0, h - h^b) stays below skin/2; LAMMPS
-   checks the drift alone, this adds the growth of h
+   a pair within k (h_i + h_j) now (k = support/2: its support) was within
+   k (h_i^b + h_j^b) + skin at the build while every atom's |x - x^b| +
+   k max(0, h - h^b) stays below skin/2; LAMMPS checks the drift alone, this
+   adds the growth of the radius
 ------------------------------------------------------------------------- */
 
 bool MagiSmoothing::must_rebuild()
@@ -192,7 +195,7 @@ bool MagiSmoothing::must_rebuild()
   int trip = atom->nlocal != nbuild;    // the owned atoms changed without a build: rebuild
   for (int i = 0; i < nbuild && !trip; i++) {
     const double dx = x[i][0] - xbuild[3 * i], dy = x[i][1] - xbuild[3 * i + 1], dz = x[i][2] - xbuild[3 * i + 2];
-    const double grow = std::max(0.0, h[i] - hbuild[i]);
+    const double grow = half_support * std::max(0.0, h[i] - hbuild[i]);
     if (std::sqrt(dx * dx + dy * dy + dz * dz) + grow >= half) trip = 1;
   }
   int any = 0;

@@ -13,6 +13,7 @@
 
 #include "pointers.h"
 
+#include "physics/kernel.h"
 #include "physics/smoothing.h"
 
 #include <cstdio>
@@ -46,10 +47,12 @@ class MagiSmoothing : protected Pointers {
  public:
   explicit MagiSmoothing(class LAMMPS *lmp) : Pointers(lmp) {}
 
-  // the law of each type: kernel dimension, eta of the settings (0 =
-  // initial), bounds (hmin from the materials, hmax resolved by the pair),
-  // clamp (1) or error (0) at a bound
-  void init(int dimension, double eta, int clamp, const MagiMaterials &mat, const std::vector<double> &hcap);
+  // the law of each type: the kernel's dimension (and its support, for the
+  // neighbor radii), eta of the settings (0 = initial), bounds (hmin from
+  // the materials, hmax resolved by the pair), clamp (1) or error (0) at a
+  // bound
+  void init(const magi::Kernel &kernel, double eta, int clamp, const MagiMaterials &mat,
+            const std::vector<double> &hcap);
   // eta of every atom of the group that has none (a fresh atom): the
   // setting, or h (rho/m)^(1/d) from its own h (initial: no jump at t = 0)
   void assign_eta(int groupbit);
@@ -61,12 +64,14 @@ class MagiSmoothing : protected Pointers {
   // for bit, so its h is the one it would get without activity (at the
   // first step too, where eta initial's round trip may move h by round-off)
   void update(int groupbit);
-  // neighbor radius = h of every atom, owned and ghost (before a build)
+  // neighbor radius = half the support (h for the cubic) of every atom,
+  // owned and ghost (before a build): a pair within radius_i + radius_j is
+  // within its support 2 h_ij (support/2)
   void sync_radius();
   // positions and h of the owned atoms at a build (after it)
   void record_build();
-  // does some atom's drift plus growth of h since the last build reach
-  // skin/2? (then a pair may have come within h_i + h_j unlisted)
+  // does some atom's drift plus growth of its radius since the last build
+  // reach skin/2? (then a pair may have come within its support unlisted)
   bool must_rebuild();
   // the builds that must_rebuild() forced, this run
   bigint forced() const { return nforced; }
@@ -77,6 +82,7 @@ class MagiSmoothing : protected Pointers {
   std::vector<magi::SmoothingLaw> law;    // per type
   double eta_set = 0.0;
   int clamp = 0;
+  double half_support = 1.0;    // of the kernel, in units of h
   std::vector<double> xbuild, hbuild;     // per owned atom at the last build
   int nbuild = 0;                          // owned atoms then
   bigint nforced = 0;

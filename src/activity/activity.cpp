@@ -233,7 +233,7 @@ void MagiActivity::prepare()
       const int nall = atom->nlocal + atom->nghost;
       seed.resize(nall);
       for (int i = 0; i < nall; i++) seed[i] = active[i] || (moving && (mp.mask(x[i], reach) & moving));
-      near.build(rlist, seed, [this]() { comm_levels(); }, margin);
+      near.build(rlist, seed, [this]() { comm_levels(); }, margin, 0.5 * pair->kernel_of().support());
     }
     rebuild = 0;
   }
@@ -250,7 +250,7 @@ void MagiActivity::comm_levels()
 /* ----------------------------------------------------------------------
    mark the updated set: the active atoms (flag 1; flag 2 is active from the
    next step, so the setup force of a continuation sees the set the last
-   force saw) and the atoms within their kernel support 2 h_ij, locals and
+   force saw) and the atoms within their kernel support (2 h_ij for the cubic), locals and
    ghosts. Atoms within reach of a mirror plane are in the set too when vref
    has a component normal to that plane (their images move against them).
 ------------------------------------------------------------------------- */
@@ -261,6 +261,7 @@ void MagiActivity::dilate()
   const double *h = avec->h;
   const int *active = avec->active;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const double s2 = pair->kernel_of().support() * pair->kernel_of().support();
   if ((int) mark.size() < nall) mark.resize(atom->nmax);
   for (int i = 0; i < nall; i++) mark[i] = active[i] == 1 ? 1.0 : 0.0;
 
@@ -287,7 +288,7 @@ void MagiActivity::dilate()
       if (one[j] == onei) continue;    // nothing to spread
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double hij = 0.5 * (h[i] + h[j]);
-      if (dx * dx + dy * dy + dz * dz >= 4.0 * hij * hij) continue;
+      if (dx * dx + dy * dy + dz * dz >= s2 * hij * hij) continue;
       mark[i] = mark[j] = 1.0;
     }
   }

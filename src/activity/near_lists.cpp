@@ -26,7 +26,7 @@ using namespace LAMMPS_NS;
 ------------------------------------------------------------------------- */
 
 void MagiNearLists::build(double rlist, const std::vector<char> &seed,
-                          const std::function<void()> &comm_levels, double margin)
+                          const std::function<void()> &comm_levels, double margin, double half_support)
 {
   double **x = atom->x;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -61,16 +61,17 @@ void MagiNearLists::build(double rlist, const std::vector<char> &seed,
   }
   grid.mark(flag.data());
   const char *kd = kind.data();
-  // variable h: every pair within rlist would be every pair within 2 hmax.
-  // A pair can come within h_i + h_j before the next LAMMPS build only if it
-  // is within hb_i + hb_j + margin now: each atom's drift plus growth of h
-  // since that build stays below skin/2 (smoothing.cpp's trigger), and the
-  // margin holds the drift since it (rlist's room beyond 2 hmax).
+  // variable h: every pair within rlist would be every pair within the
+  // largest support. A pair can come within its support k (h_i + h_j), k =
+  // half_support, before the next LAMMPS build only if it is within hb_i +
+  // hb_j + margin now: each atom's drift plus growth of k h since that build
+  // stays below skin/2 (smoothing.cpp's trigger), and the margin holds the
+  // drift since it (rlist's room beyond the largest support).
   const bool sized = margin >= 0.0;
   if (sized) {
     const double *h = static_cast<AtomVecMagi *>(atom->avec)->h, *radius = atom->radius;
     hb.resize(nall);
-    for (int j = 0; j < nall; j++) hb[j] = std::max(h[j], radius[j]);
+    for (int j = 0; j < nall; j++) hb[j] = std::max(half_support * h[j], radius[j]);
   }
   ilist.clear();
   numneigh.assign(nlocal, 0);

@@ -27,9 +27,10 @@ class MagiNearLists : protected Pointers {
   // is active or otherwise updated (level 0). comm_levels(): forward
   // communication of levels() to the ghosts, called after each hop.
   // margin >= 0 (variable h): a pair is kept only within hb_i + hb_j +
-  // margin, hb = max(h now, h at LAMMPS's last build = atom->radius)
+  // margin, hb = max(k h now, k h at LAMMPS's last build = atom->radius),
+  // k = half_support (of the kernel, in units of h: 1 for the cubic)
   void build(double rlist, const std::vector<char> &seed, const std::function<void()> &comm_levels,
-             double margin = -1.0);
+             double margin = -1.0, double half_support = 1.0);
 
   // hops from the active set at the last build (0 active, 1 within half a
   // neighbor cutoff, 2 within a list cutoff more, 3 beyond), locals and

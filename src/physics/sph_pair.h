@@ -54,7 +54,7 @@ namespace asr {
 
 // The run's constants of the pair terms.
 struct PairTerms {
-  const CubicSpline *kernel;
+  const Kernel *kernel;
   double alpha, beta, eps_visc;    // viscosity, eqs. 25-27
   double g1, g2, eps_heat;         // wall heating, eqs. 28-30
   double astress_eps;              // artificial stress: Gray et al.'s eps (0: off)
@@ -128,7 +128,7 @@ template <int DENS, int VISC, int HEAT, int STRENGTH>
 MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double *b, double rsq, double hij,
                      double *ca, double *cb, const double *ra, const double *rb)
 {
-  const CubicSpline &kern = *t.kernel;
+  const Kernel &kern = *t.kernel;
   const double r = std::sqrt(rsq);
   const double inv_r = 1.0 / r;
   // equal smoothing lengths (the common case) reuse the atom's 1/h
