@@ -60,7 +60,7 @@ def test_3d_conserves_momentum_and_energy(kernel):
     # the wave did work: kinetic energy became heat
     assert g1[1] - g0[1] > 1e-3 * g0[0]
     err1, err2 = abs(g1[2] - g0[2]) / g0[0], abs(g2[2] - g0[2]) / g0[0]
-    assert err1 < 1e-3
+    assert err1 < 5e-4      # measured 0.8e-4 to 2.1e-4
     assert err1 / err2 > 3.0    # time-integration error: dt^2
 
 
@@ -98,7 +98,7 @@ def test_1d_conserves_momentum_and_energy(kernel):
     assert np.all(g1[4:6] == 0.0)
     assert g1[1] - g0[1] > 1e-3 * g0[0]    # the wave steepened into shocks
     err1, err2 = abs(g1[2] - g0[2]) / g0[0], abs(g2[2] - g0[2]) / g0[0]
-    assert err1 < 2e-3
+    assert err1 < 1e-4      # measured 5e-6 to 1.3e-5
     assert err1 / err2 > 3.0
 
 
@@ -110,7 +110,7 @@ def pair_force(kernel, r, smoothing="", mirror=None):
     pts = [[5.0, 5.0, 5.0]] if mirror else [[5.0, 5.0, 5.0], [5.0 + r, 5.0, 5.0]]
     x = np.array(pts)
     lmp = env.lammps_instance()
-    scenes.load(lmp, scenes.header(boundary="s s s"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.0,
+    scenes.load(lmp, scenes.header(boundary="f f f"), x=x, mass=1.0, rho=1.0, e=1.0, h=1.0,
                 box=((0, 12), (0, 12), (0, 12)))
     hmax = "hmax 1.5" if smoothing else ""
     lmp.commands_string(f"""
