@@ -83,8 +83,8 @@ void PairMagi::allocate()
 /* ----------------------------------------------------------------------
    pair_style magi [density continuity|continuity/volume|summation]
                    [viscosity alpha beta eps | viscosity off]
-                   [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic]
-                   [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
+                   [wallheat g1 g2 [eps e] | wallheat off] [conduction price ... | off]
+                   [kernel cubic] [artificial/stress eps n | off] [dimension 1|auto] ...
 ------------------------------------------------------------------------- */
 
 void PairMagi::settings(int narg, char **arg)
@@ -150,6 +150,7 @@ void PairMagi::init_style()
 
   if (!allocated) allocate();
   material->init();
+  set.check_conduction(material->count_strength());
 
   // smoothing lengths: pair_coeff h overrides the per-atom values of a
   // type; with variable h only as the initial h (an atom without eta yet)
@@ -305,15 +306,16 @@ void PairMagi::eval_dispatch()
   // 2: the stress path with the artificial stress (also for a scene without
   // strength: its tensile pressure clumps particles too)
   const int s = set.terms.astress_eps > 0.0 ? 2 : (material->count_strength() ? 1 : 0);
-  // 3 x 2 x 2 x 3 x 2 x 2 instantiations: every switch is decided once per
-  // call, so physics that a scene does not use costs nothing in the loop
+  // 3 x 2 x (2 x 3 + 2) x 2 x 2 instantiations (conduction: gases, S = 0):
+  // every switch is decided once per call, so unused physics costs nothing
 #define MAGI_EVAL(D, V, H, S, N, M) \
-  if (set.density == D && set.viscosity == V && set.wallheat == H && s == S && n == N && m == M) \
+  if (set.density == D && set.viscosity == V && set.heat_terms() == H && s == S && n == N && m == M) \
     return eval<D, V, H, S, N, M>();
 #define MAGI_EVAL_NM(D, V, H, S) \
   MAGI_EVAL(D, V, H, S, 0, 0) MAGI_EVAL(D, V, H, S, 0, 1) MAGI_EVAL(D, V, H, S, 1, 0) MAGI_EVAL(D, V, H, S, 1, 1)
 #define MAGI_EVAL_S(D, V, H) MAGI_EVAL_NM(D, V, H, 0) MAGI_EVAL_NM(D, V, H, 1) MAGI_EVAL_NM(D, V, H, 2)
-#define MAGI_EVAL_H(D, V) MAGI_EVAL_S(D, V, 0) MAGI_EVAL_S(D, V, 1)
+#define MAGI_EVAL_H(D, V) \
+  MAGI_EVAL_S(D, V, 0) MAGI_EVAL_S(D, V, 1) MAGI_EVAL_NM(D, V, 2, 0) MAGI_EVAL_NM(D, V, 3, 0)
 #define MAGI_EVAL_V(D) MAGI_EVAL_H(D, 0) MAGI_EVAL_H(D, 1)
   MAGI_EVAL_V(CONTINUITY)
   MAGI_EVAL_V(CONTINUITY_VOLUME)

@@ -14,10 +14,17 @@
 using namespace LAMMPS_NS;
 using namespace magi;
 
-// first word of the restart settings: this layout (with the smoothing
-// length), and the one before it (wall heating, no smoothing: read as fixed h)
-static constexpr int RESTART_TAG = 0x4d414733;
+// first word of the restart settings: this layout (with the conduction),
+// the one before it (the smoothing length, no conduction: read as off), and
+// the one before that (wall heating, no smoothing: read as fixed h)
+static constexpr int RESTART_TAG = 0x4d414734;
+static constexpr int RESTART_TAG_NO_COND = 0x4d414733;
 static constexpr int RESTART_TAG_FIXED_H = 0x4d414732;
+// the largest alpha_u: the run's CFL step bounds the explicit diffusion of
+// the conductivity up to it (docs/pair_magi.md)
+static constexpr double COND_ALPHA_MAX = 2.0;
+// the restart settings' numbers of ints and doubles
+static constexpr int NI = 10, ND = 9;
 
 /* ---------------------------------------------------------------------- */
 
@@ -26,6 +33,8 @@ void MagiPairSettings::reset()
   density = CONTINUITY;
   viscosity = 1;
   wallheat = 0;
+  conduction = COND_OFF;
+  cond_signal = SIGNAL_PRESSURE;
   kernel_dim = 0;
   smoothing = FIXED;
   eta = 0.0;
@@ -37,6 +46,9 @@ void MagiPairSettings::reset()
   terms.g1 = 0.5;
   terms.g2 = 1.0;
   terms.eps_heat = 0.1;
+  terms.cond_alpha = 1.0;
+  terms.cond_wp = 1.0;
+  terms.cond_wv = 0.0;
   terms.astress_eps = 0.0;
   terms.astress_n = 4;
   terms.astress_dp_h = 0;
@@ -46,6 +58,7 @@ void MagiPairSettings::reset()
    pair_style magi [density continuity|continuity/volume|summation]
                    [viscosity alpha beta eps | viscosity off]
                    [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic]
+                   [conduction price [alpha A] [signal pressure|velocity|both] | conduction off]
                    [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
                    [smoothing fixed | smoothing density [eta E|initial] [bound error|clamp]]
 ------------------------------------------------------------------------- */
@@ -114,6 +127,43 @@ void MagiPairSettings::parse(int narg, char **arg)
           error->all(FLERR, "pair_style magi: wallheat eps = {} must be > 0", terms.eps_heat);
         iarg += 2;
       }
+    } else if (key == "conduction") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi conduction", error);
+      const std::string form = arg[iarg + 1];
+      iarg += 2;
+      if (form == "off") {
+        conduction = COND_OFF;
+        continue;
+      }
+      if (form != "price")
+        error->all(FLERR, "pair_style magi: unknown conduction {}; use price (Price 2008) or off", form);
+      conduction = COND_PRICE;
+      // its options follow it
+      std::set<std::string> opts;
+      while (iarg < narg && (strcmp(arg[iarg], "alpha") == 0 || strcmp(arg[iarg], "signal") == 0)) {
+        const std::string opt = arg[iarg];
+        if (!opts.insert(opt).second) error->all(FLERR, "pair_style magi: conduction {} given twice", opt);
+        if (iarg + 2 > narg) error->all(FLERR, "pair_style magi conduction {} needs a value", opt);
+        const std::string val = arg[iarg + 1];
+        if (opt == "alpha") {
+          terms.cond_alpha = number(iarg + 1);
+          if (!(terms.cond_alpha > 0.0 && terms.cond_alpha <= COND_ALPHA_MAX))
+            error->all(FLERR, "pair_style magi conduction alpha = {} must be in (0, {}] (Price: 1)", val,
+                       COND_ALPHA_MAX);
+        } else if (val == "pressure")
+          cond_signal = SIGNAL_PRESSURE;
+        else if (val == "velocity")
+          cond_signal = SIGNAL_VELOCITY;
+        else if (val == "both")
+          cond_signal = SIGNAL_BOTH;
+        else
+          error->all(FLERR, "pair_style magi conduction signal {} unknown; use pressure, velocity or both", val);
+        iarg += 2;
+      }
+      terms.cond_wp = cond_signal == SIGNAL_VELOCITY ? 0.0 : 1.0;
+      terms.cond_wv = cond_signal == SIGNAL_PRESSURE ? 0.0 : 1.0;
+    } else if (key == "alpha" || key == "signal") {
+      error->all(FLERR, "pair_style magi: {} is an option of conduction price: conduction price {} ...", key, key);
     } else if (key == "dimension") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi dimension", error);
       const std::string d = arg[iarg + 1];
@@ -188,10 +238,30 @@ void MagiPairSettings::parse(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, "
-                 "wallheat, dimension, kernel, artificial/stress, smoothing",
+                 "wallheat, conduction, dimension, kernel, artificial/stress, smoothing",
                  key);
     }
   }
+  // (the artificial stress is for solids; conduction is for gases)
+  if (conduction && terms.astress_eps > 0.0)
+    error->all(FLERR, "pair_style magi: conduction price with artificial/stress is not supported: "
+                      "conduction is for gases, the artificial stress for solids");
+}
+
+/* ----------------------------------------------------------------------
+   Price's signal speed sqrt(|P_a - P_b|/rho) is a gas's: in a solid at
+   rest the deviatoric stress balances pressure differences (sigma_nn =
+   -P + S_nn is continuous across a loaded contact while P jumps), and the
+   term would conduct heat across a static, stressed body
+------------------------------------------------------------------------- */
+
+void MagiPairSettings::check_conduction(int nstrength) const
+{
+  if (conduction && nstrength > 0)
+    error->all(FLERR,
+               "pair_style magi conduction price: not for materials with strength ({} type(s)); "
+               "Price's form is for gases: use wallheat, or conduction off",
+               nstrength);
 }
 
 /* ----------------------------------------------------------------------
@@ -200,33 +270,35 @@ void MagiPairSettings::parse(int narg, char **arg)
 
 void MagiPairSettings::write_restart(FILE *fp) const
 {
-  const int ival[8] = {RESTART_TAG, static_cast<int>(density), viscosity, kernel_dim, terms.astress_n,
-                       wallheat,    smoothing,                   hclamp};
-  const double dval[8] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps,
-                          terms.g1,    terms.g2,   terms.eps_heat, eta};
-  fwrite(ival, sizeof(int), 8, fp);
-  fwrite(dval, sizeof(double), 8, fp);
+  const int ival[NI] = {RESTART_TAG, static_cast<int>(density), viscosity, kernel_dim, terms.astress_n,
+                        wallheat,    smoothing,                   hclamp,    conduction, cond_signal};
+  const double dval[ND] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps, terms.g1,
+                           terms.g2,    terms.eps_heat, eta,        terms.cond_alpha};
+  fwrite(ival, sizeof(int), NI, fp);
+  fwrite(dval, sizeof(double), ND, fp);
 }
 
 void MagiPairSettings::read_restart(FILE *fp)
 {
-  int ival[8] = {0, 0, 0, 0, 0, 0, FIXED, 0};
-  double dval[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  // the older layouts' missing values: fixed h, no conduction
+  int ival[NI] = {0, 0, 0, 0, 0, 0, FIXED, 0, COND_OFF, SIGNAL_PRESSURE};
+  double dval[ND] = {0, 0, 0, 0, 0, 0, 0, 0, 1.0};
   if (comm->me == 0) utils::sfread(FLERR, ival, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(ival, 1, MPI_INT, 0, world);
-  if (ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_FIXED_H)
+  if (ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_NO_COND && ival[0] != RESTART_TAG_FIXED_H)
     error->all(FLERR,
                "pair_style magi: the restart file's pair settings are of an older MAGI-SPH (wall "
                "heating was a fix magi/leapfrog keyword); re-run from the input script");
   // a file of the layout before the smoothing length: fixed h
   legacy_restart = ival[0] == RESTART_TAG_FIXED_H;
-  const int ni = legacy_restart ? 6 : 8, nd = legacy_restart ? 7 : 8;
+  const int ni = legacy_restart ? 6 : (ival[0] == RESTART_TAG_NO_COND ? 8 : NI);
+  const int nd = legacy_restart ? 7 : (ival[0] == RESTART_TAG_NO_COND ? 8 : ND);
   if (comm->me == 0) {
     utils::sfread(FLERR, ival + 1, sizeof(int), ni - 1, fp, nullptr, error);
     utils::sfread(FLERR, dval, sizeof(double), nd, fp, nullptr, error);
   }
-  MPI_Bcast(ival, 8, MPI_INT, 0, world);
-  MPI_Bcast(dval, 8, MPI_DOUBLE, 0, world);
+  MPI_Bcast(ival, NI, MPI_INT, 0, world);
+  MPI_Bcast(dval, ND, MPI_DOUBLE, 0, world);
   density = static_cast<DensityForm>(ival[1]);
   viscosity = ival[2];
   kernel_dim = ival[3];
@@ -243,6 +315,11 @@ void MagiPairSettings::read_restart(FILE *fp)
   terms.g2 = dval[5];
   terms.eps_heat = dval[6];
   eta = dval[7];
+  conduction = ival[8];
+  cond_signal = ival[9];
+  terms.cond_alpha = dval[8];
+  terms.cond_wp = cond_signal == SIGNAL_VELOCITY ? 0.0 : 1.0;
+  terms.cond_wv = cond_signal == SIGNAL_PRESSURE ? 0.0 : 1.0;
 }
 
 std::string MagiPairSettings::describe(int dimension) const
@@ -255,6 +332,13 @@ std::string MagiPairSettings::describe(int dimension) const
                    : std::string("  viscosity: off\n");
   out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", terms.g1, terms.g2, terms.eps_heat)
                   : std::string("  wall heating: off\n");
+  // (off: no line, the account of runs without it is as it was)
+  if (conduction) {
+    const char *sig = cond_signal == SIGNAL_PRESSURE ? "pressure, sqrt(|dP|/rho)"
+        : cond_signal == SIGNAL_VELOCITY             ? "velocity, |v . r_hat|"
+                                                     : "pressure + velocity";
+    out += fmt::format("  conduction: price (Price 2008), alpha {}, signal {}\n", terms.cond_alpha, sig);
+  }
   // (fixed h: no line, the account of fixed-h runs is as it was)
   if (smoothing == DENSITY)
     out += fmt::format("  smoothing length: density, h = eta (m/rho)^(1/{}), eta {}, bound {}\n", dimension,

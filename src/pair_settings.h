@@ -1,7 +1,7 @@
 /* -*- c++ -*- ----------------------------------------------------------
    MAGI-SPH: the settings of pair_style magi (the keywords of the
    pair_style command): which density form, viscosity, wall heating,
-   artificial stress, kernel dimension and smoothing length, with their
+   conduction, artificial stress, kernel dimension and smoothing length, with their
    constants. Parsed
    from the command, stored in restart files, described in the account.
 ------------------------------------------------------------------------- */
@@ -25,6 +25,11 @@ class MagiPairSettings : protected Pointers {
   magi::DensityForm density;
   int viscosity, wallheat;
   int kernel_dim;           // 0 = the run's dimension, 1 = 1-D
+  // artificial conductivity (physics/conduction.h): off or price, and its
+  // signal speed; its constants are terms.cond_*
+  enum { COND_OFF = 0, COND_PRICE = 1 };
+  enum { SIGNAL_PRESSURE = 0, SIGNAL_VELOCITY = 1, SIGNAL_BOTH = 2 };
+  int conduction, cond_signal;
   // smoothing length: fixed (h as set) or density (h = eta (m/rho)^(1/d),
   // physics/smoothing.h); eta 0 = initial (each atom's from its h at the
   // first run); at a bound hmin/hmax: stop with an error or clamp
@@ -41,6 +46,14 @@ class MagiPairSettings : protected Pointers {
   void reset();
   // the words after pair_style magi; every setting not given is its default
   void parse(int narg, char **arg);
+  // the heat terms on, the template flag HEAT of the pair loop (magi::HeatTerms bits)
+  int heat_terms() const
+  {
+    return (wallheat ? magi::HEAT_WALL : 0) | (conduction ? magi::HEAT_CONDUCTION : 0);
+  }
+  // before a run: conduction is refused on a scene with strength (nstrength:
+  // the types that have it) and with the artificial stress
+  void check_conduction(int nstrength) const;
   void write_restart(FILE *fp) const;
   void read_restart(FILE *fp);
   // one line per term, for the account; dimension: the kernel's

@@ -4,13 +4,15 @@
    evaluation: the density rate (report eq. 19 or 24), the force (eq. 20 with
    sigma = -P I + S, the Monaghan-Gingold viscosity of eqs. 25-27 and Gray et
    al.'s artificial stress), the specific energy rate (eq. 21 with viscous
-   heating, the artificial heat conduction of eqs. 28-30) and the velocity
+   heating, the artificial heat conduction of eqs. 28-30 and Price's
+   artificial conductivity, physics/conduction.h) and the velocity
    gradient (eqs. 36-38). The pair loop calls sph_pair() once per neighbor
    pair and once per mirror image (physics/mirror.h); it holds no physics. */
 #ifndef MAGI_PHYSICS_SPH_PAIR_H
 #define MAGI_PHYSICS_SPH_PAIR_H
 
 #include "physics/artificial_stress.h"
+#include "physics/conduction.h"
 #include "physics/kernel.h"
 #include "physics/viscosity.h"
 
@@ -37,9 +39,9 @@ enum DensityForm { CONTINUITY = 0, CONTINUITY_VOLUME = 1, SUMMATION = 2 };
 // line 1: x, h, v, m (every neighbor); line 2: P/rho^2, V = m/rho,
 // S/rho^2 (every neighbor, S only with strength); line 3: rho and c
 // (viscosity, only for approaching pairs), 1/h (read for a only), e and xi
-// (heat), the updated-set flag, 1/rho.
+// (heat), the updated-set flag, 1/rho, P (conduction).
 namespace rec {
-  enum { X = 0, H = 3, V = 4, M = 7, PR2 = 8, VOL = 9, T = 10, RHO = 16, C, IH, E, XI, ACT, IRHO, SIZE = 24 };
+  enum { X = 0, H = 3, V = 4, M = 7, PR2 = 8, VOL = 9, T = 10, RHO = 16, C, IH, E, XI, ACT, IRHO, P, SIZE = 24 };
 }
 // What the pair terms add to a particle: force, density rate, energy rate,
 // velocity gradient (9, row major).
@@ -52,11 +54,17 @@ namespace asr {
   enum { DP = 6, IWDP, ON, SIZE = 10 };
 }
 
+// The heat terms of a run, the template flag HEAT of fill_record and
+// sph_pair: a sum of these bits.
+enum HeatTerms { HEAT_WALL = 1, HEAT_CONDUCTION = 2 };
+
 // The run's constants of the pair terms.
 struct PairTerms {
   const CubicSpline *kernel;
   double alpha, beta, eps_visc;    // viscosity, eqs. 25-27
   double g1, g2, eps_heat;         // wall heating, eqs. 28-30
+  double cond_alpha = 0.0;         // conduction (Price 2008): alpha_u
+  double cond_wp = 1.0, cond_wv = 0.0;    //   the weights of its signal's pressure and velocity parts
   double astress_eps;              // artificial stress: Gray et al.'s eps (0: off)
   int astress_n;                   //   and the power n of W(r)/W(dp)
   int astress_dp_h = 0;            //   1 (variable h): dp = h/eta, the current spacing
@@ -71,7 +79,8 @@ inline void tdot(const double *t, const double *g, double *out)
 }
 
 // Fill the record w of a particle from its state. s may be null without
-// strength. act: 1 if the particle is in the updated set.
+// strength. act: 1 if the particle is in the updated set. HEAT: the heat
+// terms on (HeatTerms bits), which read xi and P.
 template <int HEAT, int STRENGTH>
 MAGI_HOT_INLINE void fill_record(const PairTerms &t, double *w, const double *x, const double *v, double m,
                         double rho, double p, double c, double e, double h, double divv,
@@ -91,7 +100,8 @@ MAGI_HOT_INLINE void fill_record(const PairTerms &t, double *w, const double *x,
   w[rec::E] = e;
   w[rec::H] = h;
   w[rec::IH] = 1.0 / h;
-  if (HEAT) w[rec::XI] = heat_diffusivity(h, c, divv, t.g1, t.g2);
+  if (HEAT & HEAT_WALL) w[rec::XI] = heat_diffusivity(h, c, divv, t.g1, t.g2);
+  if (HEAT & HEAT_CONDUCTION) w[rec::P] = p;
   w[rec::ACT] = act;
   if (STRENGTH)
     for (int k = 0; k < 6; k++) w[rec::T + k] = s[k] * ir * ir;
@@ -121,7 +131,8 @@ inline void fill_astress(const PairTerms &t, double *as, const double *s, double
 // One interaction a <-> b of two records at squared distance rsq with the
 // pair's smoothing length hij: adds to ca (on a) and cb (on b). ra, rb: the
 // artificial-stress records (STRENGTH == 2 only). STRENGTH: 0 no deviatoric
-// stress, 1 with it, 2 with it and the artificial stress. The force on b is
+// stress, 1 with it, 2 with it and the artificial stress. HEAT: the heat
+// terms on (HeatTerms bits: wall heating, conduction). The force on b is
 // minus the force on a; the energy rates balance the work of the force
 // (conservation to round-off, tests/cpp/test_sph_pair.cpp).
 template <int DENS, int VISC, int HEAT, int STRENGTH>
@@ -227,12 +238,20 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
   ca[acc::DE] += mb * (wa + vh);
   cb[acc::DE] += ma * (wb + vh);
 
-  if (HEAT) {
+  if (HEAT & HEAT_WALL) {
     // eq. (28) with the missing m_j restored (physics notes)
     const double hp = heat_pair(0.5 * (a[rec::XI] + b[rec::XI]), 0.5 * (a[rec::RHO] + b[rec::RHO]), fw * rsq,
                                 rsq, hij, t.eps_heat);
     ca[acc::DE] += mb * hp * (a[rec::E] - b[rec::E]);
     cb[acc::DE] += ma * hp * (b[rec::E] - a[rec::E]);
+  }
+  if (HEAT & HEAT_CONDUCTION) {
+    // Price's artificial conductivity (physics/conduction.h); |grad W| = -fw r
+    const double rhobar = 0.5 * (a[rec::RHO] + b[rec::RHO]);
+    const double vs = conduction_signal(a[rec::P], b[rec::P], rhobar, vdotr, inv_r, t.cond_wp, t.cond_wv);
+    const double kc = conduction_pair(t.cond_alpha, vs, rhobar, -fw * r);
+    ca[acc::DE] += mb * kc * (a[rec::E] - b[rec::E]);
+    cb[acc::DE] += ma * kc * (b[rec::E] - a[rec::E]);
   }
 }
 
