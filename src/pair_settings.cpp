@@ -252,7 +252,8 @@ void MagiPairSettings::parse(int narg, char **arg)
    Price's signal speed sqrt(|P_a - P_b|/rho) is a gas's: in a solid at
    rest the deviatoric stress balances pressure differences (sigma_nn =
    -P + S_nn is continuous across a loaded contact while P jumps), and the
-   term would conduct heat across a static, stressed body
+   term would conduct heat across a static, stressed body. Refused there;
+   warned about with a continuity density.
 ------------------------------------------------------------------------- */
 
 void MagiPairSettings::check_conduction(int nstrength) const
@@ -262,6 +263,16 @@ void MagiPairSettings::check_conduction(int nstrength) const
                "pair_style magi conduction price: not for materials with strength ({} type(s)); "
                "Price's form is for gases: use wallheat, or conduction off",
                nstrength);
+  // Price's argument is for summation density: u is smoothed as rho is, so
+  // P is. With a continuity density rho stays sharp at a contact and the
+  // conduction of u there moves P off equilibrium (a 1:8 contact in
+  // pressure equilibrium, density continuity/volume: |dP|/P 0.02 without,
+  // 1.0 with it; docs/pair_magi.md)
+  if (conduction && density != SUMMATION && comm->me == 0)
+    error->warning(FLERR,
+                   "pair_style magi conduction price with density {}: conducting u across a sharp "
+                   "density moves P off equilibrium at contacts; Price's form assumes density summation",
+                   density == CONTINUITY ? "continuity" : "continuity/volume");
 }
 
 /* ----------------------------------------------------------------------

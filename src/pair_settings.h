@@ -52,7 +52,7 @@ class MagiPairSettings : protected Pointers {
     return (wallheat ? magi::HEAT_WALL : 0) | (conduction ? magi::HEAT_CONDUCTION : 0);
   }
   // before a run: conduction is refused on a scene with strength (nstrength:
-  // the types that have it) and with the artificial stress
+  // the types that have it), and warned about with a continuity density
   void check_conduction(int nstrength) const;
   void write_restart(FILE *fp) const;
   void read_restart(FILE *fp);
