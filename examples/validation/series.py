@@ -81,6 +81,18 @@ SERIES = {
         "metric": "u_free_surface_eos_error",
         "reference": "bumper free surface, its EOS's release isentrope 7.72 km/s (Al Gamma0 1.97)",
     },
+    # the variable smoothing length (pair_style magi smoothing density, eta
+    # initial: h = 2 dx at the start), default Gamma0 = 0 and eq. 24; hmax
+    # 2 h0 with bound clamp (at dx 0.5 h stays within 0.91-1.34 h0 to 10 us:
+    # the Gamma0 = 0 debris releases to about rho0; a larger hmax only
+    # widens the ghost cutoff and the bins)
+    "hvi-varh": {
+        "runs": [("hvi", {"dx": dx, "smoothing": "density eta initial bound clamp",
+                          "hbounds1": f"hmax {4 * float(dx):g}", "hbounds2": f"hmax {4 * float(dx):g}"}, 1)
+                 for dx in ("0.4", "0.3")],
+        "metric": "u_free_surface_eos_error", "panel": "hvi", "label": "MAGI-SPH, variable h (eta initial)",
+        "reference": "bumper free surface, its EOS's release isentrope 7.24 km/s",
+    },
 }
 
 KEEP = ("natoms", "steps", "wall_s", "cpu_s", "nprocs", "plateau_mean", "plateau_error", "shock_error_in_h",
