@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 from pathlib import Path
 
 from magisph import cli, env
@@ -123,9 +124,10 @@ def run_series(case: str, outroot: Path, datadir: Path, reuse: bool = False) -> 
         else:
             info = cli.run(name, outdir, nprocs, overrides, magi_only=magi_only)
         m = cli.analyze(name, outdir)
+        # quoted, so that a value with spaces (smoothing=density ...) pastes into a shell
         row = {"case": name, "overrides": overrides, "command": f"magisph run {name} --np {nprocs} "
-               + " ".join(f"--var {a}={b}" for a, b in overrides.items()) + (" --magi-only" if magi_only else "")
-               + " --analyze"}
+               + " ".join(f"--var {shlex.quote(f'{a}={b}')}" for a, b in overrides.items())
+               + (" --magi-only" if magi_only else "") + " --analyze"}
         if "stock" in m.get("styles", {}):
             m["stock_cpu_s"] = m["styles"]["stock"].get("cpu_s")
         row.update({key: m[key] for key in KEEP if key in m and m[key] is not None})
