@@ -48,6 +48,7 @@
 #include "pair_magi.h"
 #include "setup_checks.h"
 #include "smoothing.h"
+#include "energy_guard.h"
 #include "step_control.h"
 #include "timer.h"
 #include "update.h"
@@ -70,7 +71,7 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
   time_integrate = 1;
   restart_global = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   global_freq = 1;
   extvector = 0;
 
@@ -80,6 +81,7 @@ FixMagiLeapfrog::FixMagiLeapfrog(LAMMPS *lmp, int narg, char **arg) :
     // the activity unit's communication: one double per atom
     comm_forward = comm_reverse = 1;
   }
+  if (set.guard > 0.0) guard = std::make_unique<MagiEnergyGuard>(lmp, set.guard, groupbit);
 }
 
 FixMagiLeapfrog::~FixMagiLeapfrog() = default;
@@ -204,7 +206,9 @@ void FixMagiLeapfrog::post_neighbor() { if (smoothing) smoothing->record_build()
 
 void FixMagiLeapfrog::setup(int /*vflag*/)
 {
+  if (guard) guard->force_evaluated();    // at the velocities the setup force saw
   continuation.apply(-1.0, groupbit, pair->materials(), smoothing.get());
+  if (guard) guard->setup();
   const bool fresh = !rates_valid;
   // a fresh start has no divergence yet: take it from the setup force
   if (fresh && set.law.heat) update_divergence();
@@ -342,6 +346,7 @@ void FixMagiLeapfrog::final_integrate()
   int *active = avec->active;
   MagiActivity *act = activity.get();
   const double dt = update->dt;
+  if (guard) guard->force_evaluated();    // before v changes: the velocities the force saw
 
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
@@ -425,6 +430,7 @@ void FixMagiLeapfrog::end_of_step()
   // book the elapsed time every step, not only when dt changes: a restart
   // file written now stores the clock LAMMPS restarts from
   update->update_time();
+  if (guard) guard->step_done(update->dt, step.time());
   if (step.reached()) {
     if (comm->me == 0)
       utils::logmesg(lmp, "fix magi/leapfrog: reached simulated time {:.10g} at step {}\n", step.end(),
@@ -446,8 +452,10 @@ void FixMagiLeapfrog::end_of_step()
 
 void FixMagiLeapfrog::pre_exchange()
 {
+  const double e0 = guard ? guard->local_energy() : 0.0;
   const bigint n = magi_remove_atoms_outside_box(lmp);
   if (n == 0) return;
+  if (guard) guard->removed(e0 - guard->local_energy());
   nlost += n;
   if (comm->me == 0)
     utils::logmesg(lmp, "fix magi/leapfrog: removed {} atoms that left the box at step {} ({} in all)\n", n,
@@ -521,26 +529,30 @@ void FixMagiLeapfrog::print_account()
 
 void FixMagiLeapfrog::write_restart(FILE *fp)
 {
-  // the state between steps is all per-atom; only the count of lost atoms
-  // and whether the rates are valid are the fix's own
-  const double list[2] = {static_cast<double>(nlost), static_cast<double>(rates_valid)};
+  // the state between steps is all per-atom; the fix's own: the count of
+  // lost atoms, whether the rates are valid, the energy guard's balance.
+  // A first value of -1 marks this layout (the older one began with nlost >= 0).
+  double list[3 + MagiEnergyGuard::NRESTART] = {-1.0, static_cast<double>(nlost), static_cast<double>(rates_valid)};
+  if (guard) guard->pack(list + 3);
   if (comm->me == 0) {
     const int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 2, fp);
+    fwrite(list, sizeof(list), 1, fp);
   }
 }
 
 void FixMagiLeapfrog::restart(char *buf)
 {
   const auto *list = reinterpret_cast<double *>(buf);
-  nlost = static_cast<bigint>(list[0]);
-  rates_valid = static_cast<int>(list[1]);
+  const bool tagged = list[0] < 0.0;
+  nlost = static_cast<bigint>(list[tagged ? 1 : 0]);
+  rates_valid = static_cast<int>(list[tagged ? 2 : 1]);
+  if (tagged && guard) guard->unpack(list + 3);
 }
 
 /* ----------------------------------------------------------------------
    1 = current dt, 2 = simulated time, 3 = atoms removed after leaving the
-   box, 4 = active atoms
+   box, 4 = active atoms, 5 = the energy guard's drift (of its scale)
 ------------------------------------------------------------------------- */
 
 double FixMagiLeapfrog::compute_vector(int n)
@@ -548,6 +560,7 @@ double FixMagiLeapfrog::compute_vector(int n)
   if (n == 0) return update->dt;
   if (n == 1) return step.time();
   if (n == 2) return static_cast<double>(nlost);
+  if (n == 4) return guard ? guard->drift() : 0.0;
   return static_cast<double>(activity ? activity->count_active() : atom->natoms);
 }
 

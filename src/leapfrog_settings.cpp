@@ -3,7 +3,7 @@
    fix ID group magi/leapfrog [cfl omega] [signal report|viscous] [scheme centred|report]
                               [tstop T] [dtmin dt] [dtmax dt]
                               [activity on [vref vx vy vz] [threshold eps] [neighbors near|all] | off]
-                              [account yes|no]
+                              [account yes|no] [guard energy TOL | guard off]
 ------------------------------------------------------------------------- */
 
 #include "leapfrog_settings.h"
@@ -73,6 +73,21 @@ void MagiLeapfrogSettings::parse(LAMMPS *lmp, int narg, char **arg)
       }
       activity = true;
       act = MagiActivity::parse(lmp, narg, arg, iarg);
+    } else if (key == "guard") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog guard", error);
+      if (strcmp(arg[iarg + 1], "off") == 0) {
+        guard = 0.0;
+        iarg += 2;
+        continue;
+      }
+      if (strcmp(arg[iarg + 1], "energy") != 0)
+        error->all(FLERR, "fix magi/leapfrog: unknown guard {}; use guard energy TOL or guard off", arg[iarg + 1]);
+      if (iarg + 3 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog guard energy", error);
+      guard = utils::numeric(FLERR, arg[iarg + 2], false, lmp);
+      if (!(guard > 0.0))
+        error->all(FLERR, "fix magi/leapfrog: guard energy tolerance {} must be > 0 (guard off to switch it off)",
+                   arg[iarg + 2]);
+      iarg += 3;
     } else if (key == "account") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog account", error);
       account = utils::logical(FLERR, arg[iarg + 1], false, lmp) != 0;
@@ -80,7 +95,7 @@ void MagiLeapfrogSettings::parse(LAMMPS *lmp, int narg, char **arg)
     } else {
       error->all(FLERR,
                  "fix magi/leapfrog: unknown keyword {}; valid keywords are cfl, signal, scheme, "
-                 "tstop, dtmin, dtmax, activity, account",
+                 "tstop, dtmin, dtmax, activity, account, guard",
                  key);
     }
   }

@@ -21,6 +21,7 @@ struct MagiLeapfrogSettings {
   double dtmin = 0.0;           // smallest allowed step
   double dtmax = 0.0;           // largest step, <= 0: no cap
   bool account = true;          // print the scene's cost account after each run
+  double guard = 0.1;           // energy guard tolerance (energy_guard.h); <= 0: off
   bool activity = false;        // activity flags on
   MagiActivity::Settings act;   // and their settings
 

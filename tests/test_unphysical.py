@@ -43,18 +43,35 @@ def test_thin_plate_impact_blow_up_is_named(tmp_path):
     aluminium plate, h = 2 dx) at cfl 1.0, allowed but past what the
     leap-frog with this viscosity keeps stable: at step 11 an aluminium
     particle's density overshoots to < 0. The run stops with an error
-    naming the atom, not a NaN later. (At cfl 0.3 the scene runs: before
+    naming the atom, not a NaN later; the energy guard stops it before
+    that, naming the atoms whose energy grows fastest. (At cfl 0.3 the scene runs: before
     the expanded branch's thermal pressure fell with density it blew up at
     step 27, docs/stability.md.)"""
     script = scenes.impact("activity off") + "run 40\n"
     script = script.replace("magi/leapfrog cfl 0.3", "magi/leapfrog cfl 1.0")
-    proc = run_lmp(script, tmp_path, check=False)
+    # the state check (the energy guard off)
+    (tmp_path / "state").mkdir()
+    proc = run_lmp(script.replace("cfl 1.0", "cfl 1.0 guard off"), tmp_path / "state", check=False)
     out = proc.stdout + proc.stderr
     assert proc.returncode != 0
     m = re.search(r"fix magi/leapfrog: atom (\d+) \(type (\d)\) at step (\d+) has (\w+)", out)
     assert m, out[-3000:]
-    assert 5 <= int(m.group(3)) <= 30
+    state_step = int(m.group(3))
+    assert 5 <= state_step <= 30
     assert "Non-numeric atom coords" not in out
+
+    # the energy guard (on by default, 10 %) stops it earlier (measured: at
+    # step 6, energy +27.5 %, the first atom named with e 260 against 1-3
+    # for the next ones)
+    (tmp_path / "guard").mkdir()
+    proc = run_lmp(script, tmp_path / "guard", check=False)
+    out = proc.stdout + proc.stderr
+    assert proc.returncode != 0
+    m = re.search(r"guard energy: total energy drifted ([-0-9.e+]+) of its scale \(tolerance 0.1\) "
+                  r"at t = [-0-9.e+]+, step (\d+).*fastest energy rates: atom (\d+)", out)
+    assert m, out[-3000:]
+    assert abs(float(m.group(1))) > 0.1
+    assert int(m.group(2)) < state_step
 
     # at cfl 0.3 the same 40 steps run through
     (tmp_path / "ok").mkdir()
