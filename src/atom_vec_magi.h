@@ -49,6 +49,15 @@ struct AtomVecMagiStorage {
   double *epspdot = nullptr;
   double *divv = nullptr;     // velocity divergence of the last force evaluation
   int *active = nullptr;      // activity flag (1 = integrated)
+  // the viscosity's per-particle coefficients (pair_style magi viscosity
+  // switch / balsara): alpha and the Balsara factor the next force uses,
+  // the ones the last force used (exact continuation), and the switch's
+  // source of the last update; -1 = unset (alpha_min, 1 at the first run)
+  double *alpha = nullptr;
+  double *alphaprev = nullptr;
+  double *balsara = nullptr;
+  double *balsaraprev = nullptr;
+  double *alphasrc = nullptr;
 };
 
 // The styles of the plugin read and write the arrays directly (re-reading
@@ -98,6 +107,8 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
   // the restart file being read was written before eta existed (its pair
   // settings say so; pair_style magi reads them before the atoms)
   bool restart_without_eta = false;
+  // ... or before the viscosity switch (no alpha, balsara: the last fields)
+  bool restart_without_switch = false;
 
  private:
   std::vector<Field> fields;
@@ -105,6 +116,8 @@ class AtomVecMagi : public AtomVecMagiStorage, public AtomVec {
   // flat (field, column) list in property_atom index order
   std::vector<std::pair<const Field *, int>> components;
 
+  static constexpr int NSWITCH_FIELDS = 5;    // alpha ... alphasrc, last in restart files
+  void unset_switch(int i);
   void register_field(const std::string &name, void *address, int datatype, int cols,
                       std::vector<std::string> comps = {});
   // a field kept in a stock Atom member, known to Atom::peratom as stock

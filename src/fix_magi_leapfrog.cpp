@@ -51,6 +51,7 @@
 #include "step_control.h"
 #include "timer.h"
 #include "update.h"
+#include "viscosity_switch.h"
 
 #include <cmath>
 #include <cstring>
@@ -142,6 +143,9 @@ void FixMagiLeapfrog::init()
     force_reneighbor = 1;
     next_reneighbor = -1;
   }
+  // the viscosity's per-particle coefficients (pair_style magi viscosity switch, balsara)
+  vswitch = std::make_unique<MagiViscositySwitch>(lmp);
+  if (!vswitch->init(*pair)) vswitch.reset();
   const auto mirrors = modify->get_fix_by_style("^magi/mirror$");
   mirror = mirrors.empty() ? nullptr : dynamic_cast<FixMagiMirror *>(mirrors.front());
 }
@@ -176,6 +180,7 @@ void FixMagiLeapfrog::setup_pre_exchange()
       for (int i = 0; i < atom->nlocal; i++) avec->active[i] = 1;
   };
   if (rates_valid) classify();
+  if (vswitch) vswitch->before_setup_force(groupbit, rates_valid != 0);
   if (smoothing) smoothing->assign_eta(groupbit);
   continuation.apply(1.0, groupbit, pair->materials(), smoothing.get());
   if (!rates_valid) classify();
@@ -207,7 +212,8 @@ void FixMagiLeapfrog::setup(int /*vflag*/)
   continuation.apply(-1.0, groupbit, pair->materials(), smoothing.get());
   const bool fresh = !rates_valid;
   // a fresh start has no divergence yet: take it from the setup force
-  if (fresh && set.law.heat) update_divergence();
+  if (fresh && (set.law.heat || (vswitch && vswitch->switch_on()))) update_divergence();
+  if (vswitch) vswitch->after_setup_force(groupbit, !fresh);
   rates_valid = 1;
   stopped = 0;
   nupdate = nupdate_skipped = 0;
@@ -390,8 +396,10 @@ void FixMagiLeapfrog::final_integrate()
     if (act && !active[i] && act->departed(i)) act->activate(i);
   }
   if (smoothing) smoothing->update(groupbit);
-  // the divergence feeds only the wall heating of the next step
-  if (set.law.heat) update_divergence();
+  // the switch reads the last force's divergence, before it is replaced;
+  // the divergence feeds the wall heating of the next step and the switch
+  if (vswitch) vswitch->update(groupbit, update->dt);
+  if (set.law.heat || (vswitch && vswitch->switch_on())) update_divergence();
   check_state();
 }
 

@@ -72,6 +72,7 @@ class FixMagiLeapfrog : public Fix {
   MagiStepControl step;                           // the time step and the end time
   std::unique_ptr<class MagiActivity> activity;    // null: activity off
   std::unique_ptr<class MagiSmoothing> smoothing;  // null: fixed h
+  std::unique_ptr<class MagiViscositySwitch> vswitch;    // null: no viscosity switch or limiter
   class PairMagi *pair;
   class FixMagiMirror *mirror;
   class AtomVecMagi *avec;

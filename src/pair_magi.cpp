@@ -195,7 +195,13 @@ double PairMagi::init_one(int i, int j)
 // doubles per atom of the state forward communication
 int PairMagi::forward_size() const
 {
-  return 4 + (material->count_strength() ? 6 : 0) + (set.wallheat ? 1 : 0) + (variable_h() ? 1 : 0);
+  return 4 + (material->count_strength() ? 6 : 0) + (set.wallheat ? 1 : 0) + (variable_h() ? 1 : 0) +
+      (visc_switch() ? 1 : 0) + (balsara() ? 1 : 0);
+}
+
+bool PairMagi::gradient_on() const
+{
+  return material->count_strength() > 0 || set.visc_form() == VISC_BALSARA;
 }
 
 // doubles per atom of the reverse communications: the velocity gradient
@@ -203,7 +209,7 @@ int PairMagi::forward_size() const
 int PairMagi::reverse_size() const
 {
   // at least 1: the neighbor count of the setup check
-  return std::max(material->count_strength() ? 9 : 0, 1);
+  return std::max(gradient_on() ? 9 : 0, 1);
 }
 
 /* ----------------------------------------------------------------------
@@ -273,7 +279,8 @@ void PairMagi::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
 
-  // ghosts get the fields that changed since borders (rho, e, p, c, [S], [divv])
+  // ghosts get the fields that changed since borders (rho, e, p, c, [S],
+  // [divv], [h], [alpha], [balsara])
   comm_stage = COMM_STATE;
   comm->forward_comm(this);
 
@@ -290,139 +297,11 @@ void PairMagi::compute(int eflag, int vflag)
 
   eval_dispatch();
 
-  if (material->count_strength() && force->newton_pair) {
+  if (gradient_on() && force->newton_pair) {
     comm_stage = COMM_STATE;
     comm->reverse_comm(this);
   }
   if (vflag_fdotr) virial_fdotr_compute();
-}
-
-/* ---------------------------------------------------------------------- */
-
-void PairMagi::eval_dispatch()
-{
-  const int n = force->newton_pair ? 1 : 0;
-  const int m = mirror.empty() ? 0 : 1;
-  // 2: the stress path with the artificial stress (also for a scene without
-  // strength: its tensile pressure clumps particles too)
-  const int s = set.terms.astress_eps > 0.0 ? 2 : (material->count_strength() ? 1 : 0);
-  // 3 x 2 x (2 x 3 + 2) x 2 x 2 instantiations (conduction: gases, S = 0):
-  // every switch is decided once per call, so unused physics costs nothing
-#define MAGI_EVAL(D, V, H, S, N, M) \
-  if (set.density == D && set.viscosity == V && set.heat_terms() == H && s == S && n == N && m == M) \
-    return eval<D, V, H, S, N, M>();
-#define MAGI_EVAL_NM(D, V, H, S) \
-  MAGI_EVAL(D, V, H, S, 0, 0) MAGI_EVAL(D, V, H, S, 0, 1) MAGI_EVAL(D, V, H, S, 1, 0) MAGI_EVAL(D, V, H, S, 1, 1)
-#define MAGI_EVAL_S(D, V, H) MAGI_EVAL_NM(D, V, H, 0) MAGI_EVAL_NM(D, V, H, 1) MAGI_EVAL_NM(D, V, H, 2)
-#define MAGI_EVAL_H(D, V) \
-  MAGI_EVAL_S(D, V, 0) MAGI_EVAL_S(D, V, 1) MAGI_EVAL_NM(D, V, 2, 0) MAGI_EVAL_NM(D, V, 3, 0)
-#define MAGI_EVAL_V(D) MAGI_EVAL_H(D, 0) MAGI_EVAL_H(D, 1)
-  MAGI_EVAL_V(CONTINUITY)
-  MAGI_EVAL_V(CONTINUITY_VOLUME)
-  MAGI_EVAL_V(SUMMATION)
-#undef MAGI_EVAL_V
-#undef MAGI_EVAL_H
-#undef MAGI_EVAL_S
-#undef MAGI_EVAL_NM
-#undef MAGI_EVAL
-  error->all(FLERR, "pair_style magi: internal error, no kernel for this combination of options");
-}
-
-/* ----------------------------------------------------------------------
-   the force evaluation: one pass over the half neighbor list
-------------------------------------------------------------------------- */
-
-template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR>
-void PairMagi::eval()
-{
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  const PairTerms &pt = set.terms;
-  const double reach = mirror_reach(), s2 = kernel.support() * kernel.support();
-  // activity: a pair of two atoms outside the updated set is skipped (both
-  // at rest, zero stress, P = 0, away from moving images: exactly zero)
-  const double *upd = selection ? selection->updated() : nullptr;
-  const bool own = selection && selection->own_lists();
-  bigint ncomp = 0, nskip = 0;
-
-  // with own lists only the atoms they hold are read or written (the rest
-  // of the records is stale and never looked at); else every atom
-  const int nacc = NEWTON ? nall : nlocal;
-  const int ntouch = own ? static_cast<int>(selection->touched().size()) : nall;
-  const int *touch = own ? selection->touched().data() : nullptr;
-  records.prepare<HEAT, STRENGTH>(pt, *material, upd, ntouch, touch, nacc);
-  double **work = records.work, **accum = records.accum, **astress = records.astress;
-  const int nacc_cols = MagiPairRecords::columns(STRENGTH);
-
-  MagiHalfList hl;
-  if (own)
-    hl = selection->lists();
-  else
-    hl = {list->inum, list->ilist, list->numneigh, list->firstneigh};
-  double img[rec::SIZE], cimg[acc::SIZE], discard[acc::SIZE], asimg[asr::SIZE];
-  if (MIRROR) image_fn[0] = image_fn[1] = image_fn[2] = 0.0;
-
-  for (int ii = 0; ii < hl.inum; ii++) {
-    const int i = hl.ilist[ii];
-    const double *wi = work[i];
-    double ci[acc::SIZE] = {0.0};
-    const int maski = MIRROR ? mirror.mask(wi + rec::X, reach) : 0;
-    const int *jlist = hl.firstneigh[i];
-    const int jnum = hl.numneigh[i];
-    // activity: a neighbor pair of two atoms outside the updated set is
-    // skipped on one flag (a compact array) before anything of j is read
-    const bool ui = !upd || upd[i] != 0.0;
-    const double *asi = STRENGTH == 2 ? astress[i] : nullptr;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!ui && upd[j] == 0.0) {
-        nskip++;
-        continue;
-      }
-      ncomp++;
-      const double *wj = work[j];
-      const double dx = wi[rec::X] - wj[rec::X], dy = wi[rec::X + 1] - wj[rec::X + 1],
-                   dz = wi[rec::X + 2] - wj[rec::X + 2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double hij = 0.5 * (wi[rec::H] + wj[rec::H]);
-      // the kernel's support; images are never closer than the particle itself
-      if (rsq >= s2 * hij * hij) continue;
-      double *cj = (NEWTON || j < nlocal) ? accum[j] : discard;
-      const double *asj = STRENGTH == 2 ? astress[j] : nullptr;
-      sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, wj, rsq, hij, ci, cj, asi, asj);
-      if (MIRROR) {
-        const int common = maski & mirror.mask(wj + rec::X, reach);
-        for (int P = common; P; P = (P - 1) & common) {
-          const double d2 = mirror.image_distsq(wi + rec::X, wj + rec::X, P);
-          if (d2 >= s2 * hij * hij) continue;
-          mirror.reflect_record<STRENGTH>(wj, P, img);
-          if (STRENGTH == 2) mirror.reflect_astress(asj, P, asimg);
-          for (int k = 0; k < acc::SIZE; k++) cimg[k] = 0.0;
-          const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
-          // j feels i's image as i feels j's image, reflected
-          sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, hij, ci, cimg, asi, asimg);
-          mirror.add_reflected<STRENGTH>(cimg, P, cj);
-          const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
-          mirror.tally(P, fi, cj == discard ? nullptr : cimg + acc::F, image_fn);
-        }
-      }
-    }
-    if (MIRROR && wi[rec::ACT] != 0.0)
-      for (int P = maski; P; P = (P - 1) & maski) {
-        const double d2 = mirror.image_distsq(wi + rec::X, wi + rec::X, P);
-        if (d2 >= s2 * wi[rec::H] * wi[rec::H]) continue;
-        mirror.reflect_record<STRENGTH>(wi, P, img);
-        if (STRENGTH == 2) mirror.reflect_astress(asi, P, asimg);
-        const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
-        sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, wi[rec::H], ci, discard, asi, asimg);
-        const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
-        mirror.tally(P, fi, nullptr, image_fn);
-      }
-    double *acci = accum[i];
-    for (int k = 0; k < nacc_cols; k++) acci[k] += ci[k];
-  }
-  npair_computed += ncomp;
-  npair_skipped += nskip;
-  records.scatter<STRENGTH>(ntouch, touch, nacc);
 }
 
 /* ----------------------------------------------------------------------
@@ -486,6 +365,7 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
 int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
   const bool strength = material->count_strength() > 0;
+  const bool sw = visc_switch() != 0, bal = balsara();
   int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
@@ -497,6 +377,8 @@ int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
       for (int c = 0; c < 6; c++) buf[m++] = avec->s[j][c];
     if (set.wallheat) buf[m++] = avec->divv[j];
     if (set.smoothing) buf[m++] = avec->h[j];
+    if (sw) buf[m++] = avec->alpha[j];
+    if (bal) buf[m++] = avec->balsara[j];
   }
   return m;
 }
@@ -504,6 +386,7 @@ int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
 void PairMagi::unpack_forward_comm(int n, int first, double *buf)
 {
   const bool strength = material->count_strength() > 0;
+  const bool sw = visc_switch() != 0, bal = balsara();
   int m = 0;
   for (int i = first; i < first + n; i++) {
     avec->rho[i] = buf[m++];
@@ -514,6 +397,8 @@ void PairMagi::unpack_forward_comm(int n, int first, double *buf)
       for (int c = 0; c < 6; c++) avec->s[i][c] = buf[m++];
     if (set.wallheat) avec->divv[i] = buf[m++];
     if (set.smoothing) avec->h[i] = buf[m++];
+    if (sw) avec->alpha[i] = buf[m++];
+    if (bal) avec->balsara[i] = buf[m++];
   }
 }
 
@@ -576,6 +461,8 @@ void PairMagi::read_restart(FILE *fp)
   material->read_restart(fp);
   planes_read = magi_read_planes(lmp, fp);
   hcap = magi_read_h_bounds(lmp, fp, set.legacy_restart);
+  // the atoms of a file from before the switch have no alpha, balsara
+  if (auto *av = dynamic_cast<AtomVecMagi *>(atom->avec)) av->restart_without_switch = set.restart_without_switch;
 }
 
 /* ---------------------------------------------------------------------- */

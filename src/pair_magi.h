@@ -57,6 +57,10 @@ class PairMagi : public Pair {
   // alpha and beta of the viscosity, 0 when it is off
   double visc_alpha() const { return set.viscosity ? set.terms.alpha : 0.0; }
   double visc_beta() const { return set.viscosity ? set.terms.beta : 0.0; }
+  // the per-particle viscosity options (the switch, the Balsara limiter)
+  int visc_switch() const { return set.viscosity ? set.visc_switch : 0; }
+  bool balsara() const { return set.viscosity && set.balsara; }
+  const magi::ViscositySwitch &switch_params() const { return set.vswitch; }
   WallHeating wall_heating() const
   {
     return {set.wallheat != 0, set.terms.g1, set.terms.g2, set.terms.eps_heat};
@@ -115,7 +119,10 @@ class PairMagi : public Pair {
   void allocate();
   template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR> void eval();
   template <int NEWTON, int MIRROR> void sum_density();
-  void eval_dispatch();
+  void eval_dispatch();             // pair_magi_eval.cpp
+  void eval_dispatch_particle();    // pair_magi_eval_particle.cpp
+  // the velocity gradient is accumulated (strength, the Balsara limiter)
+  bool gradient_on() const;
   int forward_size() const;
   int reverse_size() const;
   void count_neighbors();

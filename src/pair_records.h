@@ -37,24 +37,29 @@ class MagiPairRecords : protected Pointers {
   // Fill the records of the atoms touch[0..ntouch) (touch null: atoms
   // 0..ntouch), and zero the accumulators of those below nacc (touch
   // ascends: ghosts last). upd: the updated set (null: every atom).
-  template <int HEAT, int STRENGTH>
+  // VISC >= VISC_PARTICLE: alpha (the switch's, null: none) over
+  // alpha_max and the Balsara factors (null: none) go in the records.
+  template <int VISC, int HEAT, int STRENGTH>
   void prepare(const magi::PairTerms &t, const MagiMaterials &mat, const double *upd, int ntouch,
-               const int *touch, int nacc)
+               const int *touch, int nacc, const double *alpha = nullptr, const double *bal = nullptr)
   {
     grow(STRENGTH == 2);
     auto avec = static_cast<AtomVecMagi *>(atom->avec);
     double **x = atom->x, **v = atom->v, **s = avec->s;
     const double *rmass = atom->rmass, *rho = avec->rho, *p = avec->p, *cs = avec->cs, *e = avec->e;
     const double *h = avec->h, *divv = avec->divv;
+    const double ialpha = t.alpha > 0.0 ? 1.0 / t.alpha : 0.0;
     for (int k = 0; k < ntouch; k++) {
       const int i = touch ? touch[k] : k;
       magi::fill_record<HEAT, STRENGTH>(t, work[i], x[i], v[i], rmass[i], rho[i], p[i], cs[i], e[i], h[i],
                                         divv[i], STRENGTH ? s[i] : nullptr, upd ? upd[i] : 1.0);
+      if (VISC >= magi::VISC_PARTICLE)
+        magi::fill_viscosity(work[i], alpha ? alpha[i] * ialpha : 1.0, bal ? bal[i] : 1.0);
       if (STRENGTH == 2)
         magi::fill_astress(t, astress[i], s[i], p[i], rho[i], rmass[i], mat.reference_density(atom->type[i]),
                            h[i], avec->eta[i]);
     }
-    const int ncols = columns(STRENGTH);
+    const int ncols = columns(STRENGTH || VISC == magi::VISC_BALSARA);
     for (int k = 0; k < ntouch; k++) {
       const int i = touch ? touch[k] : k;
       if (i >= nacc) break;
@@ -63,8 +68,9 @@ class MagiPairRecords : protected Pointers {
   }
 
   // Add the accumulators of the atoms touched below nacc to the force,
-  // density and energy rates and the velocity gradient.
-  template <int STRENGTH> void scatter(int ntouch, const int *touch, int nacc)
+  // density and energy rates and the velocity gradient (GRAD: accumulated,
+  // with strength or the Balsara limiter).
+  template <int GRAD> void scatter(int ntouch, const int *touch, int nacc)
   {
     auto avec = static_cast<AtomVecMagi *>(atom->avec);
     double **f = atom->f, **vgrad = avec->vgrad;
@@ -76,13 +82,13 @@ class MagiPairRecords : protected Pointers {
       for (int c = 0; c < 3; c++) f[i][c] += a[magi::acc::F + c];
       drho[i] += a[magi::acc::DRHO];
       de[i] += a[magi::acc::DE];
-      if (STRENGTH)
+      if (GRAD)
         for (int c = 0; c < 9; c++) vgrad[i][c] += a[magi::acc::L + c];
     }
   }
 
-  // accumulator columns in use: the velocity gradient only with strength
-  static constexpr int columns(int strength) { return strength ? magi::acc::L + 9 : magi::acc::L; }
+  // accumulator columns in use: the velocity gradient only where accumulated
+  static constexpr int columns(int grad) { return grad ? magi::acc::L + 9 : magi::acc::L; }
 
   double memory_usage() const
   {

@@ -14,10 +14,12 @@
 using namespace LAMMPS_NS;
 using namespace magi;
 
-// first word of the restart settings: this layout (with the conduction),
-// the one before it (the smoothing length, no conduction: read as off), and
+// first word of the restart settings: this layout (with the viscosity
+// switch), the one before it (conduction, no switch: read as off), the one
+// before that (the smoothing length, no conduction: read as off), and
 // the one before that (wall heating, no smoothing: read as fixed h)
-static constexpr int RESTART_TAG = 0x4d414734;
+static constexpr int RESTART_TAG = 0x4d414735;
+static constexpr int RESTART_TAG_NO_SWITCH = 0x4d414734;
 static constexpr int RESTART_TAG_NO_COND = 0x4d414733;
 static constexpr int RESTART_TAG_FIXED_H = 0x4d414732;
 // the kernel's share of the restart's kernel dimension word
@@ -26,7 +28,7 @@ static constexpr int KERNEL_CODE = 16;
 // the conductivity up to it (docs/pair_magi.md)
 static constexpr double COND_ALPHA_MAX = 2.0;
 // the restart settings' numbers of ints and doubles
-static constexpr int NI = 10, ND = 9;
+static constexpr int NI = 13, ND = 11;
 
 /* ---------------------------------------------------------------------- */
 
@@ -46,6 +48,11 @@ void MagiPairSettings::reset()
   terms.alpha = 0.5;
   terms.beta = 1.0;
   terms.eps_visc = 0.1;
+  terms.beta_scaled = 1.0;
+  visc_switch = SWITCH_OFF;
+  balsara = 0;
+  vswitch = magi::ViscositySwitch();
+  vswitch.alpha_max = terms.alpha;
   terms.g1 = 0.5;
   terms.g2 = 1.0;
   terms.eps_heat = 0.1;
@@ -59,7 +66,8 @@ void MagiPairSettings::reset()
 
 /* ----------------------------------------------------------------------
    pair_style magi [density continuity|continuity/volume|summation]
-                   [viscosity alpha beta eps | viscosity off]
+                   [viscosity alpha beta eps [switch morris|cullen|off] [min A] [decay L]
+                              [beta scaled|fixed] [balsara yes|no] | viscosity off]
                    [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic|quintic|wendland/c2|wendland/c4]
                    [conduction price [alpha A] [signal pressure|velocity|both] | conduction off]
                    [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
@@ -109,6 +117,7 @@ void MagiPairSettings::parse(int narg, char **arg)
       if (terms.eps_visc <= 0.0)
         error->all(FLERR, "pair_style magi viscosity eps = {} must be > 0", terms.eps_visc);
       iarg += 4;
+      iarg = parse_viscosity_options(narg, arg, iarg);
     } else if (key == "wallheat") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi wallheat", error);
       if (strcmp(arg[iarg + 1], "off") == 0) {
@@ -165,6 +174,8 @@ void MagiPairSettings::parse(int narg, char **arg)
       }
       terms.cond_wp = cond_signal == SIGNAL_VELOCITY ? 0.0 : 1.0;
       terms.cond_wv = cond_signal == SIGNAL_PRESSURE ? 0.0 : 1.0;
+    } else if (key == "switch" || key == "balsara" || key == "min" || key == "decay") {
+      error->all(FLERR, "pair_style magi: {} is an option of viscosity: viscosity alpha beta eps {} ...", key, key);
     } else if (key == "alpha" || key == "signal") {
       error->all(FLERR, "pair_style magi: {} is an option of conduction price: conduction price {} ...", key, key);
     } else if (key == "dimension") {
@@ -253,6 +264,65 @@ void MagiPairSettings::parse(int narg, char **arg)
 }
 
 /* ----------------------------------------------------------------------
+   the options after viscosity alpha beta eps: switch morris|cullen|off,
+   min A, decay L, beta scaled|fixed (with a switch), balsara yes|no.
+   Returns the index of the first word after them.
+------------------------------------------------------------------------- */
+
+int MagiPairSettings::parse_viscosity_options(int narg, char **arg, int iarg)
+{
+  static const std::set<std::string> words = {"switch", "min", "decay", "beta", "balsara"};
+  std::set<std::string> opts;
+  bool switch_only = false;    // min, decay or beta given
+  while (iarg < narg && words.count(arg[iarg])) {
+    const std::string opt = arg[iarg];
+    if (!opts.insert(opt).second) error->all(FLERR, "pair_style magi: viscosity {} given twice", opt);
+    if (iarg + 2 > narg) error->all(FLERR, "pair_style magi viscosity {} needs a value", opt);
+    const std::string val = arg[iarg + 1];
+    if (opt == "switch") {
+      if (val == "morris")
+        visc_switch = SWITCH_MORRIS;
+      else if (val == "cullen")
+        visc_switch = SWITCH_CULLEN;
+      else if (val == "off")
+        visc_switch = SWITCH_OFF;
+      else
+        error->all(FLERR, "pair_style magi viscosity switch {} unknown; use morris, cullen or off", val);
+    } else if (opt == "balsara") {
+      if (val != "yes" && val != "no")
+        error->all(FLERR, "pair_style magi viscosity balsara {} unknown; use yes or no", val);
+      balsara = val == "yes" ? 1 : 0;
+    } else if (opt == "beta") {
+      if (val != "scaled" && val != "fixed")
+        error->all(FLERR, "pair_style magi viscosity beta {} unknown; use scaled or fixed", val);
+      terms.beta_scaled = val == "scaled" ? 1.0 : 0.0;
+      switch_only = true;
+    } else {
+      const double x = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (opt == "min") {
+        if (!(x >= 0.0) || !(x <= terms.alpha))
+          error->all(FLERR, "pair_style magi viscosity min = {} must be in [0, alpha = {}]", val, terms.alpha);
+        vswitch.alpha_min = x;
+      } else {
+        if (!(x > 0.0) || !std::isfinite(x))
+          error->all(FLERR, "pair_style magi viscosity decay = {} must be > 0 (Morris & Monaghan: 0.2)", val);
+        vswitch.decay = x;
+      }
+      switch_only = true;
+    }
+    iarg += 2;
+  }
+  if (switch_only && !visc_switch)
+    error->all(FLERR, "pair_style magi viscosity min, decay and beta are options of a switch: add switch morris or cullen");
+  vswitch.alpha_max = terms.alpha;
+  // the floor's default may not exceed the ceiling
+  if (visc_switch && !opts.count("min") && vswitch.alpha_min > terms.alpha) vswitch.alpha_min = terms.alpha;
+  if (visc_switch && !(terms.alpha > 0.0))
+    error->all(FLERR, "pair_style magi viscosity switch needs alpha (its alpha_max) > 0");
+  return iarg;
+}
+
+/* ----------------------------------------------------------------------
    Price's signal speed sqrt(|P_a - P_b|/rho) is a gas's: in a solid at
    rest the deviatoric stress balances pressure differences (sigma_nn =
    -P + S_nn is continuous across a loaded contact while P jumps), and the
@@ -289,9 +359,11 @@ void MagiPairSettings::write_restart(FILE *fp) const
   // kernel; files from before the kernel choice hold 0 or 1 there: cubic
   const int kcode = kernel_dim + KERNEL_CODE * static_cast<int>(kernel);
   const int ival[NI] = {RESTART_TAG, static_cast<int>(density), viscosity, kcode,   terms.astress_n,
-                        wallheat,    smoothing,                   hclamp,    conduction, cond_signal};
+                        wallheat,    smoothing,                   hclamp,    conduction, cond_signal,
+                        visc_switch, balsara,                     terms.beta_scaled != 0.0 ? 1 : 0};
   const double dval[ND] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps, terms.g1,
-                           terms.g2,    terms.eps_heat, eta,        terms.cond_alpha};
+                           terms.g2,    terms.eps_heat, eta,        terms.cond_alpha,  vswitch.alpha_min,
+                           vswitch.decay};
   fwrite(ival, sizeof(int), NI, fp);
   fwrite(dval, sizeof(double), ND, fp);
 }
@@ -299,18 +371,21 @@ void MagiPairSettings::write_restart(FILE *fp) const
 void MagiPairSettings::read_restart(FILE *fp)
 {
   // the older layouts' missing values: fixed h, no conduction
-  int ival[NI] = {0, 0, 0, 0, 0, 0, FIXED, 0, COND_OFF, SIGNAL_PRESSURE};
-  double dval[ND] = {0, 0, 0, 0, 0, 0, 0, 0, 1.0};
+  int ival[NI] = {0, 0, 0, 0, 0, 0, FIXED, 0, COND_OFF, SIGNAL_PRESSURE, SWITCH_OFF, 0, 1};
+  const magi::ViscositySwitch vdef;
+  double dval[ND] = {0, 0, 0, 0, 0, 0, 0, 0, 1.0, vdef.alpha_min, vdef.decay};
   if (comm->me == 0) utils::sfread(FLERR, ival, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(ival, 1, MPI_INT, 0, world);
-  if (ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_NO_COND && ival[0] != RESTART_TAG_FIXED_H)
+  if (ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_NO_SWITCH && ival[0] != RESTART_TAG_NO_COND &&
+      ival[0] != RESTART_TAG_FIXED_H)
     error->all(FLERR,
                "pair_style magi: the restart file's pair settings are of an older MAGI-SPH (wall "
                "heating was a fix magi/leapfrog keyword); re-run from the input script");
   // a file of the layout before the smoothing length: fixed h
   legacy_restart = ival[0] == RESTART_TAG_FIXED_H;
-  const int ni = legacy_restart ? 6 : (ival[0] == RESTART_TAG_NO_COND ? 8 : NI);
-  const int nd = legacy_restart ? 7 : (ival[0] == RESTART_TAG_NO_COND ? 8 : ND);
+  restart_without_switch = ival[0] != RESTART_TAG;
+  const int ni = legacy_restart ? 6 : (ival[0] == RESTART_TAG_NO_COND ? 8 : (restart_without_switch ? 10 : NI));
+  const int nd = legacy_restart ? 7 : (ival[0] == RESTART_TAG_NO_COND ? 8 : (restart_without_switch ? 9 : ND));
   if (comm->me == 0) {
     utils::sfread(FLERR, ival + 1, sizeof(int), ni - 1, fp, nullptr, error);
     utils::sfread(FLERR, dval, sizeof(double), nd, fp, nullptr, error);
@@ -343,6 +418,12 @@ void MagiPairSettings::read_restart(FILE *fp)
   terms.cond_alpha = dval[8];
   terms.cond_wp = cond_signal == SIGNAL_VELOCITY ? 0.0 : 1.0;
   terms.cond_wv = cond_signal == SIGNAL_PRESSURE ? 0.0 : 1.0;
+  visc_switch = ival[10];
+  balsara = ival[11];
+  terms.beta_scaled = ival[12] ? 1.0 : 0.0;
+  vswitch.alpha_min = dval[9];
+  vswitch.decay = dval[10];
+  vswitch.alpha_max = terms.alpha;
 }
 
 std::string MagiPairSettings::describe(int dimension) const
@@ -353,6 +434,12 @@ std::string MagiPairSettings::describe(int dimension) const
   std::string out = fmt::format("  kernel: {}, {}-d\n  density: {}\n", Kernel::description(kernel), dimension, dens);
   out += viscosity ? fmt::format("  viscosity: alpha {} beta {} eps {}\n", terms.alpha, terms.beta, terms.eps_visc)
                    : std::string("  viscosity: off\n");
+  // (no switch, no limiter: no line, the account is as it was)
+  if (viscosity && visc_switch)
+    out += fmt::format("  viscosity switch: {}, alpha in [{}, {}], decay {}, beta {}\n",
+                       visc_switch == SWITCH_MORRIS ? "morris (Morris & Monaghan 1997)" : "cullen (Cullen & Dehnen 2010)",
+                       vswitch.alpha_min, vswitch.alpha_max, vswitch.decay, terms.beta_scaled != 0.0 ? "scaled" : "fixed");
+  if (viscosity && balsara) out += "  viscosity limiter: balsara (Balsara 1995)\n";
   out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", terms.g1, terms.g2, terms.eps_heat)
                   : std::string("  wall heating: off\n");
   // (off: no line, the account of runs without it is as it was)

@@ -12,6 +12,7 @@
 #include "pointers.h"
 
 #include "physics/sph_pair.h"
+#include "physics/viscosity_switch.h"
 
 #include <cstdio>
 #include <string>
@@ -31,6 +32,16 @@ class MagiPairSettings : protected Pointers {
   enum { COND_OFF = 0, COND_PRICE = 1 };
   enum { SIGNAL_PRESSURE = 0, SIGNAL_VELOCITY = 1, SIGNAL_BOTH = 2 };
   int conduction, cond_signal;
+  // the viscosity's per-particle options (physics/viscosity_switch.h): a
+  // time-dependent alpha (off, Morris & Monaghan, Cullen & Dehnen) with its
+  // floor and decay (vswitch.alpha_max = terms.alpha), and the Balsara
+  // limiter; terms.beta_scaled says how beta follows alpha
+  enum { SWITCH_OFF = 0, SWITCH_MORRIS = 1, SWITCH_CULLEN = 2 };
+  int visc_switch, balsara;
+  magi::ViscositySwitch vswitch;
+  // the restart file read was written before the switch (its per-atom
+  // data have no alpha)
+  bool restart_without_switch = false;
   // smoothing length: fixed (h as set) or density (h = eta (m/rho)^(1/d),
   // physics/smoothing.h); eta 0 = initial (each atom's from its h at the
   // first run); at a bound hmin/hmax: stop with an error or clamp
@@ -43,10 +54,20 @@ class MagiPairSettings : protected Pointers {
   bool legacy_restart = false;
   magi::PairTerms terms;    // the constants (terms.kernel: set by the pair)
 
+  // the options that follow viscosity alpha beta eps (from arg[iarg]);
+  // returns the index after them
+  int parse_viscosity_options(int narg, char **arg, int iarg);
   // the defaults (the report's viscosity, nothing else)
   void reset();
   // the words after pair_style magi; every setting not given is its default
   void parse(int narg, char **arg);
+  // the template flag VISC of the pair loop (magi::ViscosityForm)
+  int visc_form() const
+  {
+    if (!viscosity) return magi::VISC_OFF;
+    if (balsara) return magi::VISC_BALSARA;
+    return visc_switch ? magi::VISC_PARTICLE : magi::VISC_CONST;
+  }
   // the heat terms on, the template flag HEAT of the pair loop (magi::HeatTerms bits)
   int heat_terms() const
   {

@@ -39,12 +39,16 @@ enum DensityForm { CONTINUITY = 0, CONTINUITY_VOLUME = 1, SUMMATION = 2 };
 // line 1: x, h, v, m (every neighbor); line 2: P/rho^2, V = m/rho,
 // S/rho^2 (every neighbor, S only with strength); line 3: rho and c
 // (viscosity, only for approaching pairs), 1/h (read for a only), e and xi
-// (heat), the updated-set flag, 1/rho, P (conduction).
+// (heat), the updated-set flag, 1/rho, P (conduction); line 4 (read only
+// with per-particle viscosity, VISC >= 2): alpha_i / alpha_max of the
+// switch and the Balsara factor f_i (each 1 when its option is off).
 namespace rec {
-  enum { X = 0, H = 3, V = 4, M = 7, PR2 = 8, VOL = 9, T = 10, RHO = 16, C, IH, E, XI, ACT, IRHO, P, SIZE = 24 };
+  enum { X = 0, H = 3, V = 4, M = 7, PR2 = 8, VOL = 9, T = 10, RHO = 16, C, IH, E, XI, ACT, IRHO, P, ALPHA, BAL,
+         SIZE = 32 };
 }
 // What the pair terms add to a particle: force, density rate, energy rate,
-// velocity gradient (9, row major).
+// velocity gradient (9, row major; with strength, or with the Balsara
+// limiter, VISC == VISC_BALSARA).
 namespace acc {
   enum { F = 0, DRHO = 3, DE, L, SIZE = 16 };
 }
@@ -54,6 +58,12 @@ namespace asr {
   enum { DP = 6, IWDP, ON, SIZE = 10 };
 }
 
+// The viscosity of a run, the template flag VISC of sph_pair: off, the
+// report's constant alpha and beta, per-particle coefficients (a switch,
+// physics/viscosity_switch.h: the records' ALPHA and BAL), and the same
+// with the velocity gradient accumulated for the Balsara factor.
+enum ViscosityForm { VISC_OFF = 0, VISC_CONST = 1, VISC_PARTICLE = 2, VISC_BALSARA = 3 };
+
 // The heat terms of a run, the template flag HEAT of fill_record and
 // sph_pair: a sum of these bits.
 enum HeatTerms { HEAT_WALL = 1, HEAT_CONDUCTION = 2 };
@@ -61,7 +71,8 @@ enum HeatTerms { HEAT_WALL = 1, HEAT_CONDUCTION = 2 };
 // The run's constants of the pair terms.
 struct PairTerms {
   const Kernel *kernel;
-  double alpha, beta, eps_visc;    // viscosity, eqs. 25-27
+  double alpha, beta, eps_visc;    // viscosity, eqs. 25-27 (alpha: alpha_max with a switch)
+  double beta_scaled = 1.0;        //   per-particle: 1 beta_ij = beta alpha_ij/alpha_max, 0 beta fixed
   double g1, g2, eps_heat;         // wall heating, eqs. 28-30
   double cond_alpha = 0.0;         // conduction (Price 2008): alpha_u
   double cond_wp = 1.0, cond_wv = 0.0;    //   the weights of its signal's pressure and velocity parts
@@ -107,6 +118,15 @@ MAGI_HOT_INLINE void fill_record(const PairTerms &t, double *w, const double *x,
     for (int k = 0; k < 6; k++) w[rec::T + k] = s[k] * ir * ir;
 }
 
+// The per-particle viscosity slots of a record (VISC >= 2): the switch's
+// alpha_i over alpha_max (1 without a switch) and the Balsara factor f_i
+// (1 without the limiter).
+inline void fill_viscosity(double *w, double alpha_rel, double balsara)
+{
+  w[rec::ALPHA] = alpha_rel;
+  w[rec::BAL] = balsara;
+}
+
 // Fill the artificial-stress record as of a particle: R from its stress
 // (physics/artificial_stress.h), its spacing dp and 1/W(dp, h). Fixed h:
 // dp = (m/rho0)^(1/d) (rho0 of its EOS; the current density if the EOS has
@@ -132,7 +152,8 @@ inline void fill_astress(const PairTerms &t, double *as, const double *s, double
 // pair's smoothing length hij: adds to ca (on a) and cb (on b). ra, rb: the
 // artificial-stress records (STRENGTH == 2 only). STRENGTH: 0 no deviatoric
 // stress, 1 with it, 2 with it and the artificial stress. HEAT: the heat
-// terms on (HeatTerms bits: wall heating, conduction). The force on b is
+// terms on (HeatTerms bits: wall heating, conduction). VISC: ViscosityForm.
+// The force on b is
 // minus the force on a; the energy rates balance the work of the force
 // (conservation to round-off, tests/cpp/test_sph_pair.cpp).
 template <int DENS, int VISC, int HEAT, int STRENGTH>
@@ -162,9 +183,18 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
   }
 
   double visc = 0.0;
-  if (VISC)
+  if (VISC == VISC_CONST)
     visc = monaghan_pi(vdotr, rsq, hij, 0.5 * (a[rec::C] + b[rec::C]), 0.5 * (a[rec::RHO] + b[rec::RHO]),
                        t.alpha, t.beta, t.eps_visc);
+  if (VISC >= VISC_PARTICLE && vdotr < 0.0) {
+    // per-particle coefficients: alpha_ij = alpha_max (A_i + A_j)/2, beta
+    // scaled alike (Morris & Monaghan's beta/alpha fixed) or fixed, the
+    // Balsara factors (f_i + f_j)/2 on the whole term (docs/pair_magi.md)
+    const double abar = 0.5 * (a[rec::ALPHA] + b[rec::ALPHA]);
+    const double fbar = 0.5 * (a[rec::BAL] + b[rec::BAL]);
+    visc = fbar * monaghan_pi(vdotr, rsq, hij, 0.5 * (a[rec::C] + b[rec::C]), 0.5 * (a[rec::RHO] + b[rec::RHO]),
+                              t.alpha * abar, t.beta * (1.0 + t.beta_scaled * (abar - 1.0)), t.eps_visc);
+  }
 
   // momentum, eq. (20):
   // f_a = -m_a m_b [(P_a/rho_a^2 + P_b/rho_b^2 + Pi) g - (S_a/rho_a^2 + S_b/rho_b^2) g]
@@ -180,6 +210,20 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
   const double mm = ma * mb;
   double fa[3] = {-mm * iso * g[0], -mm * iso * g[1], -mm * iso * g[2]};
   double wa = pa * vdotg, wb = pb * vdotg;    // work terms of eq. (21)
+  // dv (x) g serves the work terms S : (dv (x) g) and the velocity
+  // gradient L^ab = sum V_j (v_j - v_i)^a grad^b W_ij (eq. 36), which the
+  // stress rate and the Balsara factor read
+  constexpr bool GRAD = STRENGTH || VISC == VISC_BALSARA;
+  double dvg[9];
+  if (GRAD) {
+    for (int aa = 0; aa < 3; aa++)
+      for (int bb = 0; bb < 3; bb++) dvg[3 * aa + bb] = dv[aa] * g[bb];
+    const double va = a[rec::VOL], vb = b[rec::VOL];
+    for (int k = 0; k < 9; k++) {
+      ca[acc::L + k] -= vb * dvg[k];
+      cb[acc::L + k] -= va * dvg[k];
+    }
+  }
   if (STRENGTH) {
     // (S_a/rho_a^2 + S_b/rho_b^2) g for the force
     double tsum[6], tg[3];
@@ -191,20 +235,10 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
     }
     tdot(tsum, g, tg);
     for (int k = 0; k < 3; k++) fa[k] += mm * tg[k];
-    // dv (x) g serves the work terms S : (dv (x) g) and the velocity
-    // gradient L^ab = sum V_j (v_j - v_i)^a grad^b W_ij (eq. 36)
-    double dvg[9];
-    for (int aa = 0; aa < 3; aa++)
-      for (int bb = 0; bb < 3; bb++) dvg[3 * aa + bb] = dv[aa] * g[bb];
     const double *ta = taq, *tb = tbq;
     const double sxy = dvg[1] + dvg[3], sxz = dvg[2] + dvg[6], syz = dvg[5] + dvg[7];
     wa -= ta[0] * dvg[0] + ta[1] * dvg[4] + ta[2] * dvg[8] + ta[3] * sxy + ta[4] * sxz + ta[5] * syz;
     wb -= tb[0] * dvg[0] + tb[1] * dvg[4] + tb[2] * dvg[8] + tb[3] * sxy + tb[4] * sxz + tb[5] * syz;
-    const double va = a[rec::VOL], vb = b[rec::VOL];
-    for (int k = 0; k < 9; k++) {
-      ca[acc::L + k] -= vb * dvg[k];
-      cb[acc::L + k] -= va * dvg[k];
-    }
     if (STRENGTH == 2 && ra[asr::ON] + rb[asr::ON] > 0.0) {
       // artificial stress (Gray, Monaghan and Swift 2001, eq. 4.10): the
       // pair's R_a + R_b weighted by f^n, f = W(r)/W(dp), repels particles

@@ -50,7 +50,10 @@ inline double morris_monaghan(const ViscositySwitch &p, double alpha, double div
   const double rate = p.decay * c / h;    // 1/tau
   const double k = rate + s;
   if (!(k > 0.0)) return alpha;           // c = 0 and no compression: nothing changes
-  const double eq = (p.alpha_min * rate + s * p.alpha_max) / k;
+  // alpha_eq written as alpha_min plus the source's share: without
+  // compression it is alpha_min exactly, and an atom at rest at the floor
+  // stays there bit for bit (activity flags, threshold 0)
+  const double eq = s > 0.0 ? p.alpha_min + s * (p.alpha_max - p.alpha_min) / k : p.alpha_min;
   return eq + (alpha - eq) * std::exp(-k * dt);
 }
 
@@ -72,6 +75,20 @@ inline double cullen_dehnen(const ViscositySwitch &p, double alpha, double ddivv
   if (loc >= alpha) return loc;
   const double rate = p.decay * c / h;
   return loc + (alpha - loc) * std::exp(-rate * dt);
+}
+
+// The source of the switch, for output: Morris & Monaghan's
+// max(-div v, 0) (alpha_max - alpha) (1/time), Cullen & Dehnen's alpha_loc.
+inline double morris_monaghan_source(const ViscositySwitch &p, double alpha, double divv)
+{
+  return (divv < 0.0 ? -divv : 0.0) * (p.alpha_max - alpha);
+}
+inline double cullen_dehnen_source(const ViscositySwitch &p, double ddivv_dt, double h, double c)
+{
+  const double a = ddivv_dt < 0.0 ? -ddivv_dt : 0.0;
+  const double h2a = h * h * a;
+  const double den = c * c + h2a;
+  return den > 0.0 ? p.alpha_max * h2a / den : 0.0;
 }
 
 // Balsara (1995, J. Comput. Phys. 121, 357) limiter:

@@ -1,0 +1,138 @@
+/* -*- c++ -*- ----------------------------------------------------------
+   MAGI-SPH: the force evaluation of pair style magi, one pass over the
+   half neighbor list, as a template over the run's options (included by
+   pair_magi_eval.cpp and pair_magi_eval_particle.cpp, which instantiate
+   it: the constant and the per-particle viscosities compile apart).
+------------------------------------------------------------------------- */
+
+#ifndef LMP_PAIR_MAGI_EVAL_H
+#define LMP_PAIR_MAGI_EVAL_H
+
+#include "pair_magi.h"
+
+#include "atom.h"
+#include "atom_vec_magi.h"
+#include "error.h"
+#include "force.h"
+#include "magi_selection.h"
+#include "neigh_list.h"
+
+namespace LAMMPS_NS {
+
+using namespace magi;
+
+
+template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR>
+void PairMagi::eval()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const PairTerms &pt = set.terms;
+  const double reach = mirror_reach(), s2 = kernel.support() * kernel.support();
+  // activity: a pair of two atoms outside the updated set is skipped (both
+  // at rest, zero stress, P = 0, away from moving images: exactly zero)
+  const double *upd = selection ? selection->updated() : nullptr;
+  const bool own = selection && selection->own_lists();
+  bigint ncomp = 0, nskip = 0;
+
+  // with own lists only the atoms they hold are read or written (the rest
+  // of the records is stale and never looked at); else every atom
+  const int nacc = NEWTON ? nall : nlocal;
+  const int ntouch = own ? static_cast<int>(selection->touched().size()) : nall;
+  const int *touch = own ? selection->touched().data() : nullptr;
+  // per-particle viscosity: the switch's alpha and the Balsara factors
+  const double *alpha = VISC >= VISC_PARTICLE && set.visc_switch ? avec->alpha : nullptr;
+  const double *bal = VISC == VISC_BALSARA ? avec->balsara : nullptr;
+  records.prepare<VISC, HEAT, STRENGTH>(pt, *material, upd, ntouch, touch, nacc, alpha, bal);
+  double **work = records.work, **accum = records.accum, **astress = records.astress;
+  // the velocity gradient: with strength, or for the Balsara factor
+  constexpr int GRAD = STRENGTH || VISC == VISC_BALSARA;
+  const int nacc_cols = MagiPairRecords::columns(GRAD);
+
+  MagiHalfList hl;
+  if (own)
+    hl = selection->lists();
+  else
+    hl = {list->inum, list->ilist, list->numneigh, list->firstneigh};
+  double img[rec::SIZE], cimg[acc::SIZE], discard[acc::SIZE], asimg[asr::SIZE];
+  if (MIRROR) image_fn[0] = image_fn[1] = image_fn[2] = 0.0;
+
+  for (int ii = 0; ii < hl.inum; ii++) {
+    const int i = hl.ilist[ii];
+    const double *wi = work[i];
+    double ci[acc::SIZE] = {0.0};
+    const int maski = MIRROR ? mirror.mask(wi + rec::X, reach) : 0;
+    const int *jlist = hl.firstneigh[i];
+    const int jnum = hl.numneigh[i];
+    // activity: a neighbor pair of two atoms outside the updated set is
+    // skipped on one flag (a compact array) before anything of j is read
+    const bool ui = !upd || upd[i] != 0.0;
+    const double *asi = STRENGTH == 2 ? astress[i] : nullptr;
+    for (int jj = 0; jj < jnum; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!ui && upd[j] == 0.0) {
+        nskip++;
+        continue;
+      }
+      ncomp++;
+      const double *wj = work[j];
+      const double dx = wi[rec::X] - wj[rec::X], dy = wi[rec::X + 1] - wj[rec::X + 1],
+                   dz = wi[rec::X + 2] - wj[rec::X + 2];
+      const double rsq = dx * dx + dy * dy + dz * dz;
+      const double hij = 0.5 * (wi[rec::H] + wj[rec::H]);
+      // the kernel's support; images are never closer than the particle itself
+      if (rsq >= s2 * hij * hij) continue;
+      double *cj = (NEWTON || j < nlocal) ? accum[j] : discard;
+      const double *asj = STRENGTH == 2 ? astress[j] : nullptr;
+      sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, wj, rsq, hij, ci, cj, asi, asj);
+      if (MIRROR) {
+        const int common = maski & mirror.mask(wj + rec::X, reach);
+        for (int P = common; P; P = (P - 1) & common) {
+          const double d2 = mirror.image_distsq(wi + rec::X, wj + rec::X, P);
+          if (d2 >= s2 * hij * hij) continue;
+          mirror.reflect_record<STRENGTH>(wj, P, img);
+          if (STRENGTH == 2) mirror.reflect_astress(asj, P, asimg);
+          for (int k = 0; k < acc::SIZE; k++) cimg[k] = 0.0;
+          const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
+          // j feels i's image as i feels j's image, reflected
+          sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, hij, ci, cimg, asi, asimg);
+          mirror.add_reflected<GRAD>(cimg, P, cj);
+          const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
+          mirror.tally(P, fi, cj == discard ? nullptr : cimg + acc::F, image_fn);
+        }
+      }
+    }
+    if (MIRROR && wi[rec::ACT] != 0.0)
+      for (int P = maski; P; P = (P - 1) & maski) {
+        const double d2 = mirror.image_distsq(wi + rec::X, wi + rec::X, P);
+        if (d2 >= s2 * wi[rec::H] * wi[rec::H]) continue;
+        mirror.reflect_record<STRENGTH>(wi, P, img);
+        if (STRENGTH == 2) mirror.reflect_astress(asi, P, asimg);
+        const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
+        sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, wi[rec::H], ci, discard, asi, asimg);
+        const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
+        mirror.tally(P, fi, nullptr, image_fn);
+      }
+    double *acci = accum[i];
+    for (int k = 0; k < nacc_cols; k++) acci[k] += ci[k];
+  }
+  npair_computed += ncomp;
+  npair_skipped += nskip;
+  records.scatter<GRAD>(ntouch, touch, nacc);
+}
+
+}    // namespace LAMMPS_NS
+
+// the dispatch of one viscosity form V over the other options: 3 x (2 x 3 +
+// 2) x 2 x 2 instantiations (conduction: gases, S = 0); every switch is
+// decided once per call, so unused physics costs nothing
+#define MAGI_EVAL(D, V, H, S, N, M) \
+  if (set.density == D && v == V && set.heat_terms() == H && s == S && n == N && m == M) \
+    return eval<D, V, H, S, N, M>();
+#define MAGI_EVAL_NM(D, V, H, S) \
+  MAGI_EVAL(D, V, H, S, 0, 0) MAGI_EVAL(D, V, H, S, 0, 1) MAGI_EVAL(D, V, H, S, 1, 0) MAGI_EVAL(D, V, H, S, 1, 1)
+#define MAGI_EVAL_S(D, V, H) MAGI_EVAL_NM(D, V, H, 0) MAGI_EVAL_NM(D, V, H, 1) MAGI_EVAL_NM(D, V, H, 2)
+#define MAGI_EVAL_H(D, V) \
+  MAGI_EVAL_S(D, V, 0) MAGI_EVAL_S(D, V, 1) MAGI_EVAL_NM(D, V, 2, 0) MAGI_EVAL_NM(D, V, 3, 0)
+#define MAGI_EVAL_D(V) MAGI_EVAL_H(CONTINUITY, V) MAGI_EVAL_H(CONTINUITY_VOLUME, V) MAGI_EVAL_H(SUMMATION, V)
+
+#endif
