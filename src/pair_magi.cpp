@@ -5,7 +5,8 @@
    (eq. 19 or 24) or summation density (eq. 23), acceleration, specific
    energy rate and velocity gradient. The pair terms are physics/sph_pair.h,
    the mirror images physics/mirror.h, the materials material.h; this file
-   holds the settings, the neighbor loop and the communication.
+   holds the settings and the communication; the neighbor loop of the
+   force evaluation is pair_magi_eval.h.
 ------------------------------------------------------------------------- */
 
 #include "pair_magi.h"

@@ -16,7 +16,8 @@ import scenes
 from conftest import bits, lammps_error, run_lmp
 
 ALL_FIELDS = ["rho", "drho", "e", "de", "h", "eta", "s", "vhalf", "rhoh", "eh", "sh", "voff", "rhooff",
-              "eoff", "divvoff", "soff", "vgrad", "p", "cs", "epsp", "epspdot", "divv", "active"]
+              "eoff", "divvoff", "soff", "vgrad", "p", "cs", "epsp", "epspdot", "divv", "active",
+              "alpha", "alphaprev", "balsara", "balsaraprev", "alphasrc"]
 
 
 def assert_same(a: dict, b: dict, names) -> None:
