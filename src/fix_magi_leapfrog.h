@@ -73,6 +73,7 @@ class FixMagiLeapfrog : public Fix {
   std::unique_ptr<class MagiActivity> activity;    // null: activity off
   std::unique_ptr<class MagiSmoothing> smoothing;  // null: fixed h
   std::unique_ptr<class MagiEnergyGuard> guard;    // null: guard off
+  std::unique_ptr<class MagiViscositySwitch> vswitch;    // null: no viscosity switch or limiter
   class PairMagi *pair;
   class FixMagiMirror *mirror;
   class AtomVecMagi *avec;
