@@ -62,6 +62,7 @@ PairMagi::~PairMagi()
     memory->destroy(setflag);
     memory->destroy(cutsq);
   }
+  memory->destroy(rgrad);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -172,6 +173,7 @@ void PairMagi::init_style()
     int dim = 0;
     if (void *p = f->extract("magi/selection", dim)) selection = static_cast<MagiSelection *>(p);
   }
+  set.check_riemann(material->count_strength(), selection != nullptr);
   comm_forward = forward_size();
   comm_reverse = reverse_size();
   // variable h: a size list, radius = half the support, radius_i + radius_j
@@ -196,8 +198,10 @@ double PairMagi::init_one(int i, int j)
 // doubles per atom of the state forward communication
 int PairMagi::forward_size() const
 {
-  return 4 + (material->count_strength() ? 6 : 0) + (set.wallheat ? 1 : 0) + (variable_h() ? 1 : 0) +
+  const int state = 4 + (material->count_strength() ? 6 : 0) + (set.wallheat ? 1 : 0) + (variable_h() ? 1 : 0) +
       (visc_switch() ? 1 : 0) + (balsara() ? 1 : 0);
+  // viscosity riemann: also the gradients (grec::SIZE)
+  return set.riemann ? std::max(state, static_cast<int>(grec::SIZE)) : state;
 }
 
 bool PairMagi::gradient_on() const
@@ -210,7 +214,7 @@ bool PairMagi::gradient_on() const
 int PairMagi::reverse_size() const
 {
   // at least 1: the neighbor count of the setup check
-  return std::max(gradient_on() ? 9 : 0, 1);
+  return std::max(gradient_on() ? 9 : 0, set.riemann ? static_cast<int>(grec::SIZE) : 1);
 }
 
 /* ----------------------------------------------------------------------
@@ -365,9 +369,14 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
 
 int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
 {
+  int m = 0;
+  if (comm_stage == COMM_GRAD) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < grec::SIZE; c++) buf[m++] = rgrad[list[k]][c];
+    return m;
+  }
   const bool strength = material->count_strength() > 0;
   const bool sw = visc_switch() != 0, bal = balsara();
-  int m = 0;
   for (int k = 0; k < n; k++) {
     const int j = list[k];
     buf[m++] = avec->rho[j];
@@ -386,9 +395,14 @@ int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
 
 void PairMagi::unpack_forward_comm(int n, int first, double *buf)
 {
+  int m = 0;
+  if (comm_stage == COMM_GRAD) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < grec::SIZE; c++) rgrad[i][c] = buf[m++];
+    return;
+  }
   const bool strength = material->count_strength() > 0;
   const bool sw = visc_switch() != 0, bal = balsara();
-  int m = 0;
   for (int i = first; i < first + n; i++) {
     avec->rho[i] = buf[m++];
     avec->e[i] = buf[m++];
@@ -411,6 +425,8 @@ int PairMagi::pack_reverse_comm(int n, int first, double *buf)
       buf[m++] = nneigh[i];
     else if (comm_stage == COMM_RHO)
       buf[m++] = avec->rho[i];
+    else if (comm_stage == COMM_GRAD)
+      for (int c = 0; c < grec::SIZE; c++) buf[m++] = rgrad[i][c];
     else
       for (int c = 0; c < 9; c++) buf[m++] = avec->vgrad[i][c];
   }
@@ -426,6 +442,8 @@ void PairMagi::unpack_reverse_comm(int n, int *list, double *buf)
       nneigh[j] += buf[m++];
     else if (comm_stage == COMM_RHO)
       avec->rho[j] += buf[m++];
+    else if (comm_stage == COMM_GRAD)
+      for (int c = 0; c < grec::SIZE; c++) rgrad[j][c] += buf[m++];
     else
       for (int c = 0; c < 9; c++) avec->vgrad[j][c] += buf[m++];
   }
@@ -484,5 +502,5 @@ std::string PairMagi::describe() const
 
 double PairMagi::memory_usage()
 {
-  return Pair::memory_usage() + records.memory_usage();
+  return Pair::memory_usage() + records.memory_usage() + static_cast<double>(nmax_rgrad) * grec::SIZE * sizeof(double);
 }

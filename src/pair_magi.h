@@ -55,8 +55,10 @@ class PairMagi : public Pair {
   const MagiMaterials &materials() const { return *material; }
   magi::DensityForm density_form() const { return set.density; }
   // alpha and beta of the viscosity, 0 when it is off
-  double visc_alpha() const { return set.viscosity ? set.terms.alpha : 0.0; }
-  double visc_beta() const { return set.viscosity ? set.terms.beta : 0.0; }
+  // (viscosity riemann: 1 and its shock s, the coefficients of c and of
+  // the approach speed in its P* - P = rho (c + s w) w, for the CFL law)
+  double visc_alpha() const { return set.riemann ? 1.0 : (set.viscosity ? set.terms.alpha : 0.0); }
+  double visc_beta() const { return set.riemann ? set.terms.riemann.shock : (set.viscosity ? set.terms.beta : 0.0); }
   // the per-particle viscosity options (the switch, the Balsara limiter)
   int visc_switch() const { return set.viscosity ? set.visc_switch : 0; }
   bool balsara() const { return set.viscosity && set.balsara; }
@@ -114,13 +116,21 @@ class PairMagi : public Pair {
   class AtomVecMagi *avec;
   MagiPairRecords records;    // what the pair sums read and accumulate
   int comm_stage;    // what pack/unpack (forward/reverse) moves
-  enum { COMM_STATE, COMM_RHO, COMM_COUNT };
+  enum { COMM_STATE, COMM_RHO, COMM_COUNT, COMM_GRAD };
+  // viscosity riemann: the gradients of v and P of every atom (grec::),
+  // summed before the force loop (pair_magi_eval_riemann.cpp)
+  double **rgrad = nullptr;
+  int nmax_rgrad = 0;
 
   void allocate();
   template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR> void eval();
   template <int NEWTON, int MIRROR> void sum_density();
   void eval_dispatch();             // pair_magi_eval.cpp
   void eval_dispatch_particle();    // pair_magi_eval_particle.cpp
+  void eval_dispatch_riemann();     // pair_magi_eval_riemann.cpp
+  // viscosity riemann: the gradients into the records, ghosts' included
+  template <int NEWTON, int MIRROR> void riemann_gradients(const struct MagiHalfList &hl);
+  void reflect_vector(int P, double *u) const;    // in the planes of P (pair_magi_eval.h)
   // the velocity gradient is accumulated (strength, the Balsara limiter)
   bool gradient_on() const;
   int forward_size() const;

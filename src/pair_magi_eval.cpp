@@ -1,7 +1,8 @@
 /* ----------------------------------------------------------------------
    MAGI-SPH: pair style magi, the force evaluation's dispatch over the
    run's options (pair_magi_eval.h): no viscosity or the report's constant
-   one here, the per-particle viscosity in pair_magi_eval_particle.cpp.
+   one here, the per-particle viscosity in pair_magi_eval_particle.cpp,
+   the Riemann solver in pair_magi_eval_riemann.cpp.
 ------------------------------------------------------------------------- */
 
 #include "pair_magi_eval.h"
@@ -11,6 +12,7 @@ using namespace LAMMPS_NS;
 void PairMagi::eval_dispatch()
 {
   const int v = set.visc_form();
+  if (v == VISC_RIEMANN) return eval_dispatch_riemann();
   if (v >= VISC_PARTICLE) return eval_dispatch_particle();
   const int n = force->newton_pair ? 1 : 0;
   const int m = mirror.empty() ? 0 : 1;

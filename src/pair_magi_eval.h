@@ -1,8 +1,9 @@
 /* -*- c++ -*- ----------------------------------------------------------
    MAGI-SPH: the force evaluation of pair style magi, one pass over the
    half neighbor list, as a template over the run's options (included by
-   pair_magi_eval.cpp and pair_magi_eval_particle.cpp, which instantiate
-   it: the constant and the per-particle viscosities compile apart).
+   pair_magi_eval.cpp, pair_magi_eval_particle.cpp and
+   pair_magi_eval_riemann.cpp, which instantiate it: the constant and the
+   per-particle viscosities and the Riemann solver compile apart).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_PAIR_MAGI_EVAL_H
@@ -21,6 +22,13 @@ namespace LAMMPS_NS {
 
 using namespace magi;
 
+
+// a vector (a pressure gradient) reflected in the planes of P
+inline void PairMagi::reflect_vector(int P, double *u) const
+{
+  for (int k = 0; k < mirror.size(); k++)
+    if (P & (1 << k)) mirror.planes[k].reflect_vector(u);
+}
 
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR>
 void PairMagi::eval()
@@ -53,6 +61,11 @@ void PairMagi::eval()
     hl = selection->lists();
   else
     hl = {list->inum, list->ilist, list->numneigh, list->firstneigh};
+  // the Riemann solver's gradients, into the records (its own pass)
+  if constexpr (VISC == VISC_RIEMANN) riemann_gradients<NEWTON, MIRROR>(hl);
+  // an image's record: with the Riemann solver its velocity gradient (in
+  // T's slots) is reflected as S is, and its pressure gradient as a vector
+  constexpr int RREC = VISC == VISC_RIEMANN ? 1 : STRENGTH;
   double img[rec::SIZE], cimg[acc::SIZE], discard[acc::SIZE], asimg[asr::SIZE];
   if (MIRROR) image_fn[0] = image_fn[1] = image_fn[2] = 0.0;
 
@@ -89,7 +102,8 @@ void PairMagi::eval()
         for (int P = common; P; P = (P - 1) & common) {
           const double d2 = mirror.image_distsq(wi + rec::X, wj + rec::X, P);
           if (d2 >= s2 * hij * hij) continue;
-          mirror.reflect_record<STRENGTH>(wj, P, img);
+          mirror.reflect_record<RREC>(wj, P, img);
+          if constexpr (VISC == VISC_RIEMANN) reflect_vector(P, img + rec::GP);
           if (STRENGTH == 2) mirror.reflect_astress(asj, P, asimg);
           for (int k = 0; k < acc::SIZE; k++) cimg[k] = 0.0;
           const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
@@ -105,7 +119,8 @@ void PairMagi::eval()
       for (int P = maski; P; P = (P - 1) & maski) {
         const double d2 = mirror.image_distsq(wi + rec::X, wi + rec::X, P);
         if (d2 >= s2 * wi[rec::H] * wi[rec::H]) continue;
-        mirror.reflect_record<STRENGTH>(wi, P, img);
+        mirror.reflect_record<RREC>(wi, P, img);
+        if constexpr (VISC == VISC_RIEMANN) reflect_vector(P, img + rec::GP);
         if (STRENGTH == 2) mirror.reflect_astress(asi, P, asimg);
         const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
         sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, wi[rec::H], ci, discard, asi, asimg);

@@ -14,11 +14,13 @@
 using namespace LAMMPS_NS;
 using namespace magi;
 
-// first word of the restart settings: this layout (with the viscosity
-// switch), the one before it (conduction, no switch: read as off), the one
+// first word of the restart settings: this layout (with viscosity
+// riemann), the one before it (the viscosity switch, no riemann: read as
+// off), the one before that (conduction, no switch: read as off), the one
 // before that (the smoothing length, no conduction: read as off), and
 // the one before that (wall heating, no smoothing: read as fixed h)
-static constexpr int RESTART_TAG = 0x4d414735;
+static constexpr int RESTART_TAG = 0x4d414736;
+static constexpr int RESTART_TAG_NO_RIEMANN = 0x4d414735;
 static constexpr int RESTART_TAG_NO_SWITCH = 0x4d414734;
 static constexpr int RESTART_TAG_NO_COND = 0x4d414733;
 static constexpr int RESTART_TAG_FIXED_H = 0x4d414732;
@@ -28,7 +30,7 @@ static constexpr int KERNEL_CODE = 16;
 // the conductivity up to it (docs/pair_magi.md)
 static constexpr double COND_ALPHA_MAX = 2.0;
 // the restart settings' numbers of ints and doubles
-static constexpr int NI = 13, ND = 11;
+static constexpr int NI = 15, ND = 12;
 
 /* ---------------------------------------------------------------------- */
 
@@ -62,12 +64,15 @@ void MagiPairSettings::reset()
   terms.astress_eps = 0.0;
   terms.astress_n = 4;
   terms.astress_dp_h = 0;
+  riemann = 0;
+  terms.riemann = magi::RiemannTerms();
 }
 
 /* ----------------------------------------------------------------------
    pair_style magi [density continuity|continuity/volume|summation]
                    [viscosity alpha beta eps [switch morris|cullen|off] [min A] [decay L]
-                              [beta scaled|fixed] [balsara yes|no] | viscosity off]
+                              [beta scaled|fixed] [balsara yes|no] | viscosity off
+                    | viscosity riemann [limiter vanleer|minmod|off] [shock S]]
                    [wallheat g1 g2 [eps e] | wallheat off] [kernel cubic|quintic|wendland/c2|wendland/c4]
                    [conduction price [alpha A] [signal pressure|velocity|both] | conduction off]
                    [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
@@ -107,7 +112,13 @@ void MagiPairSettings::parse(int narg, char **arg)
         iarg += 2;
         continue;
       }
-      if (iarg + 4 > narg) error->all(FLERR, "pair_style magi viscosity needs alpha beta eps, or off");
+      if (strcmp(arg[iarg + 1], "riemann") == 0) {
+        viscosity = 0;
+        riemann = 1;
+        iarg = parse_riemann_options(narg, arg, iarg + 2);
+        continue;
+      }
+      if (iarg + 4 > narg) error->all(FLERR, "pair_style magi viscosity needs alpha beta eps, riemann, or off");
       viscosity = 1;
       terms.alpha = number(iarg + 1);
       terms.beta = number(iarg + 2);
@@ -176,6 +187,8 @@ void MagiPairSettings::parse(int narg, char **arg)
       terms.cond_wv = cond_signal == SIGNAL_PRESSURE ? 0.0 : 1.0;
     } else if (key == "switch" || key == "balsara" || key == "min" || key == "decay") {
       error->all(FLERR, "pair_style magi: {} is an option of viscosity: viscosity alpha beta eps {} ...", key, key);
+    } else if (key == "limiter" || key == "shock") {
+      error->all(FLERR, "pair_style magi: {} is an option of viscosity riemann: viscosity riemann {} ...", key, key);
     } else if (key == "alpha" || key == "signal") {
       error->all(FLERR, "pair_style magi: {} is an option of conduction price: conduction price {} ...", key, key);
     } else if (key == "dimension") {
@@ -323,6 +336,65 @@ int MagiPairSettings::parse_viscosity_options(int narg, char **arg, int iarg)
 }
 
 /* ----------------------------------------------------------------------
+   the options after viscosity riemann: limiter vanleer|minmod|off, shock S.
+   Returns the index of the first word after them.
+------------------------------------------------------------------------- */
+
+int MagiPairSettings::parse_riemann_options(int narg, char **arg, int iarg)
+{
+  std::set<std::string> opts;
+  while (iarg < narg && (strcmp(arg[iarg], "limiter") == 0 || strcmp(arg[iarg], "shock") == 0)) {
+    const std::string opt = arg[iarg];
+    if (!opts.insert(opt).second) error->all(FLERR, "pair_style magi: viscosity riemann {} given twice", opt);
+    if (iarg + 2 > narg) error->all(FLERR, "pair_style magi viscosity riemann {} needs a value", opt);
+    const std::string val = arg[iarg + 1];
+    if (opt == "limiter") {
+      if (val == "vanleer")
+        terms.riemann.limiter = LIMITER_VANLEER;
+      else if (val == "minmod")
+        terms.riemann.limiter = LIMITER_MINMOD;
+      else if (val == "off")
+        terms.riemann.limiter = LIMITER_OFF;
+      else
+        error->all(FLERR, "pair_style magi viscosity riemann limiter {} unknown; use vanleer, minmod or off", val);
+    } else {
+      const double x = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(x >= 0.0) || !(x <= 10.0))
+        error->all(FLERR, "pair_style magi viscosity riemann shock = {} must be in [0, 10] (ideal gas: (gamma+1)/2)",
+                   val);
+      terms.riemann.shock = x;
+    }
+    iarg += 2;
+  }
+  return iarg;
+}
+
+/* ----------------------------------------------------------------------
+   The Riemann solver's P* is a pressure, from the states along the line of
+   centres: a deviatoric stress would need the normal stress and a
+   tangential treatment (Parshikov & Medin's solid case), which it does not
+   have; continuity/volume's force form and the activity's partial lists
+   were not built for it.
+------------------------------------------------------------------------- */
+
+void MagiPairSettings::check_riemann(int nstrength, bool activity) const
+{
+  if (!riemann) return;
+  if (nstrength > 0)
+    error->all(FLERR,
+               "pair_style magi viscosity riemann: not for materials with strength ({} type(s)); "
+               "its P* is a gas pressure: use the artificial viscosity",
+               nstrength);
+  if (terms.astress_eps > 0.0)
+    error->all(FLERR, "pair_style magi viscosity riemann with artificial/stress is not supported (a solids' term)");
+  if (density == CONTINUITY_VOLUME)
+    error->all(FLERR, "pair_style magi viscosity riemann with density continuity/volume is not supported; "
+                      "use continuity or summation");
+  if (activity)
+    error->all(FLERR, "pair_style magi viscosity riemann with fix magi/leapfrog activity on is not supported");
+}
+
+/* ----------------------------------------------------------------------
    Price's signal speed sqrt(|P_a - P_b|/rho) is a gas's: in a solid at
    rest the deviatoric stress balances pressure differences (sigma_nn =
    -P + S_nn is continuous across a loaded contact while P jumps), and the
@@ -360,10 +432,11 @@ void MagiPairSettings::write_restart(FILE *fp) const
   const int kcode = kernel_dim + KERNEL_CODE * static_cast<int>(kernel);
   const int ival[NI] = {RESTART_TAG, static_cast<int>(density), viscosity, kcode,   terms.astress_n,
                         wallheat,    smoothing,                   hclamp,    conduction, cond_signal,
-                        visc_switch, balsara,                     terms.beta_scaled != 0.0 ? 1 : 0};
+                        visc_switch, balsara,                     terms.beta_scaled != 0.0 ? 1 : 0,
+                        riemann,     terms.riemann.limiter};
   const double dval[ND] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps, terms.g1,
                            terms.g2,    terms.eps_heat, eta,        terms.cond_alpha,  vswitch.alpha_min,
-                           vswitch.decay};
+                           vswitch.decay, terms.riemann.shock};
   fwrite(ival, sizeof(int), NI, fp);
   fwrite(dval, sizeof(double), ND, fp);
 }
@@ -371,21 +444,31 @@ void MagiPairSettings::write_restart(FILE *fp) const
 void MagiPairSettings::read_restart(FILE *fp)
 {
   // the older layouts' missing values: fixed h, no conduction
-  int ival[NI] = {0, 0, 0, 0, 0, 0, FIXED, 0, COND_OFF, SIGNAL_PRESSURE, SWITCH_OFF, 0, 1};
+  const magi::RiemannTerms rdef;
+  int ival[NI] = {0, 0, 0, 0, 0, 0, FIXED, 0, COND_OFF, SIGNAL_PRESSURE, SWITCH_OFF, 0, 1, 0, rdef.limiter};
   const magi::ViscositySwitch vdef;
-  double dval[ND] = {0, 0, 0, 0, 0, 0, 0, 0, 1.0, vdef.alpha_min, vdef.decay};
+  double dval[ND] = {0, 0, 0, 0, 0, 0, 0, 0, 1.0, vdef.alpha_min, vdef.decay, rdef.shock};
   if (comm->me == 0) utils::sfread(FLERR, ival, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(ival, 1, MPI_INT, 0, world);
-  if (ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_NO_SWITCH && ival[0] != RESTART_TAG_NO_COND &&
-      ival[0] != RESTART_TAG_FIXED_H)
+  if (ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_NO_RIEMANN && ival[0] != RESTART_TAG_NO_SWITCH &&
+      ival[0] != RESTART_TAG_NO_COND && ival[0] != RESTART_TAG_FIXED_H)
     error->all(FLERR,
                "pair_style magi: the restart file's pair settings are of an older MAGI-SPH (wall "
                "heating was a fix magi/leapfrog keyword); re-run from the input script");
   // a file of the layout before the smoothing length: fixed h
   legacy_restart = ival[0] == RESTART_TAG_FIXED_H;
-  restart_without_switch = ival[0] != RESTART_TAG;
-  const int ni = legacy_restart ? 6 : (ival[0] == RESTART_TAG_NO_COND ? 8 : (restart_without_switch ? 10 : NI));
-  const int nd = legacy_restart ? 7 : (ival[0] == RESTART_TAG_NO_COND ? 8 : (restart_without_switch ? 9 : ND));
+  restart_without_switch = ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_NO_RIEMANN;
+  const bool no_riemann = ival[0] == RESTART_TAG_NO_RIEMANN;
+  const int ni = legacy_restart ? 6
+      : ival[0] == RESTART_TAG_NO_COND ? 8
+      : restart_without_switch ? 10
+      : no_riemann ? 13
+                   : NI;
+  const int nd = legacy_restart ? 7
+      : ival[0] == RESTART_TAG_NO_COND ? 8
+      : restart_without_switch ? 9
+      : no_riemann ? 11
+                   : ND;
   if (comm->me == 0) {
     utils::sfread(FLERR, ival + 1, sizeof(int), ni - 1, fp, nullptr, error);
     utils::sfread(FLERR, dval, sizeof(double), nd, fp, nullptr, error);
@@ -424,6 +507,9 @@ void MagiPairSettings::read_restart(FILE *fp)
   vswitch.alpha_min = dval[9];
   vswitch.decay = dval[10];
   vswitch.alpha_max = terms.alpha;
+  riemann = ival[13];
+  terms.riemann.limiter = ival[14];
+  terms.riemann.shock = dval[11];
 }
 
 std::string MagiPairSettings::describe(int dimension) const
@@ -432,8 +518,13 @@ std::string MagiPairSettings::describe(int dimension) const
       : density == CONTINUITY_VOLUME       ? "continuity/volume (eq. 19)"
                                            : "summation (eq. 23)";
   std::string out = fmt::format("  kernel: {}, {}-d\n  density: {}\n", Kernel::description(kernel), dimension, dens);
-  out += viscosity ? fmt::format("  viscosity: alpha {} beta {} eps {}\n", terms.alpha, terms.beta, terms.eps_visc)
-                   : std::string("  viscosity: off\n");
+  if (riemann) {
+    const int lim = terms.riemann.limiter;
+    out += fmt::format("  viscosity: riemann (acoustic, two-shock impedance s {}), limiter {}\n", terms.riemann.shock,
+                       lim == LIMITER_VANLEER ? "vanleer" : (lim == LIMITER_MINMOD ? "minmod" : "off"));
+  } else
+    out += viscosity ? fmt::format("  viscosity: alpha {} beta {} eps {}\n", terms.alpha, terms.beta, terms.eps_visc)
+                     : std::string("  viscosity: off\n");
   // (no switch, no limiter: no line, the account is as it was)
   if (viscosity && visc_switch)
     out += fmt::format("  viscosity switch: {}, alpha in [{}, {}], decay {}, beta {}\n",

@@ -42,6 +42,9 @@ class MagiPairSettings : protected Pointers {
   // the restart file read was written before the switch (its per-atom
   // data have no alpha)
   bool restart_without_switch = false;
+  // viscosity riemann: the pairwise Riemann solver in place of Pi
+  // (physics/riemann.h; its constants are terms.riemann); viscosity is 0
+  int riemann = 0;
   // smoothing length: fixed (h as set) or density (h = eta (m/rho)^(1/d),
   // physics/smoothing.h); eta 0 = initial (each atom's from its h at the
   // first run); at a bound hmin/hmax: stop with an error or clamp
@@ -57,6 +60,8 @@ class MagiPairSettings : protected Pointers {
   // the options that follow viscosity alpha beta eps (from arg[iarg]);
   // returns the index after them
   int parse_viscosity_options(int narg, char **arg, int iarg);
+  // the options that follow viscosity riemann; returns the index after them
+  int parse_riemann_options(int narg, char **arg, int iarg);
   // the defaults (the report's viscosity, nothing else)
   void reset();
   // the words after pair_style magi; every setting not given is its default
@@ -64,6 +69,7 @@ class MagiPairSettings : protected Pointers {
   // the template flag VISC of the pair loop (magi::ViscosityForm)
   int visc_form() const
   {
+    if (riemann) return magi::VISC_RIEMANN;
     if (!viscosity) return magi::VISC_OFF;
     if (balsara) return magi::VISC_BALSARA;
     return visc_switch ? magi::VISC_PARTICLE : magi::VISC_CONST;
@@ -76,6 +82,10 @@ class MagiPairSettings : protected Pointers {
   // before a run: conduction is refused on a scene with strength (nstrength:
   // the types that have it), and warned about with a continuity density
   void check_conduction(int nstrength) const;
+  // before a run: viscosity riemann is refused with strength, the artificial
+  // stress, density continuity/volume and activity (nstrength: the types
+  // with strength; activity: fix magi/leapfrog's activity is on)
+  void check_riemann(int nstrength, bool activity) const;
   void write_restart(FILE *fp) const;
   void read_restart(FILE *fp);
   // one line per term, for the account; dimension: the kernel's

@@ -14,6 +14,7 @@
 #include "physics/artificial_stress.h"
 #include "physics/conduction.h"
 #include "physics/kernel.h"
+#include "physics/riemann.h"
 #include "physics/viscosity.h"
 
 #include <cmath>
@@ -42,9 +43,12 @@ enum DensityForm { CONTINUITY = 0, CONTINUITY_VOLUME = 1, SUMMATION = 2 };
 // (heat), the updated-set flag, 1/rho, P (conduction); line 4 (read only
 // with per-particle viscosity, VISC >= 2): alpha_i / alpha_max of the
 // switch and the Balsara factor f_i (each 1 when its option is off).
+// The Riemann solver (VISC == VISC_RIEMANN, no strength) reads the
+// symmetric velocity gradient in T's slots (DSYM) and the pressure
+// gradient GP (physics/riemann.h), with P.
 namespace rec {
-  enum { X = 0, H = 3, V = 4, M = 7, PR2 = 8, VOL = 9, T = 10, RHO = 16, C, IH, E, XI, ACT, IRHO, P, ALPHA, BAL,
-         SIZE = 32 };
+  enum { X = 0, H = 3, V = 4, M = 7, PR2 = 8, VOL = 9, T = 10, RHO = 16, C, IH, E, XI, ACT, IRHO, P, ALPHA, BAL, GP,
+         SIZE = 32, DSYM = T };
 }
 // What the pair terms add to a particle: force, density rate, energy rate,
 // velocity gradient (9, row major; with strength, or with the Balsara
@@ -60,9 +64,10 @@ namespace asr {
 
 // The viscosity of a run, the template flag VISC of sph_pair: off, the
 // report's constant alpha and beta, per-particle coefficients (a switch,
-// physics/viscosity_switch.h: the records' ALPHA and BAL), and the same
-// with the velocity gradient accumulated for the Balsara factor.
-enum ViscosityForm { VISC_OFF = 0, VISC_CONST = 1, VISC_PARTICLE = 2, VISC_BALSARA = 3 };
+// physics/viscosity_switch.h: the records' ALPHA and BAL), the same
+// with the velocity gradient accumulated for the Balsara factor, and the
+// pairwise Riemann solver in place of Pi (physics/riemann.h; gases only).
+enum ViscosityForm { VISC_OFF = 0, VISC_CONST = 1, VISC_PARTICLE = 2, VISC_BALSARA = 3, VISC_RIEMANN = 4 };
 
 // The heat terms of a run, the template flag HEAT of fill_record and
 // sph_pair: a sum of these bits.
@@ -79,6 +84,7 @@ struct PairTerms {
   double astress_eps;              // artificial stress: Gray et al.'s eps (0: off)
   int astress_n;                   //   and the power n of W(r)/W(dp)
   int astress_dp_h = 0;            //   1 (variable h): dp = h/eta, the current spacing
+  RiemannTerms riemann;            // the Riemann solver (VISC_RIEMANN)
 };
 
 // t . g for a symmetric tensor t (xx yy zz xy xz yz) and a vector g
@@ -186,7 +192,7 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
   if (VISC == VISC_CONST)
     visc = monaghan_pi(vdotr, rsq, hij, 0.5 * (a[rec::C] + b[rec::C]), 0.5 * (a[rec::RHO] + b[rec::RHO]),
                        t.alpha, t.beta, t.eps_visc);
-  if (VISC >= VISC_PARTICLE && vdotr < 0.0) {
+  if ((VISC == VISC_PARTICLE || VISC == VISC_BALSARA) && vdotr < 0.0) {
     // per-particle coefficients: alpha_ij = alpha_max (A_i + A_j)/2, beta
     // scaled alike (Morris & Monaghan's beta/alpha fixed) or fixed, the
     // Balsara factors (f_i + f_j)/2 on the whole term (docs/pair_magi.md)
@@ -205,11 +211,31 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
   // material interface as eq. (24)'s weights do for eq. (24).
   const double qa = DENS == CONTINUITY_VOLUME ? a[rec::RHO] * b[rec::IRHO] : 1.0;
   const double qb = DENS == CONTINUITY_VOLUME ? b[rec::RHO] * a[rec::IRHO] : 1.0;
-  const double pa = a[rec::PR2] * qa, pb = b[rec::PR2] * qb;
+  double pa = a[rec::PR2] * qa, pb = b[rec::PR2] * qb;
+  double wa, wb;
+  if (VISC == VISC_RIEMANN) {
+    // the pair pressure P* of the Riemann problem along n = (x_b - x_a)/r
+    // in place of P_a/rho_a^2 + P_b/rho_b^2 + Pi (physics/riemann.h):
+    // f_a = -m_a m_b 2 P*/(rho_a rho_b) g; de_a = m_b 2 P*/(rho_a rho_b)
+    // (v_a - v*) . g, de_b = m_a 2 P*/(rho_a rho_b) (v* - v_b) . g, v* . n = U*
+    // (g is along n: (v_a - v*) . g = (u_a - U*) n . g, n . g = -fw r)
+    const double n[3] = {-dx[0] * inv_r, -dx[1] * inv_r, -dx[2] * inv_r};
+    const RiemannStar st =
+        riemann_pair(t.riemann, n, r, a[rec::RHO], a[rec::C], a[rec::P], a + rec::V, a + rec::DSYM, a + rec::GP,
+                     b[rec::RHO], b[rec::C], b[rec::P], b + rec::V, b + rec::DSYM, b + rec::GP);
+    const double ps = 2.0 * st.p * a[rec::IRHO] * b[rec::IRHO];
+    const double ua = a[rec::V] * n[0] + a[rec::V + 1] * n[1] + a[rec::V + 2] * n[2];
+    const double ub = b[rec::V] * n[0] + b[rec::V + 1] * n[1] + b[rec::V + 2] * n[2];
+    const double ng = -fw * r;
+    pa = ps, pb = 0.0;
+    wa = ps * (ua - st.u) * ng;
+    wb = ps * (st.u - ub) * ng;
+  } else {
+    wa = pa * vdotg, wb = pb * vdotg;    // work terms of eq. (21)
+  }
   const double iso = pa + pb + visc;
   const double mm = ma * mb;
   double fa[3] = {-mm * iso * g[0], -mm * iso * g[1], -mm * iso * g[2]};
-  double wa = pa * vdotg, wb = pb * vdotg;    // work terms of eq. (21)
   // dv (x) g serves the work terms S : (dv (x) g) and the velocity
   // gradient L^ab = sum V_j (v_j - v_i)^a grad^b W_ij (eq. 36), which the
   // stress rate and the Balsara factor read
