@@ -97,6 +97,9 @@ void MagiEnergyGuard::setup()
     eref += energy - elast;
   elast = energy;
   pprev = p;
+  // the scale: the energy content at the start of a run (an edit between
+  // runs may add some), then what the energy should be, E_ref + W; not the
+  // energy itself, which a blow-up inflates
   scale = std::max(scale, ke + std::fabs(ie));
 }
 
@@ -122,7 +125,7 @@ void MagiEnergyGuard::step_done(double dt, double time)
   pprev = all[0];
   const double ke = all[1], ie = all[2];
   elast = ke + ie;
-  scale = std::max(scale, ke + std::fabs(ie));
+  scale = std::max(scale, std::fabs(eref + work));
   const double d = elast - eref - work;
   if (scale > 0.0 && std::fabs(d) > tol * scale) fail(ke, ie, d, time);
 }

@@ -58,10 +58,9 @@ def test_conservative_run_drift_is_the_energy_error():
     d, e = drift_and_energy(lmp)
     lmp.close()
     # no external force: W is round-off (the power sums to 1e-15 a step),
-    # D = (E - E0)/scale, the scale the largest KE + |IE| seen (here E0
-    # times 1 + 2.4e-6: E rises a little in the first steps)
+    # D = (E - E0)/scale with the scale E0 (the start energy; E_ref + W = E0)
     assert abs(e - e0) / e0 > 1e-5
-    assert d == pytest.approx((e - e0) / e0, rel=1e-5, abs=1e-13)
+    assert d == pytest.approx((e - e0) / e0, rel=1e-9, abs=1e-13)
     assert abs(d) < 1e-3
 
 

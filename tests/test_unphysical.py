@@ -61,8 +61,7 @@ def test_thin_plate_impact_blow_up_is_named(tmp_path):
     assert "Non-numeric atom coords" not in out
 
     # the energy guard (on by default, 10 %) stops it earlier (measured: at
-    # step 6, energy +27.5 %, the first atom named with e 260 against 1-3
-    # for the next ones)
+    # step 5, energy +10.9 % of the start energy, atom 1153 named first)
     (tmp_path / "guard").mkdir()
     proc = run_lmp(script, tmp_path / "guard", check=False)
     out = proc.stdout + proc.stderr
