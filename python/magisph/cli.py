@@ -69,6 +69,8 @@ CASES = {
                "about": "rarefaction into vacuum (1-D): the front against the escape speed"},
     "taylor": {"folder": "taylor", "inputs": ["in.taylor", "in.taylor_smd"], "analysis": "taylor",
                "resolution": "dx", "about": "Taylor impact, ARMCO iron at 221 m/s (Figure 2), and smd/ulsph"},
+    "beam": {"folder": "beam", "analysis": "beam", "resolution": "N",
+             "about": "clamped elastic beam in bending (2-D): period vs Euler-Bernoulli, pairing"},
 }
 
 TAIL_LINES = 25      # LAMMPS output lines shown when a run fails
