@@ -118,6 +118,23 @@ SERIES = {
         "metric": "u_free_surface_eos_error", "panel": "hvi", "label": "MAGI-SPH, variable h (eta initial)",
         "reference": "bumper free surface, its EOS's release isentrope 7.24 km/s",
     },
+    # the clamped elastic beam in bending (examples/beam, issue 17): the
+    # default solver at 5, 10, 20 particles through the thickness, 2 periods
+    "beam": {
+        "runs": [({"N": n}, 1) for n in ("5", "10", "20")],
+        "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
+        "extra_metrics": [("period_error_timoshenko", "Timoshenko period")],
+    },
+    # every current solver option on the same beam at N 10 (run by
+    # examples/beam/measure.py, which records the runs the energy guard
+    # stops and reruns them with guard off); not drawn
+    "beam-options": {
+        "runs": [("beam", dict(o, N="10"), 1) for o in (
+            {}, {"visc": "off"}, {"astress": "0.3 4"}, {"astress": "1.0 4"}, {"hfac": "2.0"},
+            {"kernel": "wendland/c4"}, {"kernel": "wendland/c4", "hfac": "2.0"}, {"kernel": "quintic", "hfac": "1.2"},
+            {"density": "continuity/volume"}, {"density": "summation"})],
+        "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)", "plot": False,
+    },
 }
 
 KEEP = ("natoms", "steps", "wall_s", "cpu_s", "nprocs", "plateau_mean", "plateau_error", "shock_error_in_h",
@@ -127,7 +144,10 @@ KEEP = ("natoms", "steps", "wall_s", "cpu_s", "nprocs", "plateau_mean", "plateau
         "magi_L1_rho", "magi_L1_u", "magi_L1_p", "stock_L1_rho", "stock_L1_u", "stock_L1_p", "stock_steps",
         "stock_wall_s", "stock_cpu_s", "hole_diameter", "cloud_front", "v_front_fit", "cloud_vz_mean",
         "u_free_surface", "u_free_surface_error", "u_free_surface_eos_error", "cloud_vz_error", "cu_front",
-        "momentum_drift")
+        "momentum_drift", "period", "period_error", "period_error_timoshenko", "period_fit",
+        "amplitude_loss_per_period", "peak_loss_per_period", "closest_pair_min", "closest_pair_final",
+        "t_first_pair_periods", "pair_fraction_max", "pair_fraction_final", "energy_error_max",
+        "energy_error_final", "ie_min", "periods_reached", "amplitude_ratio")
 
 
 def run_series(case: str, outroot: Path, datadir: Path, reuse: bool = False) -> dict:

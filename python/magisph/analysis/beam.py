@@ -130,12 +130,13 @@ def zero_crossings(t: np.ndarray, y: np.ndarray) -> np.ndarray:
 
 
 def crossing_period(t, y) -> float:
-    """Period from the zero crossings, including t = 0 where the history
-    starts there: the slope of the least-squares line crossing time against
+    """Period from the zero crossings, including the start where the
+    history starts at 0 (to 1e-9 of its largest value): the slope of the least-squares line crossing time against
     index is half the period. NaN with fewer than two crossings."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
     tc = zero_crossings(t, y)
-    if abs(float(np.asarray(y)[0])) == 0.0:
-        tc = np.concatenate([[float(np.asarray(t)[0])], tc])
+    if abs(y[0]) <= 1e-9 * np.abs(y).max():      # starts at 0 (to round-off)
+        tc = np.concatenate([[t[0]], tc[tc > t[1]]])
     if tc.size < 2:
         return float("nan")
     return float(2.0 * np.polyfit(np.arange(tc.size), tc, 1)[0])
