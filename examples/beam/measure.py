@@ -4,7 +4,8 @@ command line (core-seconds recorded). A run that fix magi/leapfrog's energy
 guard stops is recorded (time, message) and rerun with `guard off`; a run
 that stops otherwise is analysed up to where it stopped.
 
-    python examples/beam/measure.py [--outdir runs/beam-options] [--only K ...] [--reuse]
+    python examples/beam/measure.py [--outdir runs/beam-options] [--only K ...]
+    python examples/beam/measure.py --plot    # docs/figures/beam_options.png, beam_convergence.png
 
 Writes docs/data/series_beam-options.json (rows as the validation series').
 """
@@ -73,12 +74,87 @@ def one(overrides: dict, outdir: Path) -> dict:
     return row
 
 
+def label(o: dict) -> str:
+    """A short name of a run's options."""
+    o = {k: v for k, v in o.items() if k != "N"}
+    return ", ".join(f"{k} {v}" for k, v in o.items()) or "default"
+
+
+def plot(data: Path, figdir: Path) -> None:
+    """docs/figures/beam_options.png (each option at N 10) and, if the
+    series `beam` is there, beam_convergence.png (period error against dx)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    import numpy as np
+
+    figdir.mkdir(parents=True, exist_ok=True)
+    rows = json.loads((data / "series_beam-options.json").read_text())["rows"]
+    names = [label(r["overrides"]) + (" (guard stop)" if "stopped" in r else "") for r in rows]
+    panels = [("period_error", "period error vs Euler-Bernoulli (%)", 100, 2.0),
+              ("amplitude_loss_per_period", "amplitude loss per period (%)", 100, None),
+              ("closest_pair_min", "closest pair over the run (dx)", 1, PAIR := beam.PAIR_LIMIT),
+              ("pair_fraction_max", "largest fraction paired (< 0.7 dx) (%)", 100, None)]
+    fig, axes = plt.subplots(1, 4, figsize=(15, 0.42 * len(rows) + 1.6), sharey=True)
+    yy = np.arange(len(rows))
+    for ax, (key, title, f, target) in zip(axes, panels):
+        vals = [r.get(key, np.nan) * f if r.get(key) is not None else np.nan for r in rows]
+        vals = [v if np.isfinite(v) else np.nan for v in vals]
+        ax.barh(yy, vals, color=["C3" if "stopped" in r else "C0" for r in rows])
+        for y, v in zip(yy, vals):
+            if np.isfinite(v):
+                ax.annotate(f"{v:.3g}", (v, y), xytext=(2, -3), textcoords="offset points", fontsize=7)
+        if target is not None:
+            ax.axvline(target, color="k", ls="--", lw=0.8)
+        ax.set_title(title, fontsize=9)
+        ax.grid(True, axis="x", alpha=0.3)
+    axes[0].set_yticks(yy, names, fontsize=8)
+    axes[0].invert_yaxis()
+    fig.suptitle("Clamped beam, N = 10 through the thickness, L/T = 10, 2 periods (red: stopped by the "
+                 "energy guard, rerun with guard off)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(figdir / "beam_options.png", dpi=110)
+    plt.close(fig)
+    print(f"figure: {figdir / 'beam_options.png'}")
+    sp = data / "series_beam.json"
+    if sp.exists():
+        rows = json.loads(sp.read_text())["rows"]
+        dx = np.array([1.0 / float(r["overrides"]["N"]) for r in rows])
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(9, 3.6))
+        for key, lab in (("period_error", "vs Euler-Bernoulli"), ("period_error_timoshenko", "vs Timoshenko")):
+            a1.loglog(dx, [abs(r[key]) for r in rows], "o-", label=lab)
+        for p, ls in ((1, ":"), (2, "--")):
+            a1.loglog(dx, abs(rows[-1]["period_error"]) * (dx / dx[-1]) ** p, "k" + ls, lw=0.7,
+                      label=f"order {p}")
+        a1.axhline(0.02, color="r", lw=0.7, label="target 2 %")
+        a1.set_xlabel("dx / T (-)")
+        a1.set_ylabel("|period error| (-)")
+        a1.legend(fontsize=7)
+        a2.plot(1 / dx, [r["closest_pair_min"] for r in rows], "o-", label="closest pair (min over run)")
+        a2.plot(1 / dx, [r.get("pair_fraction_max", np.nan) for r in rows], "s-", label="largest fraction paired")
+        a2.axhline(PAIR, color="r", lw=0.7, ls="--", label="0.7 dx")
+        a2.set_xlabel("N through the thickness (-)")
+        a2.set_ylabel("dx, or fraction (-)")
+        a2.legend(fontsize=7)
+        fig.suptitle("Clamped beam, default solver: convergence over N = 5, 10, 20", fontsize=10)
+        fig.tight_layout()
+        fig.savefig(figdir / "beam_convergence.png", dpi=110)
+        plt.close(fig)
+        print(f"figure: {figdir / 'beam_convergence.png'}")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--outdir", type=Path, default=Path("runs/beam-options"))
     ap.add_argument("--data", type=Path, default=env.REPO_ROOT / "docs" / "data")
     ap.add_argument("--only", type=int, nargs="*", default=None, help="indices of the runs to do")
+    ap.add_argument("--plot", action="store_true", help="only draw the figures from the data")
+    ap.add_argument("--figures", type=Path, default=env.REPO_ROOT / "docs" / "figures")
     args = ap.parse_args()
+    if args.plot:
+        plot(args.data, args.figures)
+        return
     spec = SERIES["beam-options"]
     out_path = args.data / "series_beam-options.json"
     old = json.loads(out_path.read_text())["rows"] if out_path.exists() else []

@@ -123,7 +123,6 @@ SERIES = {
     "beam": {
         "runs": [({"N": n}, 1) for n in ("5", "10", "20")],
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
-        "extra_metrics": [("period_error_timoshenko", "Timoshenko period")],
     },
     # every current solver option on the same beam at N 10 (run by
     # examples/beam/measure.py, which records the runs the energy guard

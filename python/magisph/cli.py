@@ -71,6 +71,8 @@ CASES = {
                "resolution": "dx", "about": "Taylor impact, ARMCO iron at 221 m/s (Figure 2), and smd/ulsph"},
     "beam": {"folder": "beam", "analysis": "beam", "resolution": "N",
              "about": "clamped elastic beam in bending (2-D): period vs Euler-Bernoulli, pairing"},
+    "beam3d": {"folder": "beam", "analysis": "beam", "options": {"dim": 3}, "resolution": "N",
+               "about": "clamped elastic cantilever in bending (3-D, square section)"},
 }
 
 TAIL_LINES = 25      # LAMMPS output lines shown when a run fails

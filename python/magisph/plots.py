@@ -385,6 +385,7 @@ ACCURACY_PANELS = {
     "taylor": "Taylor: L/L0 and D/D0 vs experiment",
     "hvi": "HVI: free surface vs isentrope",
     "hvi-steinberg": "HVI, Steinberg gammas: free surface",
+    "beam": "Beam in bending: period vs Euler-Bernoulli",
 }
 
 
