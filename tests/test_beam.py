@@ -190,3 +190,27 @@ def test_short_run_clamp_and_bookkeeping(short_run):
     assert np.abs(e2 - e2[0]).max() / e2[0] < err / 3.5
     # elastic energy appears as kinetic energy goes
     assert th["ie"][-1] > 0.05 * e[0]
+
+
+def test_cantilever_3d_starts_right(tmp_path):
+    """in.beam3d, 4 x 4 particles through the square section, a
+    hundredth of a period: the mode's velocity field, the clamp at rest,
+    the clamp's reaction balancing the momentum, the energy kept."""
+    info = cli.run("beam3d", tmp_path, 1, {"N": "4", "periods": "0.01", "thevery": "1", "nframes": "2000"},
+                   quiet=True)
+    assert info["natoms"] == 16 * 40 + 16 * 5
+    first = io.read_dump(tmp_path / "dump.beam3d", frame=0)
+    last = io.read_dump(tmp_path / "dump.beam3d", frame=-1)
+    c = first.columns
+    held = c["x"] < 0
+    np.testing.assert_allclose(np.unique(np.round(c["z"], 12)), [-0.375, -0.125, 0.125, 0.375], atol=1e-12)
+    np.testing.assert_allclose(c["vy"][~held], 0.01 * beam.mode_shape(c["x"][~held], 10.0), rtol=1e-8, atol=1e-14)
+    assert np.all(c["vz"] == 0)
+    for k in ("x", "y", "z"):
+        assert np.array_equal(c[k][held], last.columns[k][held])
+    th = io.read_thermo(tmp_path / "log.beam3d.lammps")
+    assert beam.momentum_balance(th["Time"], th["py"], th["fhy"]) < 1e-9 * np.abs(th["py"]).max()
+    assert np.abs(th["etot"] - th["etot"][0]).max() < 1e-5 * th["etot"][0]
+    # the 3-D theory: bending modulus E (free sides), I/A = T^2/12
+    m = beam.theory(1.0, 0.5, 1.0, 1.0, 10.0, dim=3)
+    assert m["period_eb"] == pytest.approx(2 * np.pi / (beam.BETA1 ** 2 * np.sqrt(9 / 7 / 12) / 100), rel=1e-14)
