@@ -6,6 +6,7 @@ that stops otherwise is analysed up to where it stopped.
 
     python examples/beam/measure.py [--outdir runs/beam-options] [--only K ...]
     python examples/beam/measure.py --plot    # docs/figures/beam_options.png, beam_convergence.png
+    python examples/beam/measure.py --table   # markdown tables of the recorded data
 
 Writes docs/data/series_beam-options.json (rows as the validation series').
 """
@@ -144,6 +145,33 @@ def plot(data: Path, figdir: Path) -> None:
         print(f"figure: {figdir / 'beam_convergence.png'}")
 
 
+def table(data: Path) -> None:
+    """Markdown rows of the options (and of the series `beam`, if there)."""
+    def fmt(r, key, f=1.0, spec=".3g"):
+        v = r.get(key)
+        return "" if v is None or v != v else format(v * f, spec)
+
+    for name in ("series_beam-options.json", "series_beam.json"):
+        if not (data / name).exists():
+            continue
+        rows = json.loads((data / name).read_text())["rows"]
+        print(f"\n{name}\n")
+        print("| run | particles | steps | core-s | period err EB (%) | err Timoshenko (%) | loss/period (%) "
+              "| closest pair (dx) | at end | paired max (%) | 1st pair (P) | energy err | guard |")
+        print("|" + "---|" * 13)
+        for r in rows:
+            guard = (f"stopped at {r['stopped_at_periods']:.2f} P; guard off: "
+                     + ("ran to 2 P" if "stopped_guard_off" not in r else
+                        f"stopped at {r['periods_reached']:.2f} P ({r['stopped_guard_off'][:60]})")
+                     if "stopped" in r else "")
+            print(f"| {label(r['overrides'])} N {r['overrides'].get('N', 10)} | {r.get('natoms', '')} | "
+                  f"{r.get('steps', '')} | {fmt(r, 'cpu_s', spec='.1f')} | {fmt(r, 'period_error', 100)} | "
+                  f"{fmt(r, 'period_error_timoshenko', 100)} | {fmt(r, 'amplitude_loss_per_period', 100)} | "
+                  f"{fmt(r, 'closest_pair_min')} | {fmt(r, 'closest_pair_final')} | "
+                  f"{fmt(r, 'pair_fraction_max', 100)} | {fmt(r, 't_first_pair_periods', spec='.2f')} | "
+                  f"{fmt(r, 'energy_error_max', spec='.2g')} | {guard} |")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--outdir", type=Path, default=Path("runs/beam-options"))
@@ -151,7 +179,11 @@ def main():
     ap.add_argument("--only", type=int, nargs="*", default=None, help="indices of the runs to do")
     ap.add_argument("--plot", action="store_true", help="only draw the figures from the data")
     ap.add_argument("--figures", type=Path, default=env.REPO_ROOT / "docs" / "figures")
+    ap.add_argument("--table", action="store_true", help="only print the markdown tables from the data")
     args = ap.parse_args()
+    if args.table:
+        table(args.data)
+        return
     if args.plot:
         plot(args.data, args.figures)
         return

@@ -131,7 +131,10 @@ SERIES = {
         "runs": [("beam", dict(o, N="10"), 1) for o in (
             {}, {"visc": "off"}, {"astress": "0.3 4"}, {"astress": "1.0 4"}, {"hfac": "2.0"},
             {"kernel": "wendland/c4"}, {"kernel": "wendland/c4", "hfac": "2.0"}, {"kernel": "quintic", "hfac": "1.2"},
-            {"density": "continuity/volume"}, {"density": "summation"})],
+            {"density": "continuity/volume"}, {"density": "summation"},
+            # the checks of the scene itself: half the amplitude (linear
+            # response), half the step (time error)
+            {"vtip": "0.005"}, {"cfl": "0.15"})],
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)", "plot": False,
     },
 }
@@ -146,7 +149,8 @@ KEEP = ("natoms", "steps", "wall_s", "cpu_s", "nprocs", "plateau_mean", "plateau
         "momentum_drift", "period", "period_error", "period_error_timoshenko", "period_fit",
         "amplitude_loss_per_period", "peak_loss_per_period", "closest_pair_min", "closest_pair_final",
         "t_first_pair_periods", "pair_fraction_max", "pair_fraction_final", "energy_error_max",
-        "energy_error_final", "ie_min", "periods_reached", "amplitude_ratio")
+        "energy_error_final", "ie_min", "periods_reached", "amplitude_ratio", "momentum_balance",
+        "first_pair_frame_periods", "first_pair_x_over_L", "first_pair_y_over_T")
 
 
 def run_series(case: str, outroot: Path, datadir: Path, reuse: bool = False) -> dict:

@@ -232,9 +232,18 @@ def metrics(thermo: dict, frames: list, v: dict, dim: int = 2) -> dict:
     below = np.nonzero(d < PAIR_LIMIT)[0]
     m["t_first_pair_periods"] = float(t[below[0]] / p_eb) if below.size else None
     if frames:
-        pf = [pairing(f.table[:, [f.names.index(c) for c in ("x", "y", "z")[:dim]]], dx) for f in frames]
+        xs = [f.table[:, [f.names.index(c) for c in ("x", "y", "z")[:dim]]] for f in frames]
+        pf = [pairing(x, dx) for x in xs]
         m["pair_fraction_max"] = max(p["fraction"] for p in pf)
         m["pair_fraction_final"] = pf[-1]["fraction"]
+        # where pairing starts: the paired particles of the first frame with any
+        first = next((k for k, p in enumerate(pf) if p["fraction"] > 0), None)
+        if first is not None:
+            x = xs[first]
+            sel = nearest_distances(x) / dx < PAIR_LIMIT
+            m["first_pair_frame_periods"] = float((frames[first].time or 0.0) / p_eb)
+            m["first_pair_x_over_L"] = float(np.mean(x[sel, 0]) / L)
+            m["first_pair_y_over_T"] = float(np.mean(x[sel, 1]) / T)
     e = thermo["etot"]
     scale = float(np.abs(e[0])) or float(thermo["ke"].max())
     m["energy_error_max"] = float(np.abs(e - e[0]).max() / scale)
