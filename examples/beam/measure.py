@@ -4,7 +4,7 @@ command line (core-seconds recorded). A run that fix magi/leapfrog's energy
 guard stops is recorded (time, message) and rerun with `guard off`; a run
 that stops otherwise is analysed up to where it stopped.
 
-    python examples/beam/measure.py [--outdir runs/beam-options] [--only K ...]
+    python examples/beam/measure.py [--outdir runs/beam-options] [--only K ...] [--reuse]
     python examples/beam/measure.py --plot    # docs/figures/beam_options.png, beam_convergence.png
     python examples/beam/measure.py --table   # markdown tables of the recorded data
 
@@ -41,13 +41,27 @@ def partial(outdir: Path, overrides: dict) -> dict:
     return m
 
 
-def one(overrides: dict, outdir: Path) -> dict:
+def _run(outdir: Path, overrides: dict, reuse: bool) -> None:
+    """cli.run, or with reuse a finished run folder of the same variables
+    (a folder whose log ends in an ERROR raises RunFailed as the run did)."""
+    if reuse and (outdir / "run.json").exists():
+        if all(json.loads((outdir / "run.json").read_text())["variables"].get(a) == b for a, b in overrides.items()):
+            return
+    log = outdir / "log.beam.lammps"
+    if reuse and log.exists() and not (outdir / "run.json").exists():
+        tail = log.read_text().splitlines(keepends=True)[-25:]
+        if any("ERROR" in line for line in tail):
+            raise cli.RunFailed("in.beam", 1, log, tail)
+    cli.run("beam", outdir, 1, overrides, quiet=True)
+
+
+def one(overrides: dict, outdir: Path, reuse: bool = False) -> dict:
     """Run (or rerun with guard off) and analyse; the row of the table."""
     row = {"case": "beam", "overrides": overrides,
            "command": "magisph run beam " + " ".join(f"--var {shlex.quote(f'{a}={b}')}"
                                                      for a, b in overrides.items()) + " --analyze"}
     try:
-        cli.run("beam", outdir, 1, overrides, quiet=True)
+        _run(outdir, overrides, reuse)
         m = cli.analyze("beam", outdir)
     except cli.RunFailed as exc:
         msg = next((STOP.search(line).group(0) for line in exc.tail if STOP.search(line)), "?")
@@ -63,7 +77,7 @@ def one(overrides: dict, outdir: Path) -> dict:
             off = dict(overrides, guard="off", dtmin=f"{0.1 * dt0:.6g}")
             row["rerun"] = f"guard off dtmin {off['dtmin']}"
             try:
-                cli.run("beam", outdir.with_name(outdir.name + "_guardoff"), 1, off, quiet=True)
+                _run(outdir.with_name(outdir.name + "_guardoff"), off, reuse)
                 m = cli.analyze("beam", outdir.with_name(outdir.name + "_guardoff"))
             except cli.RunFailed as exc2:
                 msg2 = next((STOP.search(line).group(0) for line in exc2.tail if STOP.search(line)), "?")
@@ -177,6 +191,7 @@ def main():
     ap.add_argument("--outdir", type=Path, default=Path("runs/beam-options"))
     ap.add_argument("--data", type=Path, default=env.REPO_ROOT / "docs" / "data")
     ap.add_argument("--only", type=int, nargs="*", default=None, help="indices of the runs to do")
+    ap.add_argument("--reuse", action="store_true", help="analyse finished run folders instead of rerunning them")
     ap.add_argument("--plot", action="store_true", help="only draw the figures from the data")
     ap.add_argument("--figures", type=Path, default=env.REPO_ROOT / "docs" / "figures")
     ap.add_argument("--table", action="store_true", help="only print the markdown tables from the data")
@@ -196,7 +211,7 @@ def main():
             continue
         tag = "_".join(f"{a}{b}" for a, b in overrides.items()).replace("/", "-").replace(" ", "-")
         print(f"beam-options [{k}]: {overrides}", flush=True)
-        row = one(overrides, args.outdir / tag)
+        row = one(overrides, args.outdir / tag, args.reuse)
         rows[json.dumps(overrides, sort_keys=True)] = row
         print("  " + ", ".join(f"{key} {row[key]:.4g}" for key in ("period_error", "amplitude_loss_per_period",
                                                                    "closest_pair_min", "pair_fraction_max",

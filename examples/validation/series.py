@@ -124,6 +124,14 @@ SERIES = {
         "runs": [({"N": n}, 1) for n in ("5", "10", "20")],
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
     },
+    # the same at half the tip speed (0.005), where N 5 and 10 do not pair:
+    # the solver's convergence without the tensile instability; drawn in
+    # the beam panel
+    "beam-linear": {
+        "runs": [("beam", {"N": n, "vtip": "0.005"}, 1) for n in ("5", "10", "20")],
+        "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
+        "panel": "beam", "label": "MAGI-SPH, tip speed 0.005",
+    },
     # every current solver option on the same beam at N 10 (run by
     # examples/beam/measure.py, which records the runs the energy guard
     # stops and reruns them with guard off); not drawn
