@@ -127,6 +127,9 @@ void MagiEnergyGuard::step_done(double dt, double time)
   elast = ke + ie;
   scale = std::max(scale, std::fabs(eref + work));
   const double d = elast - eref - work;
+  // a non-finite balance is an overflow that the state and step checks name
+  // with its cause (the guard would only say inf)
+  if (!std::isfinite(d) || !std::isfinite(scale)) return;
   if (scale > 0.0 && std::fabs(d) > tol * scale) fail(ke, ie, d, time);
 }
 

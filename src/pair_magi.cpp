@@ -63,6 +63,7 @@ PairMagi::~PairMagi()
     memory->destroy(cutsq);
   }
   memory->destroy(rgrad);
+  memory->destroy(mgrad);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -174,6 +175,9 @@ void PairMagi::init_style()
     if (void *p = f->extract("magi/selection", dim)) selection = static_cast<MagiSelection *>(p);
   }
   set.check_riemann(material->count_strength(), selection != nullptr);
+  if (set.gradient && !gradient_on())
+    error->all(FLERR, "pair_style magi gradient corrected needs a velocity gradient: a type with strength, "
+                      "or viscosity ... balsara yes");
   comm_forward = forward_size();
   comm_reverse = reverse_size();
   // variable h: a size list, radius = half the support, radius_i + radius_j
@@ -306,6 +310,7 @@ void PairMagi::compute(int eflag, int vflag)
     comm_stage = COMM_STATE;
     comm->reverse_comm(this);
   }
+  if (set.gradient) correct_gradient();    // pair_magi_gradient.cpp
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
@@ -427,6 +432,8 @@ int PairMagi::pack_reverse_comm(int n, int first, double *buf)
       buf[m++] = avec->rho[i];
     else if (comm_stage == COMM_GRAD)
       for (int c = 0; c < grec::SIZE; c++) buf[m++] = rgrad[i][c];
+    else if (comm_stage == COMM_MATRIX)
+      for (int c = 0; c < 6; c++) buf[m++] = mgrad[i][c];
     else
       for (int c = 0; c < 9; c++) buf[m++] = avec->vgrad[i][c];
   }
@@ -444,6 +451,8 @@ void PairMagi::unpack_reverse_comm(int n, int *list, double *buf)
       avec->rho[j] += buf[m++];
     else if (comm_stage == COMM_GRAD)
       for (int c = 0; c < grec::SIZE; c++) rgrad[j][c] += buf[m++];
+    else if (comm_stage == COMM_MATRIX)
+      for (int c = 0; c < 6; c++) mgrad[j][c] += buf[m++];
     else
       for (int c = 0; c < 9; c++) avec->vgrad[j][c] += buf[m++];
   }

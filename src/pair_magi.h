@@ -116,11 +116,14 @@ class PairMagi : public Pair {
   class AtomVecMagi *avec;
   MagiPairRecords records;    // what the pair sums read and accumulate
   int comm_stage;    // what pack/unpack (forward/reverse) moves
-  enum { COMM_STATE, COMM_RHO, COMM_COUNT, COMM_GRAD };
+  enum { COMM_STATE, COMM_RHO, COMM_COUNT, COMM_GRAD, COMM_MATRIX };
   // viscosity riemann: the gradients of v and P of every atom (grec::),
   // summed before the force loop (pair_magi_eval_riemann.cpp)
   double **rgrad = nullptr;
   int nmax_rgrad = 0;
+  // gradient corrected: M of every atom (6, symmetric), pair_magi_gradient.cpp
+  double **mgrad = nullptr;
+  int nmax_mgrad = 0;
 
   void allocate();
   template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR> void eval();
@@ -131,6 +134,9 @@ class PairMagi : public Pair {
   // viscosity riemann: the gradients into the records, ghosts' included
   template <int NEWTON, int MIRROR> void riemann_gradients(const struct MagiHalfList &hl);
   void reflect_vector(int P, double *u) const;    // in the planes of P (pair_magi_eval.h)
+  // gradient corrected: L M^{-1} for the owned atoms (pair_magi_gradient.cpp)
+  template <int NEWTON, int MIRROR> void gradient_matrix();
+  void correct_gradient();
   // the velocity gradient is accumulated (strength, the Balsara limiter)
   bool gradient_on() const;
   int forward_size() const;

@@ -66,6 +66,7 @@ void MagiPairSettings::reset()
   terms.astress_dp_h = 0;
   riemann = 0;
   terms.riemann = magi::RiemannTerms();
+  gradient = 0;
 }
 
 /* ----------------------------------------------------------------------
@@ -191,6 +192,15 @@ void MagiPairSettings::parse(int narg, char **arg)
       error->all(FLERR, "pair_style magi: {} is an option of viscosity riemann: viscosity riemann {} ...", key, key);
     } else if (key == "alpha" || key == "signal") {
       error->all(FLERR, "pair_style magi: {} is an option of conduction price: conduction price {} ...", key, key);
+    } else if (key == "gradient") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi gradient", error);
+      if (strcmp(arg[iarg + 1], "plain") == 0)
+        gradient = 0;
+      else if (strcmp(arg[iarg + 1], "corrected") == 0)
+        gradient = 1;
+      else
+        error->all(FLERR, "pair_style magi: unknown gradient {}; use plain or corrected", arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "dimension") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi dimension", error);
       const std::string d = arg[iarg + 1];
@@ -266,7 +276,7 @@ void MagiPairSettings::parse(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, "
-                 "wallheat, conduction, dimension, kernel, artificial/stress, smoothing",
+                 "wallheat, conduction, dimension, kernel, artificial/stress, smoothing, gradient",
                  key);
     }
   }
@@ -433,7 +443,7 @@ void MagiPairSettings::write_restart(FILE *fp) const
   const int ival[NI] = {RESTART_TAG, static_cast<int>(density), viscosity, kcode,   terms.astress_n,
                         wallheat,    smoothing,                   hclamp,    conduction, cond_signal,
                         visc_switch, balsara,                     terms.beta_scaled != 0.0 ? 1 : 0,
-                        riemann,     terms.riemann.limiter};
+                        riemann | (gradient << 1), terms.riemann.limiter};
   const double dval[ND] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps, terms.g1,
                            terms.g2,    terms.eps_heat, eta,        terms.cond_alpha,  vswitch.alpha_min,
                            vswitch.decay, terms.riemann.shock};
@@ -507,7 +517,10 @@ void MagiPairSettings::read_restart(FILE *fp)
   vswitch.alpha_min = dval[9];
   vswitch.decay = dval[10];
   vswitch.alpha_max = terms.alpha;
-  riemann = ival[13];
+  // ival[13]: riemann, and the corrected gradient in its second bit (files
+  // from before the gradient choice hold 0 or 1 there: plain)
+  riemann = ival[13] & 1;
+  gradient = (ival[13] >> 1) & 1;
   terms.riemann.limiter = ival[14];
   terms.riemann.shock = dval[11];
 }
@@ -531,6 +544,7 @@ std::string MagiPairSettings::describe(int dimension) const
                        visc_switch == SWITCH_MORRIS ? "morris (Morris & Monaghan 1997)" : "cullen (Cullen & Dehnen 2010)",
                        vswitch.alpha_min, vswitch.alpha_max, vswitch.decay, terms.beta_scaled != 0.0 ? "scaled" : "fixed");
   if (viscosity && balsara) out += "  viscosity limiter: balsara (Balsara 1995)\n";
+  if (gradient) out += "  velocity gradient: corrected, L M^-1 (Randles & Libersky 1996)\n";
   out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", terms.g1, terms.g2, terms.eps_heat)
                   : std::string("  wall heating: off\n");
   // (off: no line, the account of runs without it is as it was)

@@ -45,6 +45,9 @@ class MagiPairSettings : protected Pointers {
   // viscosity riemann: the pairwise Riemann solver in place of Pi
   // (physics/riemann.h; its constants are terms.riemann); viscosity is 0
   int riemann = 0;
+  // the velocity gradient: plain (eq. 36) or corrected, L M^{-1}
+  // (physics/corrected_gradient.h)
+  int gradient = 0;
   // smoothing length: fixed (h as set) or density (h = eta (m/rho)^(1/d),
   // physics/smoothing.h); eta 0 = initial (each atom's from its h at the
   // first run); at a bound hmin/hmax: stop with an error or clamp
