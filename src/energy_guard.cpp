@@ -97,9 +97,8 @@ void MagiEnergyGuard::setup()
     eref += energy - elast;
   elast = energy;
   pprev = p;
-  // the scale: the energy content at the start of a run (an edit between
-  // runs may add some), then what the energy should be, E_ref + W; not the
-  // energy itself, which a blow-up inflates
+  // the scale starts from the energy content at the start of a run (an
+  // edit between runs may add some)
   scale = std::max(scale, ke + std::fabs(ie));
 }
 
@@ -125,8 +124,11 @@ void MagiEnergyGuard::step_done(double dt, double time)
   pprev = all[0];
   const double ke = all[1], ie = all[2];
   elast = ke + ie;
-  scale = std::max(scale, std::fabs(eref + work));
   const double d = elast - eref - work;
+  // the scale grows with the energy in motion and heat, less what the
+  // balance cannot account for (a blow-up's growth is all D), or with the
+  // energy the balance expects, E_ref + W
+  scale = std::max(scale, std::max(ke + std::fabs(ie) - std::fabs(d), std::fabs(eref + work)));
   // a non-finite balance is an overflow that the state and step checks name
   // with its cause (the guard would only say inf)
   if (!std::isfinite(d) || !std::isfinite(scale)) return;

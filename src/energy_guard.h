@@ -12,10 +12,10 @@
      D = E - E_ref - W,   E = sum_i m_i (v_i^2/2 + e_i),
 
    is what the time integration added or lost. The guard stops the run with
-   an error when |D| exceeds TOL times the scale: the largest of the
-   kinetic plus |internal| energy at the start of a run and the energy the
-   balance expects, |E_ref + W|, so far (not E itself, which a blow-up
-   inflates). The error names the time, the energy terms and the atoms with
+   an error when |D| exceeds TOL times the scale: the largest so far of
+   the kinetic plus |internal| energy less |D| (what a blow-up adds is all
+   D, so it does not inflate the scale; energy moving between motion and a
+   released stress does) and of the energy the balance expects, |E_ref + W|. The error names the time, the energy terms and the atoms with
    the largest energy rates. Between runs (edits by set, velocity, magi/set)
    the reference follows the state (the drift carries over); atoms removed
    after leaving the box take their energy with them.
@@ -64,7 +64,7 @@ class MagiEnergyGuard : protected Pointers {
   double pprev = 0.0;    // the external power at the previous force evaluation
   double ploc = 0.0;     // local power of the latest force evaluation
   double elast = 0.0;    // the energy at the last check
-  double scale = 0.0;    // the largest start energy or |E_ref + W| seen
+  double scale = 0.0;    // the largest KE + |IE| - |D| or |E_ref + W| seen
 
   void energies(double &ke, double &ie) const;
   void fail(double ke, double ie, double d, double time);
