@@ -114,16 +114,16 @@ timestep 1e-8
 """
 
 
-def solid_magi(support, strength=True, viscosity=True, wallheat=False, astress=False):
+def solid_magi(support, strength=True, viscosity=True, wallheat=False, astress=False, extra="", visc_opts=""):
     d = support * 0.00038
-    visc = "viscosity 0.5 1.0 0.1" if viscosity else "viscosity off"
+    visc = f"viscosity 0.5 1.0 0.1 {visc_opts}" if viscosity else "viscosity off"
     st = IRON.strength("elastic/plastic" if strength else "none")
     heat = "wallheat 0.5 1.0" if wallheat else ""
     if astress:
         visc += " artificial/stress 1.0 4"
     return ROD.format(style="atom_style magi", skin=0.1 * d) + f"""
 magi/set group all mass {IRON.rho0 * 0.00038 ** 3} rho {num(IRON.rho0)} e 0 h {d / 2}
-pair_style magi density continuity {visc} {heat}
+pair_style magi density continuity {visc} {heat} {extra}
 pair_coeff 1 1 {IRON.eos("linear")} {st}
 fix step all magi/leapfrog cfl 0.3 dtmax 1e-8
 """
@@ -135,6 +135,30 @@ TERMS = [
     ("+ strength", dict(strength=True, viscosity=True)),
     ("+ wall heating", dict(strength=True, viscosity=True, wallheat=True)),
     ("+ artificial stress", dict(strength=True, viscosity=True, wallheat=True, astress=True)),
+    # the options of issues 16 and 17, each on the viscosity + strength rod
+    ("strength, kernel wendland/c4", dict(strength=True, viscosity=True, extra="kernel wendland/c4")),
+    ("strength, kernel quintic (support 3h)", dict(strength=True, viscosity=True, extra="kernel quintic")),
+    ("strength, viscosity switch morris", dict(strength=True, viscosity=True, visc_opts="switch morris")),
+    ("strength, balsara", dict(strength=True, viscosity=True, visc_opts="balsara yes")),
+    ("strength, gradient corrected", dict(strength=True, viscosity=True, extra="gradient corrected")),
+]
+
+
+def gas_magi(options: str) -> str:
+    """The gas scene with other pair_style magi options (the density form
+    and the viscosity included)."""
+    return GAS_MAGI.replace("pair_style magi density continuity viscosity 0.75 0.0 0.1",
+                            f"pair_style magi {options}")
+
+
+# the gas options (gases only: conduction, the Riemann solver)
+GAS_TERMS = [
+    ("gas, viscosity (the bench's)", "density continuity viscosity 0.75 0.0 0.1"),
+    ("gas, summation density", "density summation viscosity 0.75 0.0 0.1"),
+    ("gas, conduction price", "density continuity viscosity 0.75 0.0 0.1 conduction price"),
+    ("gas, switch morris", "density continuity viscosity 0.75 0.0 0.1 switch morris"),
+    ("gas, viscosity riemann", "density continuity viscosity riemann"),
+    ("gas, kernel wendland/c4", "density continuity viscosity 0.75 0.0 0.1 kernel wendland/c4"),
 ]
 
 
@@ -179,6 +203,14 @@ def main():
             if comm.rank == 0:
                 print(f"solid4 {label:42s} {r['katom_step_per_s']:8.1f} katom-step/s, "
                       f"cost x{base / r['katom_step_per_s']:.2f}", flush=True)
+        gbase = None
+        for label, extra in GAS_TERMS:
+            r = measure(gas_magi(extra), args.steps, comm)
+            gbase = gbase or r["katom_step_per_s"]
+            results[label] = r
+            if comm.rank == 0:
+                print(f"gas    {label:42s} {r['katom_step_per_s']:8.1f} katom-step/s, "
+                      f"cost x{gbase / r['katom_step_per_s']:.2f}", flush=True)
         if comm.rank == 0 and args.json:
             with open(args.json, "w") as fh:
                 json.dump(results, fh, indent=1)
