@@ -8,6 +8,7 @@
 #include "atom_vec_magi.h"
 #include "comm.h"
 #include "error.h"
+#include "lost_atoms.h"
 #include "update.h"
 
 #include <algorithm>
@@ -70,11 +71,16 @@ double MagiEnergyGuard::local_energy() const
   return sum;
 }
 
-void MagiEnergyGuard::removed(double local)
+bigint MagiEnergyGuard::remove_atoms_outside_box()
 {
+  const double before = local_energy();
+  const bigint n = magi_remove_atoms_outside_box(lmp);
+  if (n == 0) return 0;
+  const double local = before - local_energy();
   double all = 0.0;
   MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   eref -= all;
+  return n;
 }
 
 /* ----------------------------------------------------------------------

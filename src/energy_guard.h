@@ -24,6 +24,7 @@
 #ifndef LMP_MAGI_ENERGY_GUARD_H
 #define LMP_MAGI_ENERGY_GUARD_H
 
+#include "lmptype.h"
 #include "pointers.h"
 
 namespace LAMMPS_NS {
@@ -41,11 +42,9 @@ class MagiEnergyGuard : protected Pointers {
   // at the end of a step of size dt, at simulated time t: book the work,
   // check the drift
   void step_done(double dt, double time);
-  // the energy of the group's local atoms (the caller reduces)
-  double local_energy() const;
-  // atoms removed: the energy they took from this rank (the caller's
-  // local_energy() before minus after; every rank calls) leaves the balance
-  void removed(double local);
+  // magi_remove_atoms_outside_box (lost_atoms.h), the energy of the atoms
+  // it removes taken out of the balance; returns their number (all ranks)
+  bigint remove_atoms_outside_box();
 
   // D / scale of the last check (0 before any)
   double drift() const { return scale > 0.0 ? (elast - eref - work) / scale : 0.0; }
@@ -68,6 +67,7 @@ class MagiEnergyGuard : protected Pointers {
 
   void energies(double &ke, double &ie) const;
   void fail(double ke, double ie, double d, double time);
+  double local_energy() const;    // of the group's local atoms
 };
 
 }    // namespace LAMMPS_NS

@@ -455,15 +455,14 @@ void FixMagiLeapfrog::end_of_step()
 
 /* ----------------------------------------------------------------------
    remove atoms that left a fixed (non-periodic, non-shrink-wrapped) box
-   before LAMMPS would lose them in the exchange (lost_atoms.h)
+   before LAMMPS would lose them in the exchange (lost_atoms.h); with the
+   energy guard on, their energy leaves its balance
 ------------------------------------------------------------------------- */
 
 void FixMagiLeapfrog::pre_exchange()
 {
-  const double e0 = guard ? guard->local_energy() : 0.0;
-  const bigint n = magi_remove_atoms_outside_box(lmp);
+  const bigint n = guard ? guard->remove_atoms_outside_box() : magi_remove_atoms_outside_box(lmp);
   if (n == 0) return;
-  if (guard) guard->removed(e0 - guard->local_energy());
   nlost += n;
   if (comm->me == 0)
     utils::logmesg(lmp, "fix magi/leapfrog: removed {} atoms that left the box at step {} ({} in all)\n", n,

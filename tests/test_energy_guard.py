@@ -186,3 +186,24 @@ def test_guard_off_reports_zero():
     lmp.command("run 20")
     assert lmp.extract_fix("step", 0, 1, 4) == 0.0
     lmp.close()
+
+
+def test_atoms_leaving_the_box_take_their_energy():
+    # the hot ball in a fixed box a little larger than itself: the outer
+    # atoms leave it and are removed (fix magi/leapfrog, lost_atoms.h); E
+    # falls by their energy. Measured: 280 -> 112 atoms, E 0.31 E0, D
+    # 2.1e-3 (-4e-4 before the first removal: the leap-frog's two halves
+    # of the step a removed atom misses leave the rest), not the 0.69
+    # that the removed energy would be without the bookkeeping
+    lmp = env.lammps_instance()
+    lmp.commands_string(scenes.header(boundary="f f f") + BALL.replace("block -12 12 -12 12 -12 12",
+                                                                       "block -5 5 -5 5 -5 5") +
+                        "fix step all magi/leapfrog\ncompute g all magi/global\nrun 0")
+    n0, e0 = lmp.get_natoms(), lmp.extract_compute("g", 0, 1)[2]
+    lmp.command("magi/run 6.0")
+    n1, e1 = lmp.get_natoms(), lmp.extract_compute("g", 0, 1)[2]
+    d = lmp.extract_fix("step", 0, 1, 4)
+    lmp.close()
+    assert n1 < n0
+    assert (e0 - e1) / e0 > 0.5, (e0, e1)
+    assert abs(d) < 5e-3, d
