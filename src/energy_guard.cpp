@@ -40,44 +40,25 @@ void MagiEnergyGuard::force_evaluated()
 
 /* ---------------------------------------------------------------------- */
 
-void MagiEnergyGuard::energies(double &ke, double &ie) const
+void MagiEnergyGuard::local_energies(double *ke_ie) const
 {
   const auto *avec = static_cast<AtomVecMagi *>(atom->avec);
   double **v = atom->v;
   const double *rmass = atom->rmass, *e = avec->e;
   const int *mask = atom->mask;
-  double loc[2] = {0.0, 0.0};
+  ke_ie[0] = ke_ie[1] = 0.0;
   for (int i = 0; i < atom->nlocal; i++)
     if (mask[i] & groupbit) {
-      loc[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-      loc[1] += rmass[i] * e[i];
+      ke_ie[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      ke_ie[1] += rmass[i] * e[i];
     }
-  double all[2];
-  MPI_Allreduce(loc, all, 2, MPI_DOUBLE, MPI_SUM, world);
-  ke = all[0];
-  ie = all[1];
-}
-
-double MagiEnergyGuard::local_energy() const
-{
-  const auto *avec = static_cast<AtomVecMagi *>(atom->avec);
-  double **v = atom->v;
-  const double *rmass = atom->rmass, *e = avec->e;
-  const int *mask = atom->mask;
-  double sum = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit)
-      sum += rmass[i] * (0.5 * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]) + e[i]);
-  return sum;
 }
 
 bigint MagiEnergyGuard::remove_atoms_outside_box()
 {
-  const double before = local_energy();
-  const bigint n = magi_remove_atoms_outside_box(lmp);
+  double local = 0.0, all = 0.0;
+  const bigint n = magi_remove_atoms_outside_box(lmp, &local, groupbit);
   if (n == 0) return 0;
-  const double local = before - local_energy();
-  double all = 0.0;
   MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   eref -= all;
   return n;
@@ -91,9 +72,11 @@ bigint MagiEnergyGuard::remove_atoms_outside_box()
 
 void MagiEnergyGuard::setup()
 {
-  double ke, ie, p;
-  energies(ke, ie);
-  MPI_Allreduce(&ploc, &p, 1, MPI_DOUBLE, MPI_SUM, world);
+  // one reduction: the power and both energies
+  double loc[3] = {ploc, 0.0, 0.0}, all[3];
+  local_energies(loc + 1);
+  MPI_Allreduce(loc, all, 3, MPI_DOUBLE, MPI_SUM, world);
+  const double p = all[0], ke = all[1], ie = all[2];
   const double energy = ke + ie;
   if (!started) {
     eref = energy;
@@ -112,19 +95,9 @@ void MagiEnergyGuard::setup()
 
 void MagiEnergyGuard::step_done(double dt, double time)
 {
-  double loc[3] = {ploc, 0.0, 0.0}, all[3];
-  {
-    const auto *avec = static_cast<AtomVecMagi *>(atom->avec);
-    double **v = atom->v;
-    const double *rmass = atom->rmass, *e = avec->e;
-    const int *mask = atom->mask;
-    for (int i = 0; i < atom->nlocal; i++)
-      if (mask[i] & groupbit) {
-        loc[1] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-        loc[2] += rmass[i] * e[i];
-      }
-  }
   // one reduction a step: the power and both energies
+  double loc[3] = {ploc, 0.0, 0.0}, all[3];
+  local_energies(loc + 1);
   MPI_Allreduce(loc, all, 3, MPI_DOUBLE, MPI_SUM, world);
   work += 0.5 * dt * (pprev + all[0]);
   pprev = all[0];

@@ -43,7 +43,8 @@ class MagiEnergyGuard : protected Pointers {
   // check the drift
   void step_done(double dt, double time);
   // magi_remove_atoms_outside_box (lost_atoms.h), the energy of the atoms
-  // it removes taken out of the balance; returns their number (all ranks)
+  // it removes (summed as it removes them) taken out of the balance;
+  // returns their number (all ranks)
   bigint remove_atoms_outside_box();
 
   // D / scale of the last check (0 before any)
@@ -65,9 +66,9 @@ class MagiEnergyGuard : protected Pointers {
   double elast = 0.0;    // the energy at the last check
   double scale = 0.0;    // the largest KE + |IE| - |D| or |E_ref + W| seen
 
-  void energies(double &ke, double &ie) const;
+  // the group's local kinetic and internal energy (ke_ie[0], ke_ie[1])
+  void local_energies(double *ke_ie) const;
   void fail(double ke, double ie, double d, double time);
-  double local_energy() const;    // of the group's local atoms
 };
 
 }    // namespace LAMMPS_NS

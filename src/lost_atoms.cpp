@@ -6,13 +6,15 @@
 
 #include "atom.h"
 #include "atom_vec.h"
+#include "atom_vec_magi.h"
 #include "domain.h"
 #include "lammps.h"
 
 using namespace LAMMPS_NS;
 
-bigint LAMMPS_NS::magi_remove_atoms_outside_box(LAMMPS *lmp)
+bigint LAMMPS_NS::magi_remove_atoms_outside_box(LAMMPS *lmp, double *energy, int groupbit)
 {
+  if (energy) *energy = 0.0;
   Atom *atom = lmp->atom;
   Domain *domain = lmp->domain;
   int fixed[3];
@@ -29,6 +31,11 @@ bigint LAMMPS_NS::magi_remove_atoms_outside_box(LAMMPS *lmp)
     for (int d = 0; d < domain->dimension; d++)
       if (fixed[d] && (x[i][d] < lo[d] || x[i][d] >= hi[d])) out = true;
     if (!out) continue;
+    if (energy && (atom->mask[i] & groupbit)) {
+      const double *v = atom->v[i];
+      const double e = static_cast<AtomVecMagi *>(atom->avec)->e[i];
+      *energy += atom->rmass[i] * (0.5 * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]) + e);
+    }
     atom->avec->copy(nlocal - 1, i, 1);
     nlocal--;
     ndel++;

@@ -14,7 +14,9 @@ namespace LAMMPS_NS {
 
 // Remove the owned atoms outside the box along its fixed dimensions;
 // returns how many were removed on all ranks (every rank gets the same).
-bigint magi_remove_atoms_outside_box(class LAMMPS *lmp);
+// energy: if given, gets the total energy sum m (v^2/2 + e) of this rank's
+// removed atoms of the group (atom_style magi's e).
+bigint magi_remove_atoms_outside_box(class LAMMPS *lmp, double *energy = nullptr, int groupbit = 1);
 
 }    // namespace LAMMPS_NS
 

@@ -215,6 +215,12 @@ bool PairMagi::gradient_on() const
 
 // doubles per atom of the reverse communications: the velocity gradient
 // (strength), summation density's partial sums, the neighbor counts
+MagiHalfList PairMagi::half_list() const
+{
+  if (selection && selection->own_lists()) return selection->lists();
+  return {list->inum, list->ilist, list->numneigh, list->firstneigh};
+}
+
 int PairMagi::reverse_size() const
 {
   // at least 1: the neighbor count of the setup check

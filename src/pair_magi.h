@@ -134,6 +134,9 @@ class PairMagi : public Pair {
   // viscosity riemann: the gradients into the records, ghosts' included
   template <int NEWTON, int MIRROR> void riemann_gradients(const struct MagiHalfList &hl);
   void reflect_vector(int P, double *u) const;    // in the planes of P (pair_magi_eval.h)
+  // the half list of this force evaluation: the activity unit's own lists
+  // (neighbors near) or LAMMPS's
+  struct MagiHalfList half_list() const;
   // gradient corrected: L M^{-1} for the owned atoms (pair_magi_gradient.cpp)
   template <int NEWTON, int MIRROR> void gradient_matrix();
   void correct_gradient();

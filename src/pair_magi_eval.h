@@ -56,11 +56,7 @@ void PairMagi::eval()
   constexpr int GRAD = STRENGTH || VISC == VISC_BALSARA;
   const int nacc_cols = MagiPairRecords::columns(GRAD);
 
-  MagiHalfList hl;
-  if (own)
-    hl = selection->lists();
-  else
-    hl = {list->inum, list->ilist, list->numneigh, list->firstneigh};
+  const MagiHalfList hl = half_list();
   // the Riemann solver's gradients, into the records (its own pass)
   if constexpr (VISC == VISC_RIEMANN) riemann_gradients<NEWTON, MIRROR>(hl);
   // an image's record: with the Riemann solver its velocity gradient (in

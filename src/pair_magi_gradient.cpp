@@ -38,11 +38,7 @@ template <int NEWTON, int MIRROR> void PairMagi::gradient_matrix()
   for (int i = 0; i < nall; i++)
     for (int c = 0; c < 6; c++) mgrad[i][c] = 0.0;
 
-  MagiHalfList hl;
-  if (selection && selection->own_lists())
-    hl = selection->lists();
-  else
-    hl = {list->inum, list->ilist, list->numneigh, list->firstneigh};
+  const MagiHalfList hl = half_list();
   // the force loop's records: x, h and V = m/rho of every atom it read
   double **work = records.work;
   const Kernel &kern = kernel;
