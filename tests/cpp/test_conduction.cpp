@@ -6,6 +6,8 @@
 #include "physics/mirror.h"
 #include "physics/sph_pair.h"
 
+#include "random_particle.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,24 +17,15 @@ using namespace magi;
 
 namespace {
 
-struct Particle {
-  double x[3], v[3], m, rho, p, c, e, h, divv;
-};
+using magi_test::Particle;
 
+// positive pressures: the pressure signal sqrt(|P_a - P_b| / rho_ab) is real
 Particle random_particle(std::mt19937 &gen, double h)
 {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Particle q;
-  for (double &k : q.x) k = 0.6 * h * u(gen);
-  for (double &k : q.v) k = u(gen);
-  q.m = 1.0 + 0.3 * u(gen);
-  q.rho = 2.0 + 0.5 * u(gen);
-  q.p = 1.0 + 0.8 * u(gen);
-  q.c = 1.5 + 0.5 * u(gen);
-  q.e = 1.0 + 0.5 * u(gen);
-  q.h = h * (1.0 + 0.1 * u(gen));
-  q.divv = u(gen);
-  return q;
+  magi_test::Draw w;
+  w.p0 = 1.0;
+  w.pa = 0.8;
+  return magi_test::random_particle(gen, h, w);
 }
 
 PairTerms terms(const CubicSpline &k, double wp, double wv)

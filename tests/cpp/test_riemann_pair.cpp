@@ -6,6 +6,8 @@
 #include "physics/riemann.h"
 #include "physics/sph_pair.h"
 
+#include "random_particle.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -118,25 +120,18 @@ TEST(RiemannLimiter, MidpointReconstruction)
   EXPECT_EQ(st.u, first.u);
 }
 
-struct Particle {
-  double x[3], v[3], m, rho, p, c, e, h, d[6], gp[3];
-};
+using magi_test::Particle;
 
+// positive pressures, exactly h, the gradients the reconstruction reads
 Particle random_particle(std::mt19937 &gen, double h)
 {
-  std::uniform_real_distribution<double> u(-1.0, 1.0);
-  Particle q;
-  for (double &k : q.x) k = 0.6 * h * u(gen);
-  for (double &k : q.v) k = u(gen);
-  q.m = 1.0 + 0.3 * u(gen);
-  q.rho = 2.0 + 0.5 * u(gen);
-  q.p = 1.0 + 0.8 * u(gen);
-  q.c = 1.5 + 0.5 * u(gen);
-  q.e = 1.0 + 0.5 * u(gen);
-  q.h = h;
-  for (double &k : q.d) k = u(gen);
-  for (double &k : q.gp) k = u(gen);
-  return q;
+  magi_test::Draw w;
+  w.p0 = 1.0;
+  w.pa = 0.8;
+  w.vary_h = false;
+  w.divv = false;
+  w.gradients = true;
+  return magi_test::random_particle(gen, h, w);
 }
 
 void record(const PairTerms &t, const Particle &q, double *w)
