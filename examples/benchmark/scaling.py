@@ -26,298 +26,21 @@ Where the numbers come from:
 from __future__ import annotations
 
 import argparse
-import itertools
 import json
 import math
 import os
-import re
 import subprocess
 import sys
 import tempfile
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
+sys.path.insert(0, str(HERE))
 
-# ---------------------------------------------------------------------------
-# what MAGI communicates: doubles per ghost atom and per phase (counted from
-# the pack functions). Comm timer: LAMMPS's own forward (x and v: pair magi
-# sets comm->ghost_velocity), reverse (f + atom_style magi's fields_reverse
-# drho, de) and borders (x, tag, type, mask, v + fields_border: rmass, rho,
-# e, h, s[6], p, cs, divv, active, x0[3], v0). Pair timer: the pair's own
-# forward of the state (PairMagi::forward_size: rho, e, p, c [+ S 6, divv,
-# h, alpha, balsara]) and, with strength, the reverse of the velocity
-# gradient (9).
-# ---------------------------------------------------------------------------
-
-
-def doubles_per_ghost(strength=False, wallheat=False, var_h=False) -> dict:
-    pair_fwd = 4 + (6 if strength else 0) + (1 if wallheat else 0) + (1 if var_h else 0)
-    return {"forward": 6, "reverse": 5, "border": 9 + 18,
-            "pair_forward": pair_fwd, "pair_reverse": 9 if strength else 0}
-
-
-# lj/cut on atom_style atomic: x forward, f reverse, x tag type mask borders
-LJ_DOUBLES = {"forward": 3, "reverse": 3, "border": 6, "pair_forward": 0, "pair_reverse": 0}
-
-# global reductions per step of fix magi/leapfrog with its defaults: the CFL
-# step (MINLOC, step_control.cpp), the energy guard (guard energy 0.1 on by
-# default, energy_guard.cpp), the state check (setup_checks.cpp); LAMMPS's
-# neighbor distance check every `every` steps (Neighbor::check_distance)
-MAGI_REDUCTIONS = 3.0
-
-
-# ---------------------------------------------------------------------------
-# the model: geometry
-# ---------------------------------------------------------------------------
-
-
-def ghost_slabs(L, rc, sides=(2, 2, 2)):
-    """Volumes of the ghost slabs LAMMPS's brick communication builds, per
-    dimension, for a subdomain of sides L = (Lx, Ly, Lz) and ghost cutoff rc:
-    x first (sides[0] slabs rc x Ly x Lz), then y over the x-extended box,
-    then z over the x- and y-extended one. sides[d] is the number of faces
-    with ghosts in d: 2 (interior or periodic), 1 (one face at the outer
-    boundary), 0 (nothing across d)."""
-    Lx, Ly, Lz = L
-    sx, sy, sz = sides
-    ex, ey = Lx + sx * rc, Ly + sy * rc
-    return (sx * rc * Ly * Lz, sy * rc * ex * Lz, sz * rc * ex * ey)
-
-
-def ghost_shell_volume(L, rc, sides=(2, 2, 2)) -> float:
-    """Volume of the ghost shell (the extended box less the subdomain)."""
-    return float(sum(ghost_slabs(L, rc, sides)))
-
-
-def swaps_needed(Ld: float, rc: float) -> int:
-    """Swaps per direction in one dimension: LAMMPS's maxneed, the number
-    of neighbouring subdomains the cutoff reaches (1 unless rc > L)."""
-    return max(1, math.ceil(rc / Ld - 1e-12))
-
-
-def proc_grid(P: int, box=(1.0, 1.0, 1.0)):
-    """The processor grid LAMMPS's default (procs2box) picks: the
-    factorisation of P with the least subdomain surface."""
-    divs = [k for k in range(1, int(math.isqrt(P)) + 1) if P % k == 0]
-    divs = sorted(set(divs + [P // k for k in divs]))
-    best, grid = None, (P, 1, 1)
-    for px in divs:
-        for py in divs:
-            if (P // px) % py:
-                continue
-            pz = P // px // py
-            a, b, c = box[0] / px, box[1] / py, box[2] / pz
-            s = a * b + b * c + a * c
-            if best is None or s < best - 1e-12:
-                best, grid = s, (px, py, pz)
-    return grid
-
-
-@dataclass
-class Network:
-    """The interconnect, as parameters (defaults: a typical InfiniBand or
-    Slingshot cluster): latency per message, injection bandwidth per node,
-    ranks per node (arranged as a cube, so 1/cbrt(ranks) of a rank's face
-    traffic leaves the node), latency of a small allreduce per tree level."""
-    latency_s: float = 1.5e-6
-    bandwidth_Bps: float = 12.5e9
-    ranks_per_node: int = 64
-    reduce_latency_s: float = 1.5e-6
-
-
-@dataclass
-class Scene:
-    """A scene as the model sees it, per unit of volume (lattice units):
-    number density, ghost cutoff (support * h_max + skin), listed half-list
-    neighbours per atom, steps per neighbour build, doubles per ghost."""
-    density: float = 1.0
-    rc: float = 4.5
-    half_neighbours: float = 191.0
-    steps_per_build: float = 5.0
-    doubles: dict = field(default_factory=doubles_per_ghost)
-    reductions: float = MAGI_REDUCTIONS
-    neigh_every: int = 5
-    # atom_style magi's exchange record (size, x, v, tag, type, mask, image
-    # and the 51 doubles of fields_exchange); the depth of the layer at a
-    # face that migrates per build (the most it can move: skin / 2)
-    exchange_doubles: int = 62
-    migrate_depth: float = 0.25
-
-
-@dataclass
-class Costs:
-    """Per-rank costs fitted on 1 rank (seconds): pair per listed pair and
-    per ghost, neighbour build per listed pair and per ghost (per build),
-    integrator per atom and step, pack and unpack per ghost double."""
-    pair_per_pair: float
-    pair_per_ghost: float
-    neigh_per_pair: float
-    neigh_per_ghost: float
-    modify_per_atom: float
-    copy_per_double: float
-
-
-def rank_counts(scene: Scene, n_local: float, grid, periodic=(False, False, False), ranks_per_node=0,
-                interior=True):
-    """Per-rank counts for a cubic subdomain of n_local atoms on grid
-    (px, py, pz): ghosts (all, and those that arrive by MPI messages),
-    point-to-point sends per comm phase, listed pairs; with ranks_per_node,
-    the ghost shell of the node's block (ranks_per_node subdomains as a
-    cube), what the node's link carries in."""
-    side = (n_local / scene.density) ** (1.0 / 3.0)
-    L = (side, side, side)
-    sides, split = [], []
-    for d in range(3):
-        p = grid[d]
-        if p == 1:
-            sides.append(2 if periodic[d] else 0)
-            split.append(False)
-        else:
-            sides.append(2 if (periodic[d] or interior and p > 2) else 1)
-            split.append(True)
-    slabs = ghost_slabs(L, scene.rc, sides)
-    ghosts = scene.density * sum(slabs)
-    messaged = scene.density * sum(s for s, sp in zip(slabs, split) if sp)
-    need = [swaps_needed(side, scene.rc) for _ in range(3)]
-    # one send per swap and direction with ghosts across a split dimension;
-    # the exchange sends to one neighbour per side (Comm::exchange: one on a
-    # grid of 2, whose two sides are the same rank)
-    sends = sum(need[d] * sides[d] for d in range(3) if split[d])
-    exch = sum(1 if grid[d] == 2 else 2 for d in range(3) if split[d])
-    node = 0.0
-    if ranks_per_node:
-        ln = side * ranks_per_node ** (1.0 / 3.0)
-        node = scene.density * ghost_shell_volume((ln, ln, ln), scene.rc, sides)
-    return {"side": side, "ghosts": ghosts, "ghosts_messaged": messaged, "node_ghosts": node, "sends_per_phase": sends,
-            "exchange_sends": exch, "split_dims": sum(split), "pairs": n_local * scene.half_neighbours}
-
-
-def comm_phases(scene: Scene, c: dict) -> list:
-    """The communication phases of a step, per rank: (name, timer, times
-    per step, sends, doubles per ghost, ghosts packed (self copies of
-    periodic images included), ghosts that travel by message, ghosts that
-    cross the node's link). Forward x,v on steps without a build, borders
-    and exchange on build steps, reverse every step (LAMMPS's Verlet); the
-    pair's own forward and reverse every step."""
-    d, b = scene.doubles, 1.0 / scene.steps_per_build
-    g, gm, gn, s = c["ghosts"], c["ghosts_messaged"], c["node_ghosts"], c["sends_per_phase"]
-    ph = [("forward", "Comm", 1.0 - b, s, d["forward"], g, gm, gn),
-          ("reverse", "Comm", 1.0, s, d["reverse"], g, gm, gn),
-          ("borders", "Comm", b, 2 * s, d["border"], g, gm, gn)]
-    # exchange: a count and a data message to each neighbour across a split
-    # dimension; the migrants, those within a build's motion of a face
-    mig = scene.density * scene.migrate_depth * c["side"] ** 2 * c["split_dims"]
-    ph.append(("exchange", "Comm", b, 2 * c["exchange_sends"], scene.exchange_doubles, 0.0, mig,
-               mig * gn / gm if gm else 0.0))
-    for name in ("pair_forward", "pair_reverse"):
-        if d[name]:
-            ph.append((name, "Pair", 1.0, s, d[name], g, gm, gn))
-    return ph
-
-
-def traffic(scene: Scene, c: dict) -> dict:
-    """Point-to-point sends, bytes sent and global reductions per step and
-    rank (the border and exchange counts are one int per send)."""
-    sends = bytes_ = 0.0
-    for name, _, freq, n, dpg, _, gm, _ in comm_phases(scene, c):
-        sends += freq * n
-        bytes_ += freq * 8.0 * dpg * gm
-        if name in ("borders", "exchange"):
-            bytes_ += freq * 4.0 * n / 2
-    return {"sends": sends, "bytes": bytes_, "reductions": scene.reductions + 1.0 / scene.neigh_every}
-
-
-def step_time(scene: Scene, costs: Costs, net: Network, N: float, P: int, grid=None,
-              periodic=(False, False, False)) -> dict:
-    """Predicted seconds per step on the slowest (interior) rank, by term:
-    'comm' is what LAMMPS's Comm timer holds, 'pair_comm' the pair's own
-    messages (inside the Pair timer), 'reduce' the global reductions
-    (inside Modify). Each message phase costs a latency per send, the
-    wire time of its bytes, and the pack and unpack of every ghost double
-    (the measured copy cost); on more ranks than a node holds, the wire
-    time is that of the node's link carrying the node block's ghost shell
-    (every rank of the node waits for it), within a node that of the
-    rank's own bytes at the same bandwidth. 'latency', 'wire' and 'pack'
-    split comm + pair_comm by that cause."""
-    grid = grid or proc_grid(P)
-    c = rank_counts(scene, N / P, grid, periodic, net.ranks_per_node if P > net.ranks_per_node else 0)
-    t = {"pair": costs.pair_per_pair * c["pairs"] + costs.pair_per_ghost * c["ghosts"],
-         "neigh": (costs.neigh_per_pair * c["pairs"] + costs.neigh_per_ghost * c["ghosts"]) / scene.steps_per_build,
-         "modify": costs.modify_per_atom * N / P, "comm": 0.0, "pair_comm": 0.0}
-    part = {"latency": 0.0, "wire": 0.0, "pack": 0.0}
-    for name, timer, freq, n, dpg, g, gm, gn in comm_phases(scene, c):
-        pack = costs.copy_per_double * dpg * g
-        lat = n * net.latency_s if P > 1 else 0.0
-        wire = 8.0 * dpg * (gn if P > net.ranks_per_node else gm) / net.bandwidth_Bps if P > 1 else 0.0
-        t["comm" if timer == "Comm" else "pair_comm"] += freq * (pack + lat + wire)
-        for k, v in (("latency", lat), ("wire", wire), ("pack", pack)):
-            part[k] += freq * v
-    nred = traffic(scene, c)["reductions"]
-    t["reduce"] = nred * net.reduce_latency_s * math.ceil(math.log2(P)) if P > 1 else 0.0
-    t["total"] = sum(t.values())
-    t.update(part)
-    t.update(c)
-    t["grid"] = list(grid)
-    return t
-
-
-def compute_time(scene: Scene, costs: Costs, N: float) -> float:
-    """Seconds per step of the same atoms on one rank without ghosts or
-    messages: the work the ranks share."""
-    pairs = N * scene.half_neighbours
-    return (costs.pair_per_pair * pairs + costs.neigh_per_pair * pairs / scene.steps_per_build
-            + costs.modify_per_atom * N)
-
-
-def efficiency(scene: Scene, costs: Costs, net: Network, N: float, P: int) -> float:
-    """Parallel efficiency T_1(N) / (P T_P(N)), T_1 the ghost-free one-rank time."""
-    return compute_time(scene, costs, N) / (P * step_time(scene, costs, net, N, P)["total"])
-
-
-# ---------------------------------------------------------------------------
-# reading LAMMPS's run summary
-# ---------------------------------------------------------------------------
-
-SECTIONS = ("Pair", "Bond", "Kspace", "Neigh", "Comm", "Output", "Modify", "Sync", "Other")
-
-
-def parse_run_summary(text: str) -> dict:
-    """The last run's summary in a LAMMPS log: loop time, procs, steps,
-    atoms, the timer breakdown (min/avg/max per section; Other: avg), the
-    Nlocal/Nghost/Neighs statistics, total neighbours and list builds."""
-    starts = [m.start() for m in re.finditer(r"^Loop time of", text, re.M)]
-    if not starts:
-        raise ValueError("no 'Loop time of' line: not a LAMMPS run summary")
-    block = text[starts[-1]:]
-    m = re.match(r"Loop time of (\S+) on (\d+) procs for (\d+) steps with (\d+) atoms", block)
-    out = {"loop_s": float(m.group(1)), "procs": int(m.group(2)), "steps": int(m.group(3)),
-           "atoms": int(m.group(4)), "timers": {}}
-    for line in block.splitlines():
-        parts = [p.strip() for p in line.split("|")]
-        if len(parts) >= 5 and parts[0] in SECTIONS:
-            vals = [float(p) if p else None for p in parts[1:4]]
-            out["timers"][parts[0]] = {"min": vals[0], "avg": vals[1], "max": vals[2]}
-    for key in ("Nlocal", "Nghost", "Neighs"):
-        mm = re.search(rf"^{key}:\s+(\S+) ave\s+(\S+) max\s+(\S+) min", block, re.M)
-        if mm:
-            out[key] = {"ave": float(mm.group(1)), "max": float(mm.group(2)), "min": float(mm.group(3))}
-    for key, pat in (("total_neighbors", r"Total # of neighbors = (\d+)"),
-                     ("builds", r"Neighbor list builds = (\d+)")):
-        mm = re.search(pat, block)
-        if mm:
-            out[key] = int(mm.group(1))
-    if "Pair" not in out["timers"]:
-        raise ValueError("no timer breakdown in the run summary")
-    return out
-
-
-def ghost_cutoff(text: str) -> float | None:
-    """The ghost atom cutoff LAMMPS reports at the first neighbor setup."""
-    m = re.search(r"ghost atom cutoff = (\S+)", text)
-    return float(m.group(1)) if m else None
-
+from scaling_model import (LJ_DOUBLES, Costs, Network, Scene, compute_time, doubles_per_ghost,  # noqa: E402
+                           efficiency, ghost_cutoff, parse_run_summary, step_time, traffic)
 
 # ---------------------------------------------------------------------------
 # the scenes (bench.py's, imported): the bench gas tube and rods at other
@@ -354,7 +77,12 @@ def cube_setup(L: int, grid=(1, 1, 1), lj=False) -> str:
 
 
 def scene_setup(name: str, size: float, grid=(1, 1, 1)) -> str:
+    """A scene by name: cube, cube_lj, cube/cut<R> (the cube with its ghost
+    cutoff raised to R by comm_modify: more ghosts, the same pairs), gas
+    (the bench tube, box to x = size), rod2, rod4 (size: length, mm)."""
     b = _bench()
+    if name.startswith("cube/cut"):
+        return cube_setup(int(size), grid) + f"comm_modify cutoff {float(name[8:])}\n"
     if name == "cube":
         return cube_setup(int(size), grid)
     if name == "cube_lj":
@@ -519,7 +247,9 @@ def medians(rounds: list) -> dict:
 def fit_costs(cubes: list) -> tuple[Costs, Scene]:
     """Least squares over the 1-rank cubes: Pair/step = a Neighs + b Nghost,
     Neigh/build = c Neighs + d Nghost, Modify/step = e Nlocal, Comm/step =
-    f (ghost doubles packed per step)."""
+    f (ghost doubles packed per step). The cubes with a raised ghost cutoff
+    (same atoms and pairs, 3-6 times the ghosts) separate a from b and c
+    from d; the sizes alone nearly tie ghosts to pairs."""
     import numpy as np
     nb = np.array([r["Neighs"]["ave"] for r in cubes])
     ng = np.array([r["Nghost"]["ave"] for r in cubes])
@@ -529,20 +259,29 @@ def fit_costs(cubes: list) -> tuple[Costs, Scene]:
     d = doubles_per_ghost()
     packed = ng * (d["forward"] * (1 - 1 / spb) + d["reverse"] + d["border"] / spb)
     A = np.column_stack([nb, ng])
-    a, b = np.linalg.lstsq(A, np.array([p["Pair"] for p in ps]), rcond=None)[0]
-    c, dd = np.linalg.lstsq(A, np.array([p["Neigh_per_build"] for p in ps]), rcond=None)[0]
+
+    def relative_lstsq(y):
+        # residuals relative to each measurement: small cubes count as much
+        y = np.asarray(y)
+        return np.linalg.lstsq(A / y[:, None], np.ones_like(y), rcond=None)[0]
+
+    a, b = relative_lstsq([p["Pair"] for p in ps])
+    c, dd = relative_lstsq([p["Neigh_per_build"] for p in ps])
     e = float(np.dot(nl, [p["Modify"] for p in ps]) / np.dot(nl, nl))
     f = float(np.dot(packed, [p["Comm"] for p in ps]) / np.dot(packed, packed))
     costs = Costs(float(a), float(b), float(c), float(dd), e, f)
+    cubes = [r for r in cubes if r["scene"] == "cube"]
+    nb = np.array([r["Neighs"]["ave"] for r in cubes])
+    nl = np.array([r["Nlocal"]["ave"] for r in cubes])
     scene = Scene(rc=cubes[0]["ghost_cutoff"], half_neighbours=float(np.mean(nb / nl)), steps_per_build=spb)
     return costs, scene
 
 
 def do_measure(args, counter) -> dict:
     cubes, bench = [], []
-    for L in args.cubes:
-        cubes.append(medians([run_scene("cube", L, (1, 1, 1), args.steps, counter) for _ in range(args.rounds)]))
-        print(f"cube {L}: {cubes[-1]['per_step']}", flush=True)
+    for scene, L in [("cube", L) for L in args.cubes] + [("cube/cut8", 12), ("cube/cut12", 12)]:
+        cubes.append(medians([run_scene(scene, L, (1, 1, 1), args.steps, counter) for _ in range(args.rounds)]))
+        print(f"{scene} {L}: {cubes[-1]['per_step']}", flush=True)
     for scene, size in (("gas", 150), ("gas", 300), ("rod2", 25.4), ("rod2", 50.8), ("rod4", 25.4)):
         bench.append(medians([run_scene(scene, size, (1, 1, 1), args.steps, counter) for _ in range(args.rounds)]))
         print(f"{scene} {size}: {bench[-1]['per_step']}", flush=True)
@@ -561,31 +300,50 @@ def do_weak(args, counter, fit) -> dict:
                 r = run_scene(scene, args.weak_size, g, args.steps, counter)
                 runs.setdefault(f"{scene} {g}", []).append(r)
                 print(f"round {rnd} {scene} {g}: loop/step {r['loop_s'] / r['steps']:.4g} s", flush=True)
-    out = {"pingpong": pp, "load": os.getloadavg(), "runs": {k: medians(v) for k, v in runs.items()}}
+    out = {"pingpong": pp, "load": os.getloadavg(), "grids": [list(g) for g in grids], "size": args.weak_size,
+           "runs": {k: medians(v) for k, v in runs.items()}}
+    out["check"] = weak_check(out, fit)
+    return out
+
+
+def weak_check(weak: dict, fit: dict) -> list:
+    """The model against the weak runs: ghosts, sends, bytes and reductions
+    per step and rank, and the Comm timer, with this machine's ping-pong
+    latency and bandwidth as the network (every rank on one node); the
+    weak efficiency t(1)/t(P) of MAGI and of lj/cut in the same rounds."""
     costs, scene = Costs(**fit["costs"]), Scene(**fit["scene"])
+    pp = weak["pingpong"]
     net = Network(latency_s=pp["latency_s"], bandwidth_Bps=pp["bandwidth_Bps"], ranks_per_node=64,
                   reduce_latency_s=pp["latency_s"])
-    L = args.weak_size
+    L = weak["size"]
     check = []
-    for g in grids:
+    for g in map(tuple, weak["grids"]):
         P = g[0] * g[1] * g[2]
-        m = out["runs"][f"cube {g}"]
-        lj = out["runs"][f"cube_lj {g}"]
+        m = weak["runs"][f"cube {g}"]
+        lj = weak["runs"][f"cube_lj {g}"]
         sc = Scene(**{**asdict(scene), "steps_per_build": m["steps"] / m["builds"]})
-        pred = step_time(sc, costs, net, P * L ** 3 * sc.density, P, grid=g, periodic=(True, True, True))
+        box = (L * g[0], L * g[1], L * g[2])
+        pred = step_time(sc, costs, net, P * L ** 3 * sc.density, P, grid=g, periodic=(True, True, True), box=box)
         tr = traffic(sc, pred)
+        # lj/cut on atom_style atomic: x forward, f reverse, no fix reductions
+        lj_sc = Scene(**{**asdict(sc), "doubles": LJ_DOUBLES, "reductions": 0.0, "exchange_doubles": 11})
+        lj_tr = traffic(lj_sc, step_time(lj_sc, costs, net, P * L ** 3, P, grid=g, periodic=(True,) * 3, box=box))
         check.append({"grid": list(g), "P": P, "ghosts_model": pred["ghosts"], "ghosts_measured": m["Nghost"]["ave"],
                       "sends_model": tr["sends"], "bytes_model": tr["bytes"], "reductions_model": tr["reductions"],
                       "counts_measured": m["counts_per_step"], "comm_model_s": pred["comm"],
+                      "pair_comm_model_s": pred["pair_comm"],
                       "comm_measured_s": m["per_step"]["Comm"], "comm_range_s": m["per_step_range"]["Comm"],
+                      "pair_measured_s": m["per_step"]["Pair"], "pair_model_s": pred["pair"],
                       "magi_step_s": m["per_step"]["loop"], "lj_step_s": lj["per_step"]["loop"],
-                      "lj_comm_s": lj["per_step"]["Comm"], "lj_counts": lj["counts_per_step"]})
+                      "lj_comm_s": lj["per_step"]["Comm"], "lj_counts": lj["counts_per_step"],
+                      "lj_ghosts": lj["Nghost"]["ave"], "lj_sends_model": lj_tr["sends"],
+                      "lj_bytes_model": lj_tr["bytes"]})
     t1, l1 = check[0]["magi_step_s"], check[0]["lj_step_s"]
     for c in check:
         c["magi_weak_eff"] = t1 / c["magi_step_s"]
         c["lj_weak_eff"] = l1 / c["lj_step_s"]
-    out["check"] = check
-    return out
+        c["magi_over_lj_eff"] = c["magi_weak_eff"] / c["lj_weak_eff"]
+    return check
 
 
 # ---------------------------------------------------------------------------
@@ -612,8 +370,9 @@ def extrapolate(fit: dict, net: Network) -> list:
     rows = []
     for name, (scene, costs) in model_scenes(fit).items():
         for N in (1e8, 1e9):
-            for n in (1e6, 1e5, 3e4, 1e4, 3e3):
-                P = int(round(N / n))
+            # powers of 2 (grids LAMMPS splits evenly) near 1e6 ... 1e3 atoms per rank
+            for n in (1e6, 1e5, 1e4, 1e3):
+                P = 2 ** round(math.log2(N / n))
                 t = step_time(scene, costs, net, N, P)
                 rows.append({"scene": name, "N": N, "P": P, "per_rank": N / P, "step_s": t["total"],
                              "comm_s": t["comm"] + t["pair_comm"] + t["reduce"],
@@ -630,6 +389,23 @@ def print_table(rows):
               f"{r['step_s']:10.3g} {r['comm_s']:10.3g} {r['efficiency']:10.3f}")
 
 
+def print_weak(weak: dict):
+    pp = weak["pingpong"]
+    print(f"ping-pong here: latency {pp['latency_s'] * 1e6:.2f} us, bandwidth {pp['bandwidth_Bps'] / 1e9:.2f} GB/s")
+    print(f"{'grid':8s} {'ghosts m/meas':>17s} {'sends m/meas':>13s} {'kB m/meas':>15s} {'red m/meas':>11s} "
+          f"{'Comm ms m/meas':>16s} {'eff magi':>8s} {'eff lj':>7s}")
+    for c in weak["check"]:
+        k = c["counts_measured"] or {}
+        ms = k.get("sends", {}).get("mean", float("nan"))
+        mb = k.get("send_bytes", {}).get("mean", float("nan")) / 1e3
+        mr = k.get("allreduce", {}).get("mean", float("nan"))
+        g = "x".join(map(str, c["grid"]))
+        print(f"{g:8s} {c['ghosts_model']:8.0f}/{c['ghosts_measured']:<8.0f} {c['sends_model']:6.2f}/{ms:<6.2f} "
+              f"{c['bytes_model'] / 1e3:7.1f}/{mb:<7.1f} {c['reductions_model']:5.2f}/{mr:<5.2f} "
+              f"{c['comm_model_s'] * 1e3:7.3f}/{c['comm_measured_s'] * 1e3:<8.3f} {c['magi_weak_eff']:8.2f} "
+              f"{c['lj_weak_eff']:7.2f}")
+
+
 def plot(fit: dict, net: Network, path: Path):
     import matplotlib
     matplotlib.use("Agg")
@@ -639,7 +415,7 @@ def plot(fit: dict, net: Network, path: Path):
     scenes = model_scenes(fit)
     scene, costs = scenes["gas"]
     for N, c in zip((1e6, 1e7, 1e8, 1e9), ("C0", "C1", "C2", "C3")):
-        Ps = [int(p) for p in np.unique(np.logspace(0, np.log10(N / 100), 40).astype(int))]
+        Ps = [2 ** k for k in range(int(math.log2(N / 100)) + 1)]
         ax[0].loglog(Ps, [step_time(scene, costs, net, N, P)["total"] for P in Ps], c, label=f"N = {N:.0e}")
         ax[0].loglog(Ps, [compute_time(scene, costs, N) / P for P in Ps], c + ":", lw=0.8)
     ax[0].set_xlabel("ranks P")
@@ -668,7 +444,7 @@ def main():
     ap.add_argument("rest", nargs="*")
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--steps", type=int, default=30)
-    ap.add_argument("--cubes", type=int, nargs="+", default=[16, 20, 24, 28], help="1-rank cube sides")
+    ap.add_argument("--cubes", type=int, nargs="+", default=[12, 16, 20, 24], help="1-rank cube sides")
     ap.add_argument("--weak-size", type=int, default=24, help="cube side per rank of the weak runs")
     ap.add_argument("--ranks", type=int, nargs="+", default=[1, 2, 4])
     ap.add_argument("--out", default=str(ROOT / "runs" / "scaling"))
@@ -697,10 +473,15 @@ def main():
         if args.what in ("weak", "all"):
             weak = do_weak(args, counter, fit)
             (out / "scaling_weak.json").write_text(json.dumps(weak, indent=1))
-            for c in weak["check"]:
-                print(json.dumps(c), flush=True)
+            print_weak(weak)
     if args.what in ("model", "all"):
         net = Network(args.latency, args.bandwidth, args.ranks_per_node, args.latency)
+        weak_file = out / "scaling_weak.json"
+        if weak_file.exists():
+            weak = json.loads(weak_file.read_text())
+            weak["check"] = weak_check(weak, fit)
+            weak_file.write_text(json.dumps(weak, indent=1))
+            print_weak(weak)
         rows = extrapolate(fit, net)
         (out / "scaling_model.json").write_text(json.dumps({"network": asdict(net), "rows": rows}, indent=1))
         print_table(rows)
