@@ -115,11 +115,13 @@ class Counter:
 COUNT_NAMES = ("sends", "send_bytes", "allreduce", "allreduce_bytes", "other_collectives")
 
 
-def child(scene: str, size: float, grid, steps: int, out: str) -> None:
+def child(scene: str, size: float, grid, steps: int, out: str, sync: bool = False) -> None:
     """One measurement (run under mpirun with prod(grid) ranks): warm-up,
     two counted runs of 10 and 30 steps (per step: their difference over 20
     steps), then the timed run with LAMMPS's summary (its own setup, so
-    that the summary counts this run's list builds)."""
+    that the summary counts this run's list builds). sync: LAMMPS's timer
+    sync (a barrier before each timed section), so that the wait for other
+    ranks shows as Sync, not as Comm."""
     from mpi4py import MPI
 
     sys.path.insert(0, str(ROOT / "python"))
@@ -136,6 +138,8 @@ def child(scene: str, size: float, grid, steps: int, out: str) -> None:
         c1 = counter.read()
         lmp.command("run 30 pre no post no")
         c2 = counter.read()
+        if sync:
+            lmp.command("timer sync")
         # a setup (pre yes, not timed) resets LAMMPS's count of list builds
         lmp.command(f"run {steps} post yes")
         lmp.close()
@@ -216,9 +220,9 @@ def launch(args: list, P: int, counter: str | None, timeout=900) -> dict:
         return json.loads(Path(out).read_text())
 
 
-def run_scene(scene, size, grid, steps, counter):
+def run_scene(scene, size, grid, steps, counter, sync=False):
     P = grid[0] * grid[1] * grid[2]
-    return launch(["_child", scene, size, *grid, steps], P, counter)
+    return launch(["_child", scene, size, *grid, steps, int(sync)], P, counter)
 
 
 def median(xs):
@@ -297,7 +301,7 @@ def do_weak(args, counter, fit) -> dict:
     for rnd in range(args.rounds):
         for g in grids:
             for scene in ("cube", "cube_lj"):
-                r = run_scene(scene, args.weak_size, g, args.steps, counter)
+                r = run_scene(scene, args.weak_size, g, args.steps, counter, sync=True)
                 runs.setdefault(f"{scene} {g}", []).append(r)
                 print(f"round {rnd} {scene} {g}: loop/step {r['loop_s'] / r['steps']:.4g} s", flush=True)
     out = {"pingpong": pp, "load": os.getloadavg(), "grids": [list(g) for g in grids], "size": args.weak_size,
@@ -334,6 +338,7 @@ def weak_check(weak: dict, fit: dict) -> list:
                       "pair_comm_model_s": pred["pair_comm"],
                       "comm_measured_s": m["per_step"]["Comm"], "comm_range_s": m["per_step_range"]["Comm"],
                       "pair_measured_s": m["per_step"]["Pair"], "pair_model_s": pred["pair"],
+                      "sync_measured_s": m["per_step"].get("Sync", 0.0), "lj_sync_s": lj["per_step"].get("Sync", 0.0),
                       "magi_step_s": m["per_step"]["loop"], "lj_step_s": lj["per_step"]["loop"],
                       "lj_comm_s": lj["per_step"]["Comm"], "lj_counts": lj["counts_per_step"],
                       "lj_ghosts": lj["Nghost"]["ave"], "lj_sends_model": lj_tr["sends"],
@@ -393,7 +398,7 @@ def print_weak(weak: dict):
     pp = weak["pingpong"]
     print(f"ping-pong here: latency {pp['latency_s'] * 1e6:.2f} us, bandwidth {pp['bandwidth_Bps'] / 1e9:.2f} GB/s")
     print(f"{'grid':8s} {'ghosts m/meas':>17s} {'sends m/meas':>13s} {'kB m/meas':>15s} {'red m/meas':>11s} "
-          f"{'Comm ms m/meas':>16s} {'eff magi':>8s} {'eff lj':>7s}")
+          f"{'Comm ms m/meas':>16s} {'Sync ms':>8s} {'eff magi':>8s} {'eff lj':>7s}")
     for c in weak["check"]:
         k = c["counts_measured"] or {}
         ms = k.get("sends", {}).get("mean", float("nan"))
@@ -402,7 +407,8 @@ def print_weak(weak: dict):
         g = "x".join(map(str, c["grid"]))
         print(f"{g:8s} {c['ghosts_model']:8.0f}/{c['ghosts_measured']:<8.0f} {c['sends_model']:6.2f}/{ms:<6.2f} "
               f"{c['bytes_model'] / 1e3:7.1f}/{mb:<7.1f} {c['reductions_model']:5.2f}/{mr:<5.2f} "
-              f"{c['comm_model_s'] * 1e3:7.3f}/{c['comm_measured_s'] * 1e3:<8.3f} {c['magi_weak_eff']:8.2f} "
+              f"{c['comm_model_s'] * 1e3:7.3f}/{c['comm_measured_s'] * 1e3:<8.3f} "
+              f"{c.get('sync_measured_s', 0.0) * 1e3:8.2f} {c['magi_weak_eff']:8.2f} "
               f"{c['lj_weak_eff']:7.2f}")
 
 
@@ -455,8 +461,8 @@ def main():
     ap.add_argument("--child-out")
     args = ap.parse_args()
     if args.what == "_child":
-        scene, size, gx, gy, gz, steps = args.rest
-        return child(scene, float(size), (int(gx), int(gy), int(gz)), int(steps), args.child_out)
+        scene, size, gx, gy, gz, steps, sync = args.rest
+        return child(scene, float(size), (int(gx), int(gy), int(gz)), int(steps), args.child_out, sync == "1")
     if args.what == "_pingpong":
         return pingpong(args.child_out)
     out = Path(args.out)
