@@ -226,8 +226,9 @@ def step_time(scene: Scene, costs: Costs, net: Network, N: float, P: int, grid=N
     (the measured copy cost); on more ranks than a node holds, the wire
     time is that of the node's link carrying the node block's ghost shell
     (every rank of the node waits for it), within a node that of the
-    rank's own bytes at the same bandwidth. 'latency', 'wire' and 'pack'
-    split comm + pair_comm by that cause. box: the global domain (default:
+    rank's own bytes at the same bandwidth (the pair's phases: latency and
+    wire only, their copies being in costs.pair_per_ghost). 'latency',
+    'wire' and 'pack' split comm + pair_comm by that cause. box: the global domain (default:
     a cube of N atoms, on LAMMPS's grid for it)."""
     if box is None:
         lg = (N / scene.density) ** (1.0 / 3.0)
@@ -239,7 +240,9 @@ def step_time(scene: Scene, costs: Costs, net: Network, N: float, P: int, grid=N
          "modify": costs.modify_per_atom * N / P, "comm": 0.0, "pair_comm": 0.0}
     part = {"latency": 0.0, "wire": 0.0, "pack": 0.0}
     for name, timer, freq, n, dpg, g, gm, gn in comm_phases(scene, c):
-        pack = costs.copy_per_double * dpg * g
+        # the pair's own phases: their pack and unpack are in the fitted
+        # per-ghost pair cost already (on 1 rank the Pair timer holds them)
+        pack = costs.copy_per_double * dpg * g if timer == "Comm" else 0.0
         lat = n * net.latency_s if P > 1 else 0.0
         wire = 8.0 * dpg * (gn if P > net.ranks_per_node else gm) / net.bandwidth_Bps if P > 1 else 0.0
         t["comm" if timer == "Comm" else "pair_comm"] += freq * (pack + lat + wire)
