@@ -3,13 +3,17 @@
     python scaling.py measure [--rounds 3]   fit the per-rank costs on 1 rank
     python scaling.py weak [--rounds 3]      1, 2, 4 ranks at constant atoms per rank,
                                              MAGI and lj/cut, against the model
-    python scaling.py model [--fit FILE]     time per step and efficiency for
-                                             N = 1e6..1e9 on P ranks; table and plot
+    python scaling.py model [--latency S] [--bandwidth B/S] [--ranks-per-node R]
+                                             time per step and efficiency for
+                                             N = 1e8, 1e9 on P ranks (table; the
+                                             figure 1e6..1e9), from the fit; with
+                                             weak runs present, their check again
     python scaling.py all                    the three in turn
 
-Results go to runs/scaling/scaling_*.json (--out), the figure to
-docs/figures/scaling_model.png. The model's functions (ghost shell, message
-counts, time per step, efficiency) are pure and importable; the
+Results go to runs/scaling/scaling_*.json (--out DIR; model reads the fit
+there), the figure to docs/figures/scaling_model.png (--figure). The
+model's functions (ghost shell, message counts, time per step,
+efficiency) are in scaling_model.py, pure and importable; the
 measurements import bench.py's scenes.
 
 Where the numbers come from:
@@ -20,7 +24,8 @@ Where the numbers come from:
   here with mpicc and preloaded into every rank), as the difference of two
   runs of different lengths (what a run costs once cancels);
 * the doubles each ghost carries: the pack functions' field counts
-  (DOUBLES_PER_GHOST, from src/atom_vec_magi.cpp and src/pair_magi.cpp).
+  (scaling_model.doubles_per_ghost, from src/atom_vec_magi.cpp and
+  src/pair_magi.cpp).
 """
 
 from __future__ import annotations
