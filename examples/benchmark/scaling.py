@@ -45,7 +45,7 @@ ROOT = HERE.parent.parent
 sys.path.insert(0, str(HERE))
 
 from scaling_model import (LJ_DOUBLES, Costs, Network, Scene, compute_time, doubles_per_ghost,  # noqa: E402
-                           efficiency, ghost_cutoff, parse_run_summary, step_time, traffic)
+                           efficiency, ghost_cutoff, parse_run_summary, proc_grid, step_time, traffic)
 
 # ---------------------------------------------------------------------------
 # the scenes (bench.py's, imported): the bench gas tube and rods at other
@@ -301,7 +301,8 @@ def do_measure(args, counter) -> dict:
 
 def do_weak(args, counter, fit) -> dict:
     pp = launch(["_pingpong"], 2, None)
-    grids = [(1, 1, 1), (2, 1, 1), (2, 2, 1)][: len(args.ranks)]
+    # the most cubic grid of each rank count, the larger counts first: 2x1x1, 2x2x1, 2x2x2
+    grids = [tuple(sorted(proc_grid(P), reverse=True)) for P in args.ranks]
     runs = {}
     for rnd in range(args.rounds):
         for g in grids:
