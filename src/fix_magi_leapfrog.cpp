@@ -19,6 +19,9 @@
        e and S likewise, the plastic return, the EOS: second order in dt.
      scheme report: the forward values of initial_integrate are kept, as
        eqs. (41), (43), (44) print them: first order in dt for rho, e, S.
+     pair_style magi formulation total advances rho, S and the elastic part
+       of e at the force of the step (time-centred, pair_magi_tl.cpp); this
+       fix integrates only the heat there, half before the force, half after.
    end_of_step: dt^{n+1} from the state at t^{n+1} (physics/timestep.h).
 
    The materials (EOS, strength) are the pair's table (material.h); the
@@ -134,6 +137,10 @@ void FixMagiLeapfrog::init()
   for (const auto &f : modify->get_fix_by_style("^wall/reflect"))
     error->all(FLERR, "fix magi/leapfrog cannot use fix {} {}: it reverses v, not the half-step velocity; "
                "use fix magi/mirror", f->style, f->id);
+  // formulation total advances rho, e, S time-centred at the force itself
+  if (pair->total_lagrangian() && !set.centred)
+    error->all(FLERR, "fix magi/leapfrog scheme report with pair_style magi formulation total is not supported: "
+                      "that formulation advances rho, e and S time-centred itself; use scheme centred");
   // smoothing density: h from rho, the list radii, the reneighbor trigger
   // (Neighbor::init, after this, lists the fix for next_reneighbor)
   smoothing.reset();
@@ -259,6 +266,8 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   double *rhoh = avec->rhoh, *eh = avec->eh, *epsp = avec->epsp;
   // the updated set of the last force evaluation (no exchange since)
   const MagiActivity *act = activity.get();
+  const bool total = pair->total_lagrangian();
+  if (total) pair->tl_step(dt);
 
   int *active = avec->active;
   for (int i = 0; i < nlocal; i++) {
@@ -292,6 +301,12 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       v[i][k] = vhalf[i][k] + dth * a;    // estimate of v^{n+1} for the rates
     }
     if (mirror) mirror->constrain(i);
+    if (total) {
+      // formulation total: the pair advances rho, S and the elastic work at
+      // the force (pair_magi_tl.cpp); here the first half of the heat
+      e[i] += dth * (de[i] - pair->tl_elastic_rate(i));
+      continue;
+    }
     if (set.centred) {
       rhoh[i] = rho[i] + dth * drho[i];
       eh[i] = e[i] + dth * de[i];
@@ -358,6 +373,7 @@ void FixMagiLeapfrog::final_integrate()
   int *active = avec->active;
   MagiActivity *act = activity.get();
   const double dt = update->dt;
+  const bool total = pair->total_lagrangian();
   if (guard) guard->force_evaluated();    // before v changes: the velocities the force saw
 
   for (int i = 0; i < nlocal; i++) {
@@ -384,6 +400,17 @@ void FixMagiLeapfrog::final_integrate()
         act->activate(i);
     }
     for (int k = 0; k < 3; k++) correct(v[i][k], vhalf[i][k] + dth * f[i][k] * im, voff[i][k]);
+    if (total) {
+      // formulation total: rho and S are the step's (no offsets), e gains
+      // the second half of the heat (pair_magi_tl.cpp)
+      correct(e[i], e[i] + dth * (de[i] - pair->tl_elastic_rate(i)), eoff[i]);
+      if (keep) {
+        rhooff[i] = 0.0;
+        for (int k = 0; k < 6; k++) soff[i][k] = 0.0;
+      }
+      mat.update_eos(i);
+      continue;
+    }
     if (!set.centred) {
       if (act && !active[i] && act->departed(i)) act->activate(i);
       continue;

@@ -66,6 +66,7 @@ PairMagi::~PairMagi()
   memory->destroy(mgrad);
   memory->destroy(tlsum);
   memory->destroy(tlqf);
+  memory->destroy(tlpow);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -400,6 +401,11 @@ int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
       for (int c = 0; c < ng; c++) buf[m++] = rgrad[list[k]][c];
     return m;
   }
+  if (comm_stage == COMM_TL_VH) {
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 3; c++) buf[m++] = avec->vhalf[list[k]][c];
+    return m;
+  }
   if (comm_stage == COMM_TL_REF || comm_stage == COMM_TL_QF) {
     for (int k = 0; k < n; k++) {
       const int j = list[k];
@@ -435,6 +441,11 @@ void PairMagi::unpack_forward_comm(int n, int first, double *buf)
     const int ng = rgrad_size();
     for (int i = first; i < first + n; i++)
       for (int c = 0; c < ng; c++) rgrad[i][c] = buf[m++];
+    return;
+  }
+  if (comm_stage == COMM_TL_VH) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < 3; c++) avec->vhalf[i][c] = buf[m++];
     return;
   }
   if (comm_stage == COMM_TL_REF || comm_stage == COMM_TL_QF) {

@@ -63,6 +63,13 @@ class PairMagi : public Pair {
   // TL.9), the largest over the atoms of the last setup; the CFL law's c
   // becomes c sqrt(1 + k G). 0 without it.
   double hourglass_stiffness() const { return set.formulation == MagiPairSettings::TOTAL ? tl_hgk : 0.0; }
+  // formulation total advances rho, S and the elastic part of e itself, at
+  // the force of a step (pair_magi_tl.cpp): the integrator announces the
+  // step dt before that force (tl_step), leaves those fields alone, and
+  // integrates only the heat rate de - tl_elastic_rate(i) of each atom
+  bool total_lagrangian() const { return total(); }
+  void tl_step(double dt) { tl_dt = dt; }
+  double tl_elastic_rate(int i) const { return tlpow[i]; }
   // the per-particle viscosity options (the switch, the Balsara limiter)
   int visc_switch() const { return set.viscosity ? set.visc_switch : 0; }
   bool balsara() const { return set.viscosity && set.balsara; }
@@ -120,7 +127,7 @@ class PairMagi : public Pair {
   class AtomVecMagi *avec;
   MagiPairRecords records;    // what the pair sums read and accumulate
   int comm_stage;    // what pack/unpack (forward/reverse) moves
-  enum { COMM_STATE, COMM_RHO, COMM_COUNT, COMM_GRAD, COMM_MATRIX, COMM_TL_REF, COMM_TL_SUM, COMM_TL_QF };
+  enum { COMM_STATE, COMM_RHO, COMM_COUNT, COMM_GRAD, COMM_MATRIX, COMM_TL_REF, COMM_TL_SUM, COMM_TL_QF, COMM_TL_VH };
   // viscosity riemann: the gradients of v and P of every atom (grec::),
   // summed before the force loop (pair_magi_eval_riemann.cpp)
   double **rgrad = nullptr;
@@ -133,9 +140,11 @@ class PairMagi : public Pair {
 
   // formulation total (pair_magi_tl.cpp): per atom the sums of pass 1 (M,
   // the raw F and Fdot, the reference-pair count) and the records of pass
-  // 2 (Q = P L0, F); periodic_ref: X0 differences by the minimum image
-  static constexpr int TL_SUM = 28, TL_QF = 18;
-  double **tlsum = nullptr, **tlqf = nullptr;
+  // 2 (Q = P L0, F, rho, c); periodic_ref: X0 differences by the minimum
+  // image; tlpow: the elastic power V0 P : Fdot / m of the last force
+  static constexpr int TL_SUM = 37, TL_QF = 20;
+  double **tlsum = nullptr, **tlqf = nullptr, *tlpow = nullptr;
+  double tl_dt = 0.0;    // the step the next force advances over (0: none)
   int nmax_tl = 0;
   bool periodic_ref = false;
   double tl_hgk = 0.0;    // k G of TL.9 (hourglass_stiffness)
@@ -144,6 +153,7 @@ class PairMagi : public Pair {
   void init_total();
   void setup_total();
   void compute_total();
+  void advance_total(int i, double dt, const double *si, const double *L0, const double *F);
   void grow_total();
   bool reference_pair(int i, int j, double *D, double &R, double &hij) const;
   template <int NEWTON> void total_sums();

@@ -10,14 +10,28 @@
    a reference pair stretched out of the list: the run stops. The other
    pairs of the list are ignored (no contact inside a TL body).
 
-   Pass 1 sums M, (x_b - x_a) (x) g and (v_b - v_a) (x) g over the
+   Pass 1 sums M, (x_b - x_a) (x) g, (v_b - v_a) (x) g and, at a step's
+   force, (vh_b - vh_a) (x) g of the half-step velocities over the
    reference pairs; ghosts' shares return to their owners. Per owned atom:
-   L0 = M^{-1}, F, Fdot, L = Fdot F^{-1} into vgrad (the integrator's
-   Jaumann rate and plastic return read it unchanged), drho = -rho tr L,
-   P = J sigma F^{-T}, m de = V0 P : Fdot. Q = P L0 and F go to the ghosts.
-   Pass 2: the forces TL.5, the Monaghan viscosity of today's Pi term on the
-   current geometry of the reference pairs (with its heating), and the
-   hourglass control TL.7 (its power booked as heat, TL.8).
+   L0 = M^{-1}, F, Fdot, and, at a step's force, the step itself (below);
+   P = J sigma F^{-T}, the elastic power V0 P : Fdot / m into de (the
+   energy guard's balance at the velocities the force saw). Q = P L0, F, rho
+   and c go to the ghosts. Pass 2: the forces TL.5, the Monaghan viscosity
+   of today's Pi term on the current geometry of the reference pairs (with
+   its heating), and the hourglass control TL.7 (its power booked as heat,
+   TL.8).
+
+   The step (time-centred, TL.10): with F fixed by the reference sums, the
+   half-step velocities give the step's change of F exactly, dF = dt Fdot^h
+   = F^{n+1} - F^n. The velocity gradient of the step is L^h = Fdot^h
+   (F^{n+1/2})^{-1}; S advances over dt with the Jaumann rate of L^h
+   (midpoint in S), then the plastic return; rho = m / (V0 det F); e gains
+   the work V0 (P^n + P^{n+1}) : dF / 2 / m (the predicted P^{n+1} where the
+   EOS depends on e). For a linear elastic solid the stress is then a
+   function of the positions and the leap-frog of x, v is symplectic: no
+   energy grows at any step size, where the predictor-corrector of the
+   integrator (Heun's method on rho, e, S) amplified every mode by
+   1 + (omega dt)^4 / 4 per step. The integrator integrates only the heat.
 ------------------------------------------------------------------------- */
 
 #include "pair_magi.h"
@@ -43,10 +57,11 @@ using namespace LAMMPS_NS;
 using namespace magi;
 
 namespace {
-// the columns of the pass-1 sums: M, A = sum V0 dx (x) g, B = sum V0 dv (x) g, count
-constexpr int TS_M = 0, TS_A = 9, TS_B = 18, TS_N = 27;
-// the columns of the pass-2 records: Q = P L0, F
-constexpr int TQ_Q = 0, TQ_F = 9;
+// the columns of the pass-1 sums: M, A = sum V0 dx (x) g, B = sum V0 dv (x) g,
+// C = sum V0 dvh (x) g of the half-step velocities, count
+constexpr int TS_M = 0, TS_A = 9, TS_B = 18, TS_C = 27, TS_N = 36;
+// the columns of the pass-2 records: Q = P L0, F, rho, c
+constexpr int TQ_Q = 0, TQ_F = 9, TQ_RHO = 18, TQ_C = 19;
 }    // namespace
 
 /* ----------------------------------------------------------------------
@@ -147,8 +162,11 @@ void PairMagi::grow_total()
   nmax_tl = atom->nmax;
   memory->destroy(tlsum);
   memory->destroy(tlqf);
+  memory->destroy(tlpow);
   memory->create(tlsum, nmax_tl, TL_SUM, "pair:tlsum");
   memory->create(tlqf, nmax_tl, TL_QF, "pair:tlqf");
+  memory->create(tlpow, nmax_tl, "pair:tlpow");
+  for (int i = 0; i < nmax_tl; i++) tlpow[i] = 0.0;
 }
 
 /* ----------------------------------------------------------------------
@@ -177,7 +195,8 @@ inline bool PairMagi::reference_pair(int i, int j, double *D, double &R, double 
 
 template <int NEWTON> void PairMagi::total_sums()
 {
-  double **x = atom->x, **v = atom->v;
+  double **x = atom->x, **v = atom->v, **vh = avec->vhalf;
+  const bool step = tl_dt > 0.0;
   const double *v0 = avec->v0;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < (NEWTON ? nall : nlocal); i++)
@@ -201,11 +220,17 @@ template <int NEWTON> void PairMagi::total_sums()
       tl_add_outer(d, g, v0[j], si + TS_A);
       tl_add_outer(dv, g, v0[j], si + TS_B);
       si[TS_N] += 1.0;
+      double dvh[3] = {0.0, 0.0, 0.0};
+      if (step) {
+        for (int k = 0; k < 3; k++) dvh[k] = vh[j][k] - vh[i][k];
+        tl_add_outer(dvh, g, v0[j], si + TS_C);
+      }
       if (NEWTON || j < nlocal) {
         double *sj = tlsum[j];
         tl_add_outer(D, g, v0[i], sj + TS_M);
         tl_add_outer(d, g, v0[i], sj + TS_A);
         tl_add_outer(dv, g, v0[i], sj + TS_B);
+        if (step) tl_add_outer(dvh, g, v0[i], sj + TS_C);
         sj[TS_N] += 1.0;
       }
     }
@@ -223,13 +248,22 @@ void PairMagi::compute_total()
 {
   grow_total();
   const bool newton = force->newton_pair;
+  const double dt = tl_dt;
+  if (dt > 0.0) {
+    // the ghosts' half-step velocities (pass 1's C)
+    comm_stage = COMM_TL_VH;
+    comm->forward_comm(this, 3);
+    comm_stage = COMM_STATE;
+  }
   newton ? total_sums<1>() : total_sums<0>();
+  tl_dt = 0.0;    // one force per announced step
 
   const int nlocal = atom->nlocal;
   const bool strength = material->count_strength() > 0;
   double **vgrad = avec->vgrad, **s = avec->s;
   double *drho = avec->drho, *de = avec->de;
-  const double *rho = avec->rho, *p = avec->p, *v0 = avec->v0, *n0 = avec->n0, *rmass = atom->rmass;
+  const double *rho = avec->rho;
+  const double *p = avec->p, *v0 = avec->v0, *n0 = avec->n0, *rmass = atom->rmass;
   const double zero[6] = {0, 0, 0, 0, 0, 0};
   for (int i = 0; i < nlocal; i++) {
     const double *si = tlsum[i];
@@ -246,22 +280,89 @@ void PairMagi::compute_total()
                  atom->tag[i], static_cast<int>(si[TS_N]));
     tl_apply(si + TS_A, L0, dimension, true, F);
     tl_apply(si + TS_B, L0, dimension, false, Fdot);
+    if (dt > 0.0) advance_total(i, dt, si, L0, F);
     const double J = tl_first_piola(F, p[i], strength ? s[i] : zero, P);
     if (!(J > 0.0))
       error->one(FLERR, "pair_style magi formulation total: atom {} has det F = {} <= 0 (an inverted neighbourhood)",
                  atom->tag[i], J);
-    tl_velocity_gradient(Fdot, F, L);
-    for (int c = 0; c < 9; c++) vgrad[i][c] = L[c];
+    if (dt > 0.0) {
+      // the step's rate of strain stays in vgrad (the Jaumann rate and the
+      // return used it); drho reports the same rate
+      for (int c = 0; c < 9; c++) L[c] = vgrad[i][c];
+    } else {
+      tl_velocity_gradient(Fdot, F, L);
+      for (int c = 0; c < 9; c++) vgrad[i][c] = L[c];
+    }
     drho[i] += -rho[i] * (L[0] + L[4] + L[8]);
-    de[i] += v0[i] * tl_power(P, Fdot) / rmass[i];    // TL.6
+    // TL.6 at the velocities the force saw: with the forces of TL.5 it sums
+    // to zero over the atoms (the energy guard's balance); the step's e
+    // gained its own time-centred work in advance_total
+    tlpow[i] = v0[i] * tl_power(P, Fdot) / rmass[i];
+    de[i] += tlpow[i];
     tl_apply(P, L0, 3, false, tlqf[i] + TQ_Q);
     for (int c = 0; c < 9; c++) tlqf[i][TQ_F + c] = F[c];
+    tlqf[i][TQ_RHO] = rho[i];
+    tlqf[i][TQ_C] = avec->cs[i];
   }
   comm_stage = COMM_TL_QF;
   comm->forward_comm(this);
   comm_stage = COMM_STATE;
   newton ? total_forces<1>() : total_forces<0>();
   if (vflag_fdotr) virial_fdotr_compute();
+}
+
+/* ----------------------------------------------------------------------
+   the step of atom i over dt (TL.10, top of the file): F = F^{n+1} from the
+   positions, the half-step velocities' sums in si give dF; S, rho, e, P
+   and c of the atom advance to t^{n+1}, then failure and damage on them
+------------------------------------------------------------------------- */
+
+void PairMagi::advance_total(int i, double dt, const double *si, const double *L0, const double *F)
+{
+  const bool strength = material->count_strength() > 0;
+  double **s = avec->s;
+  double *rho = avec->rho, *e = avec->e;
+  const double *v0 = avec->v0, *rmass = atom->rmass;
+  const double zero[6] = {0, 0, 0, 0, 0, 0};
+  double Fdoth[9], dF[9], Fn[9], Fm[9], Pn[9], Pp[9], Lh[9];
+  tl_apply(si + TS_C, L0, dimension, false, Fdoth);
+  for (int c = 0; c < 9; c++) {
+    dF[c] = dt * Fdoth[c];
+    Fn[c] = F[c] - dF[c];
+    Fm[c] = F[c] - 0.5 * dF[c];
+  }
+  // P^n: the state the step starts from (p^n of the last EOS call)
+  tl_first_piola(Fn, avec->p[i], strength ? s[i] : zero, Pn);
+  tl_velocity_gradient(Fdoth, Fm, Lh);
+  for (int c = 0; c < 9; c++) avec->vgrad[i][c] = Lh[c];
+  double depsp = 0.0;
+  if (strength) {
+    // midpoint in S of the Jaumann rate at the step's L^h (eqs. 35-38)
+    double ds[6], smid[6];
+    material->stress_rate(i, s[i], ds);
+    for (int k = 0; k < 6; k++) smid[k] = s[i][k] + 0.5 * dt * ds[k];
+    material->stress_rate(i, smid, ds);
+    for (int k = 0; k < 6; k++) s[i][k] += dt * ds[k];
+    const double before = avec->epsp[i];
+    material->plastic_return(i, s[i], avec->epsp[i], dt);    // eq. (39)
+    depsp = avec->epsp[i] - before;
+  }
+  const double J = tl_inverse(F, Fn);    // Fn: scratch from here
+  if (!(J > 0.0))
+    error->one(FLERR, "pair_style magi formulation total: atom {} has det F = {} <= 0 (an inverted neighbourhood)",
+               atom->tag[i], J);
+  rho[i] = rmass[i] / (v0[i] * J);
+  // e: the trapezoidal work of the step, with the predicted P^{n+1} (exact
+  // where the EOS does not depend on e)
+  const double e0 = e[i], vm = v0[i] / rmass[i];
+  e[i] = e0 + vm * tl_power(Pn, dF);
+  material->update_eos(i);
+  tl_first_piola(F, avec->p[i], strength ? s[i] : zero, Pp);
+  for (int c = 0; c < 9; c++) Pp[c] = 0.5 * (Pn[c] + Pp[c]);
+  e[i] = e0 + vm * tl_power(Pp, dF);
+  material->update_eos(i);
+  // failure and damage on the state the force sees (material.h)
+  if (material->any_failure()) material->check_failure(i, depsp, dt);
 }
 
 /* ----------------------------------------------------------------------
@@ -272,7 +373,7 @@ void PairMagi::compute_total()
 template <int NEWTON> void PairMagi::total_forces()
 {
   double **x = atom->x, **v = atom->v, **f = atom->f;
-  const double *v0 = avec->v0, *rmass = atom->rmass, *rho = avec->rho, *cs = avec->cs;
+  const double *v0 = avec->v0, *rmass = atom->rmass;
   double *de = avec->de;
   const int nlocal = atom->nlocal;
   const PairTerms &pt = set.terms;
@@ -286,6 +387,7 @@ template <int NEWTON> void PairMagi::total_forces()
       double D[3], R, hij;
       if (!reference_pair(i, j, D, R, hij)) continue;
       const bool upd_j = NEWTON || j < nlocal;
+      const double *qi = tlqf[i], *qj = tlqf[j];
       const double fw = kernel.grad_over_r(R, hij);
       const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
       double fp[3];
@@ -298,8 +400,8 @@ template <int NEWTON> void PairMagi::total_forces()
         const double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
         const double vdotr = vij[0] * dx[0] + vij[1] * dx[1] + vij[2] * dx[2];
         if (r2 < s2 * hij * hij && vdotr < 0.0) {
-          const double pi = monaghan_pi(vdotr, r2, hij, 0.5 * (cs[i] + cs[j]), 0.5 * (rho[i] + rho[j]), pt.alpha,
-                                        pt.beta, pt.eps_visc);
+          const double pi = monaghan_pi(vdotr, r2, hij, 0.5 * (qi[TQ_C] + qj[TQ_C]), 0.5 * (qi[TQ_RHO] + qj[TQ_RHO]),
+                                        pt.alpha, pt.beta, pt.eps_visc);
           const double c = -rmass[i] * rmass[j] * pi * kernel.grad_over_r(std::sqrt(r2), hij);
           for (int k = 0; k < 3; k++) fp[k] += c * dx[k];
           heat -= c * vdotr;    // = -f_visc . v_ij >= 0
@@ -307,7 +409,8 @@ template <int NEWTON> void PairMagi::total_forces()
       }
       if (hg) {
         // TL.7: the modulus rho c^2 (bulk and shear) in place of Young's
-        const double ebar = 0.5 * (rho[i] * cs[i] * cs[i] + rho[j] * cs[j] * cs[j]);
+        const double ebar =
+            0.5 * (qi[TQ_RHO] * qi[TQ_C] * qi[TQ_C] + qj[TQ_RHO] * qj[TQ_C] * qj[TQ_C]);
         const double coef = set.hourglass * v0[i] * v0[j] * kernel.w(R, hij) * ebar;
         const double xab[3] = {-dx[0], -dx[1], -dx[2]};
         double fh[3];

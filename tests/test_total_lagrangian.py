@@ -50,8 +50,10 @@ def owned(lmp, name):
 def test_affine_stretch_gradient_and_density_exact(lmp):
     """A block in free affine motion v = G X (no stress: c0 tiny, no
     strength) keeps x = (I + t G) X: the corrected F and Fdot are exact at
-    every particle, the corner ones included, so L = G (I + t G)^{-1} to
-    round-off, and rho = rho0/J to the integration error."""
+    every particle, the corner ones included, so the step's velocity
+    gradient L = G (I + (t - dt/2) G)^{-1} (at the midpoint of the last
+    step, dt the step capped by dtmax) to round-off, and rho = rho0/J to
+    round-off: the step sets it from det F."""
     block(lmp, c0=1e-7, strength="")
     Gm = np.array([[0.02, 0.01], [-0.005, -0.01]])
     lmp.commands_string(f"""
@@ -66,14 +68,16 @@ run 100
     x0 = owned(lmp, "x0")[:, :2]
     x = owned(lmp, "x")[:, :2]
     np.testing.assert_allclose(x - x[0], (x0 - x0[0]) @ A.T, rtol=0, atol=1e-9)
-    Lexp = Gm @ np.linalg.inv(A)
+    dt = lmp.get_thermo("dt")
+    assert dt == 0.05
+    Lexp = Gm @ np.linalg.inv(np.eye(2) + (t - 0.5 * dt) * Gm)
     L = owned(lmp, "vgrad").reshape(-1, 3, 3)
     assert np.abs(L[:, :2, :2] - Lexp).max() < 1e-11 * np.abs(Lexp).max()
     assert np.abs(L[:, 2, :]).max() == 0.0 and np.abs(L[:, :, 2]).max() == 0.0
     rho = owned(lmp, "rho")
     J = np.linalg.det(A)
     err = np.abs(rho - 1.0 / J).max()
-    assert 0 < err < 1e-7 and abs(J - 1.0) > 0.02    # measured 3e-10 at J = 1.05 (dt^2)
+    assert err < 1e-12 and abs(J - 1.0) > 0.02
     assert np.ptp(rho) < 1e-12
 
 
@@ -112,15 +116,48 @@ def test_vibrating_block_energy_second_order_and_momentum():
     block's lowest modes) the total energy of a vibrating free block is
     kept to the time step's error, which falls at least as dt^2 (cfl 0.3
     -> 0.15: a quarter or less), and the momentum to round-off, with the
-    hourglass control on (its work is heat) and off. (Beyond that the
-    inviscid free block grows in energy, with the updated form too: the
-    integrator's, docs/validation.md "Total-Lagrangian solids".)"""
+    hourglass control on (its work is heat) and off."""
     for hg in ("", "hourglass 0"):
         d1, p1, e0 = energy_drift(0.3, hg)
         d2, p2, _ = energy_drift(0.15, hg)
         assert d1 < 2e-2, hg    # measured 1.1e-2 with the hourglass, 4.6e-3 without
         assert d1 / d2 > 3.5, (hg, d1, d2)
         assert max(p1, p2) < 1e-15
+
+
+def long_energy_error(cfl, hg):
+    """|E(t) - E(0)| / KE(0) of the inviscid block at t = 10, 20, ..., 80
+    (one run each, so the step is the CFL one throughout)"""
+    inst = env.lammps_instance()
+    try:
+        block(inst, hg=hg)
+        inst.commands_string(VIBRATE.format(cfl=cfl).replace("account no", "account no guard off"))
+        inst.command("run 0")
+        e0 = inst.extract_compute("g", 0, 1)[2]
+        errs = []
+        for t in range(10, 81, 10):
+            inst.command(f"magi/run {t}")
+            errs.append(abs(inst.extract_compute("g", 0, 1)[2] - e0) / (0.5 * 48 * 0.01**2))
+        return np.array(errs)
+    finally:
+        inst.close()
+
+
+def test_inviscid_block_energy_stays_bounded_over_many_periods():
+    """The step of formulation total is time-centred (S from the half-step
+    velocities, rho from det F, e from the trapezoidal work): without the
+    hourglass control the inviscid block's energy error stays bounded over
+    about 20 periods of its lowest modes (no growth from the first tenth of
+    the run to the last) and falls as dt^2. The integrator's former
+    predictor-corrector on S grew it at every step size (e-folding rates
+    1.43 / 0.36 per time unit at cfl 0.3 / 0.15; docs/validation.md). With
+    the hourglass control its heat is booked at the velocity estimate: a
+    drift that grows with t but falls as dt^3."""
+    a, b = long_energy_error(0.3, "hourglass 0"), long_energy_error(0.15, "hourglass 0")
+    assert a.max() < 2e-3 and a[-2:].max() < 3 * a[:2].max(), a    # measured 1.3e-3, no trend
+    assert 0.15 < b.max() / a.max() < 0.35, (a, b)                   # measured 0.24
+    c, d = long_energy_error(0.3, "hourglass 10"), long_energy_error(0.15, "hourglass 10")
+    assert c.max() < 2e-2 and d.max() < 0.2 * c.max(), (c, d)      # measured 1.0e-2, ratio 0.13
 
 
 def test_energy_identity_in_one_evaluation(lmp):
@@ -203,7 +240,8 @@ write_dump all custom final.dump c_r[1] c_r[2] x y vx vy modify format float %.1
         out[np_] = a[np.lexsort((a[:, 1], a[:, 0]))]
     assert np.array_equal(out[1][:, :2], out[2][:, :2])
     assert np.abs(out[1][:, 2:4] - out[2][:, 2:4]).max() < 1e-12
-    assert np.abs(out[1][:, 4:] - out[2][:, 4:]).max() < 1e-14
+    # round-off of the ghosts' sums in another order, relative to |v| ~ 1e-2
+    assert np.abs(out[1][:, 4:] - out[2][:, 4:]).max() < 1e-11 * np.abs(out[1][:, 4:]).max()
     assert np.abs(out[1][:, 4:]).max() > 1e-3    # it moved
 
 
