@@ -146,6 +146,11 @@ TERMS = [
     ("strength, viscosity switch morris", dict(strength=True, viscosity=True, visc_opts="switch morris")),
     ("strength, balsara", dict(strength=True, viscosity=True, visc_opts="balsara yes")),
     ("strength, gradient corrected", dict(strength=True, viscosity=True, extra="gradient corrected")),
+    # the total-Lagrangian form (two passes, its own step); the step per
+    # step is the same (dtmax), so this is the cost per step, not per time
+    ("strength, formulation total hourglass 0", dict(strength=True, viscosity=True,
+                                                     extra="formulation total hourglass 0")),
+    ("strength, formulation total hourglass 10", dict(strength=True, viscosity=True, extra="formulation total")),
 ]
 
 

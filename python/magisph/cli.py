@@ -99,9 +99,10 @@ def default_vars(script: Path) -> dict[str, str]:
     """The index variables an input script declares, with their defaults."""
     out = {}
     for line in script.read_text().splitlines():
-        m = re.match(r"\s*variable\s+(\w+)\s+index\s+(\S+)", line)
+        # a value in quotes (visc index "0.5 1.0 0.1") is one value, as LAMMPS reads it
+        m = re.match(r"""\s*variable\s+(\w+)\s+index\s+(?:"([^"]*)"|'([^']*)'|(\S+))""", line)
         if m:
-            out[m.group(1)] = m.group(2)
+            out[m.group(1)] = next(g for g in m.groups()[1:] if g is not None)
     return out
 
 
