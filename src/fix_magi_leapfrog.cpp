@@ -261,9 +261,17 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   const MagiActivity *act = activity.get();
 
   int *active = avec->active;
+  // pair_style magi/omp: the per-atom updates on its threads (none with
+  // activity on: its flags are shared); the mirror planes' reflections
+  // after the loop, in atom order (they sum the moving planes' work)
+  const int nthr = act || nlocal < 4 * pair->threads() ? 1 : pair->threads();
+  bigint nup = 0, nskipped = 0;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) reduction(+ : nup, nskipped) if (nthr > 1)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    nupdate++;
+    nup++;
     if (active[i] == 2) active[i] = 1;
     if (act && !act->is_updated(i)) {
       // not updated: its rates are taken as zero (exactly zero with
@@ -281,7 +289,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       }
       if (mirror) mirror->constrain(i);
       avec->epspdot[i] = 0.0;    // no plastic return this step: no plastic flow
-      nupdate_skipped++;
+      nskipped++;
       continue;
     }
     const double im = 1.0 / rmass[i];
@@ -291,7 +299,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       x[i][k] += dt * vhalf[i][k];
       v[i][k] = vhalf[i][k] + dth * a;    // estimate of v^{n+1} for the rates
     }
-    if (mirror) mirror->constrain(i);
+    if (mirror && nthr == 1) mirror->constrain(i);
     if (set.centred) {
       rhoh[i] = rho[i] + dth * drho[i];
       eh[i] = e[i] + dth * de[i];
@@ -317,6 +325,11 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
     // failure and damage on the predicted state only (material.h)
     if (failure) mat.check_failure(i, depsp, dt);
   }
+  nupdate += nup;
+  nupdate_skipped += nskipped;
+  if (mirror && nthr > 1)
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) mirror->constrain(i);
   // smoothing density: h from the new density; a drift plus growth of h
   // beyond skin/2 since the last build forces one now
   if (smoothing) {
@@ -360,6 +373,11 @@ void FixMagiLeapfrog::final_integrate()
   const double dt = update->dt;
   if (guard) guard->force_evaluated();    // before v changes: the velocities the force saw
 
+  // pair_style magi/omp: per atom on its threads (not with activity on)
+  const int nthr = act || nlocal < 4 * pair->threads() ? 1 : pair->threads();
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double im = 1.0 / rmass[i];

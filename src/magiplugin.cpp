@@ -19,6 +19,7 @@
 #include "magi_set.h"
 #include "modify.h"
 #include "pair_magi.h"
+#include "pair_magi_omp.h"
 #include "version.h"
 
 using namespace LAMMPS_NS;
@@ -82,6 +83,8 @@ extern "C" void lammpsplugin_init(void *ptr, void *handle, void *regfunc)
 
   add_style<false>(lmp, handle, reg, "pair", "magi", "MAGI SPH sums (report eqs. 19-38)",
                    lmp->force->pair_map, &pair_creator<PairMagi>);
+  add_style<false>(lmp, handle, reg, "pair", "magi/omp", "MAGI SPH sums on OpenMP threads",
+                   lmp->force->pair_map, &pair_creator<PairMagiOMP>);
   add_style<true>(lmp, handle, reg, "fix", "magi/leapfrog", "MAGI leap-frog integrator with CFL step",
                   lmp->modify->fix_map, &fix_creator<FixMagiLeapfrog>);
   add_style<true>(lmp, handle, reg, "fix", "magi/mirror", "MAGI reflecting planes",

@@ -26,6 +26,7 @@
 #include "neighbor.h"
 #include "setup_checks.h"
 #include "smoothing.h"
+#include "thread_accum.h"
 #include "update.h"
 
 #include <algorithm>
@@ -46,6 +47,7 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp), set(lmp), records(lmp)
   comm_reverse = 0;
 
   material = std::make_unique<MagiMaterials>(lmp);
+  thr_accum = std::make_unique<MagiThreadAccum>(lmp);
   dimension = 3;
   avec = nullptr;
   selection = nullptr;
@@ -152,6 +154,7 @@ void PairMagi::init_style()
   comm->ghost_velocity = 1;
 
   if (!allocated) allocate();
+  omp_clear = modify->get_fix_by_id("package_omp") != nullptr;    // as Verlet::init
   material->init();
   set.check_conduction(material->count_strength());
 
@@ -300,6 +303,9 @@ double PairMagi::mirror_reach() const
 void PairMagi::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  // package omp: Verlet leaves the clearing to fix package_omp, which
+  // clears f and drho only; de and the velocity gradient are cleared here
+  if (omp_clear) avec->force_clear(0, sizeof(double) * (atom->nlocal + (force->newton_pair ? atom->nghost : 0)));
 
   if (total()) {
     comm_stage = COMM_STATE;
@@ -318,7 +324,12 @@ void PairMagi::compute(int eflag, int vflag)
       m ? sum_density<1, 1>() : sum_density<1, 0>();
     else
       m ? sum_density<0, 1>() : sum_density<0, 0>();
-    material->update_eos_all(atom->nlocal);
+    // per atom, no sums: the same values on any number of threads
+    const int nlocal = atom->nlocal, nthr = threads_for(nlocal);
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
+#endif
+    for (int i = 0; i < nlocal; i++) material->update_eos(i);
     comm_stage = COMM_STATE;
     comm->forward_comm(this);
   }
@@ -358,29 +369,52 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
     return sum;
   };
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int maski = MIRROR ? mirror.mask(x[i], reach) : 0;
-    rho[i] += rmass[i] * kern.w(0.0, h[i]);
-    if (MIRROR) rho[i] += rmass[i] * image_sum(x[i], x[i], h[i], maski);
-    const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutsq[type[i]][type[j]]) continue;
-      const double hij = 0.5 * (h[i] + h[j]);
-      double w = kern.w(std::sqrt(rsq), hij);
-      if (MIRROR) {
-        const int common = maski & mirror.mask(x[j], reach);
-        // |x_i - x_j'| = |x_j - x_i'|: one image sum serves both particles
-        if (common) w += image_sum(x[i], x[j], hij, common);
+  // the sums of the owned atoms ilist[lo..hi) into r (rho, or a thread's
+  // copy of it under magi/omp: thread_accum.h)
+  auto run = [&](int lo, int hi, double *r) {
+    const int *ilist = list->ilist, *numneigh = list->numneigh;
+    int **firstneigh = list->firstneigh;
+    for (int ii = lo; ii < hi; ii++) {
+      const int i = ilist[ii];
+      const int maski = MIRROR ? mirror.mask(x[i], reach) : 0;
+      r[i] += rmass[i] * kern.w(0.0, h[i]);
+      if (MIRROR) r[i] += rmass[i] * image_sum(x[i], x[i], h[i], maski);
+      const int *jlist = firstneigh[i];
+      for (int jj = 0; jj < numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= cutsq[type[i]][type[j]]) continue;
+        const double hij = 0.5 * (h[i] + h[j]);
+        double w = kern.w(std::sqrt(rsq), hij);
+        if (MIRROR) {
+          const int common = maski & mirror.mask(x[j], reach);
+          // |x_i - x_j'| = |x_j - x_i'|: one image sum serves both particles
+          if (common) w += image_sum(x[i], x[j], hij, common);
+        }
+        r[i] += rmass[j] * w;
+        if (NEWTON || j < nlocal) r[j] += rmass[i] * w;
       }
-      rho[i] += rmass[j] * w;
-      if (NEWTON || j < nlocal) rho[j] += rmass[i] * w;
+    }
+  };
+  const int inum = list->inum, nthr = threads_for(inum), nacc = NEWTON ? nall : nlocal;
+  if (nthr == 1)
+    run(0, inum, rho);
+  else {
+    thr_accum->grow(nthr, 1);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthr)
+#endif
+    {
+      const int tid = magi_thread_id();
+      int lo, hi;
+      MagiThreadAccum::range(tid, nthr, inum, lo, hi);
+      thr_accum->zero(tid, 1, 0, nullptr, nacc);
+      run(lo, hi, tid ? thr_accum->copy(tid)[0] : rho);
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+      thr_accum->reduce(rho, nthr, 1, 0, nullptr, nacc);
     }
   }
   if (NEWTON) {
@@ -562,5 +596,5 @@ std::string PairMagi::describe() const
 
 double PairMagi::memory_usage()
 {
-  return Pair::memory_usage() + records.memory_usage() + static_cast<double>(nmax_rgrad) * grec::SIZE_SOLID * sizeof(double);
+  return Pair::memory_usage() + records.memory_usage() + thr_accum->memory_usage() + static_cast<double>(nmax_rgrad) * grec::SIZE_SOLID * sizeof(double);
 }

@@ -100,6 +100,10 @@ class PairMagi : public Pair {
   const std::vector<double> &h_bounds() const { return hcap; }
   // materials and terms, for the scene account
   std::string describe() const;
+  // the threads of the per-atom work (the pair's loops, the integrator's):
+  // 1 for magi, package omp's count for magi/omp (pair_magi_omp.h); the
+  // total-Lagrangian path runs on one
+  int threads() const { return total() ? 1 : nthreads_run; }
 
  protected:
   MagiPairSettings set;    // the pair_style keywords
@@ -148,6 +152,14 @@ class PairMagi : public Pair {
   bool reference_pair(int i, int j, double *D, double &R, double &hij) const;
   template <int NEWTON> void total_sums();
   template <int NEWTON> void total_forces();
+
+  // pair_style magi/omp: the threads of the pair's loops (1: serial) and
+  // their private accumulators
+  int nthreads_run = 1;
+  bool omp_clear = false;    // package omp clears the forces (not all rates)
+  std::unique_ptr<class MagiThreadAccum> thr_accum;
+  // the threads for a loop over n owned atoms: one for small loops
+  int threads_for(int n) const { return n >= 4 * nthreads_run ? nthreads_run : 1; }
 
   void allocate();
   template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR> void eval();

@@ -18,6 +18,9 @@
 #include "magi_selection.h"
 #include "neigh_list.h"
 #include "pair_magi_block.h"
+#include "thread_accum.h"
+
+#include <vector>
 
 namespace LAMMPS_NS {
 
@@ -74,82 +77,115 @@ void PairMagi::eval()
   if constexpr (VISC == VISC_RIEMANN) riemann_gradients<NEWTON, MIRROR>(hl);
   // an image's record: with the Riemann solver its velocity gradient (in
   // T's slots) is reflected as S is, and its pressure gradient as a vector
-  constexpr int RREC = VISC == VISC_RIEMANN ? 1 : STRENGTH;
+  [[maybe_unused]] constexpr int RREC = VISC == VISC_RIEMANN ? 1 : STRENGTH;
   // the records of the artificial stress, or (the Riemann solver with
   // strength) of the solid's contact: S and sqrt(rho G), reflected as R
-  constexpr bool SREC = STRENGTH == 2 || (VISC == VISC_RIEMANN && STRENGTH);
-  double img[rec::SIZE], cimg[acc::SIZE], discard[acc::SIZE], asimg[asr::SIZE];
+  [[maybe_unused]] constexpr bool SREC = STRENGTH == 2 || (VISC == VISC_RIEMANN && STRENGTH);
   if (MIRROR) image_fn[0] = image_fn[1] = image_fn[2] = 0.0;
 
   // the standard terms without images: the block form (pair_magi_block.h),
   // the same sums; the artificial stress, the Riemann solver and mirror
   // images: the scalar loop below
   constexpr bool BLOCK = !MIRROR && VISC <= VISC_BALSARA && STRENGTH <= 1;
-  if constexpr (BLOCK)
-    magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(pt, hl, work, accum, nlocal, upd, s2, ncomp, nskip);
-  else
-  for (int ii = 0; ii < hl.inum; ii++) {
-    const int i = hl.ilist[ii];
-    const double *wi = work[i];
-    double ci[acc::SIZE] = {0.0};
-    const int maski = MIRROR ? mirror.mask(wi + rec::X, reach) : 0;
-    const int *jlist = hl.firstneigh[i];
-    const int jnum = hl.numneigh[i];
-    // activity: a neighbor pair of two atoms outside the updated set is
-    // skipped on one flag (a compact array) before anything of j is read
-    const bool ui = !upd || upd[i] != 0.0;
-    const double *asi = SREC ? astress[i] : nullptr;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!ui && upd[j] == 0.0) {
-        nskip++;
-        continue;
-      }
-      ncomp++;
-      const double *wj = work[j];
-      const double dx = wi[rec::X] - wj[rec::X], dy = wi[rec::X + 1] - wj[rec::X + 1],
-                   dz = wi[rec::X + 2] - wj[rec::X + 2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      const double hij = 0.5 * (wi[rec::H] + wj[rec::H]);
-      // the kernel's support; images are never closer than the particle itself
-      if (rsq >= s2 * hij * hij) continue;
-      double *cj = (NEWTON || j < nlocal) ? accum[j] : discard;
-      const double *asj = SREC ? astress[j] : nullptr;
-      sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, wj, rsq, hij, ci, cj, asi, asj);
-      if (MIRROR) {
-        const int common = maski & mirror.mask(wj + rec::X, reach);
-        for (int P = common; P; P = (P - 1) & common) {
-          const double d2 = mirror.image_distsq(wi + rec::X, wj + rec::X, P);
-          if (d2 >= s2 * hij * hij) continue;
-          mirror.reflect_record<RREC>(wj, P, img);
-          if constexpr (VISC == VISC_RIEMANN) reflect_vector(P, img + rec::GP);
-        if constexpr (VISC == VISC_RIEMANN && STRENGTH) reflect_spin(mirror, P, img + rec::WSPIN);
-          if (SREC) mirror.reflect_astress(asj, P, asimg);
-          for (int k = 0; k < acc::SIZE; k++) cimg[k] = 0.0;
-          const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
-          // j feels i's image as i feels j's image, reflected
-          sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, hij, ci, cimg, asi, asimg);
-          mirror.add_reflected<GRAD>(cimg, P, cj);
-          const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
-          mirror.tally(P, fi, cj == discard ? nullptr : cimg + acc::F, image_fn);
+  // the pairs of the owned atoms in h (all of hl, or one thread's range),
+  // added to acc (the records' accumulators, or a thread's copy), the
+  // images' normal forces to ifn
+  auto run = [&](const MagiHalfList &h, double **out, double *ifn, bigint &nc, bigint &ns) {
+    if constexpr (BLOCK)
+      magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(pt, h, work, out, nlocal, upd, s2, nc, ns);
+    else {
+    // per thread: the images' records and j's discarded shares
+    double img[rec::SIZE], cimg[acc::SIZE], discard[acc::SIZE], asimg[asr::SIZE];
+    for (int ii = 0; ii < h.inum; ii++) {
+      const int i = h.ilist[ii];
+      const double *wi = work[i];
+      double ci[acc::SIZE] = {0.0};
+      const int maski = MIRROR ? mirror.mask(wi + rec::X, reach) : 0;
+      const int *jlist = h.firstneigh[i];
+      const int jnum = h.numneigh[i];
+      // activity: a neighbor pair of two atoms outside the updated set is
+      // skipped on one flag (a compact array) before anything of j is read
+      const bool ui = !upd || upd[i] != 0.0;
+      const double *asi = SREC ? astress[i] : nullptr;
+      for (int jj = 0; jj < jnum; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        if (!ui && upd[j] == 0.0) {
+          ns++;
+          continue;
+        }
+        nc++;
+        const double *wj = work[j];
+        const double dx = wi[rec::X] - wj[rec::X], dy = wi[rec::X + 1] - wj[rec::X + 1],
+                     dz = wi[rec::X + 2] - wj[rec::X + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        const double hij = 0.5 * (wi[rec::H] + wj[rec::H]);
+        // the kernel's support; images are never closer than the particle itself
+        if (rsq >= s2 * hij * hij) continue;
+        double *cj = (NEWTON || j < nlocal) ? out[j] : discard;
+        const double *asj = SREC ? astress[j] : nullptr;
+        sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, wj, rsq, hij, ci, cj, asi, asj);
+        if (MIRROR) {
+          const int common = maski & mirror.mask(wj + rec::X, reach);
+          for (int P = common; P; P = (P - 1) & common) {
+            const double d2 = mirror.image_distsq(wi + rec::X, wj + rec::X, P);
+            if (d2 >= s2 * hij * hij) continue;
+            mirror.reflect_record<RREC>(wj, P, img);
+            if constexpr (VISC == VISC_RIEMANN) reflect_vector(P, img + rec::GP);
+          if constexpr (VISC == VISC_RIEMANN && STRENGTH) reflect_spin(mirror, P, img + rec::WSPIN);
+            if (SREC) mirror.reflect_astress(asj, P, asimg);
+            for (int k = 0; k < acc::SIZE; k++) cimg[k] = 0.0;
+            const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
+            // j feels i's image as i feels j's image, reflected
+            sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, hij, ci, cimg, asi, asimg);
+            mirror.add_reflected<GRAD>(cimg, P, cj);
+            const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
+            mirror.tally(P, fi, cj == discard ? nullptr : cimg + acc::F, ifn);
+          }
         }
       }
+      if (MIRROR && wi[rec::ACT] != 0.0)
+        for (int P = maski; P; P = (P - 1) & maski) {
+          const double d2 = mirror.image_distsq(wi + rec::X, wi + rec::X, P);
+          if (d2 >= s2 * wi[rec::H] * wi[rec::H]) continue;
+          mirror.reflect_record<RREC>(wi, P, img);
+          if constexpr (VISC == VISC_RIEMANN) reflect_vector(P, img + rec::GP);
+          if constexpr (VISC == VISC_RIEMANN && STRENGTH) reflect_spin(mirror, P, img + rec::WSPIN);
+          if (SREC) mirror.reflect_astress(asi, P, asimg);
+          const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
+          sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, wi[rec::H], ci, discard, asi, asimg);
+          const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
+          mirror.tally(P, fi, nullptr, ifn);
+        }
+      double *acci = out[i];
+      for (int k = 0; k < nacc_cols; k++) acci[k] += ci[k];
     }
-    if (MIRROR && wi[rec::ACT] != 0.0)
-      for (int P = maski; P; P = (P - 1) & maski) {
-        const double d2 = mirror.image_distsq(wi + rec::X, wi + rec::X, P);
-        if (d2 >= s2 * wi[rec::H] * wi[rec::H]) continue;
-        mirror.reflect_record<RREC>(wi, P, img);
-        if constexpr (VISC == VISC_RIEMANN) reflect_vector(P, img + rec::GP);
-        if constexpr (VISC == VISC_RIEMANN && STRENGTH) reflect_spin(mirror, P, img + rec::WSPIN);
-        if (SREC) mirror.reflect_astress(asi, P, asimg);
-        const double f0[3] = {ci[acc::F], ci[acc::F + 1], ci[acc::F + 2]};
-        sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, img, d2, wi[rec::H], ci, discard, asi, asimg);
-        const double fi[3] = {ci[acc::F] - f0[0], ci[acc::F + 1] - f0[1], ci[acc::F + 2] - f0[2]};
-        mirror.tally(P, fi, nullptr, image_fn);
-      }
-    double *acci = accum[i];
-    for (int k = 0; k < nacc_cols; k++) acci[k] += ci[k];
+    }
+  };
+  // pair_style magi/omp: thread-private accumulators (thread_accum.h)
+  const int nthr = threads_for(hl.inum);
+  if (nthr == 1)
+    run(hl, accum, image_fn, ncomp, nskip);
+  else {
+    thr_accum->grow(nthr, acc::SIZE);
+    std::vector<double> ifn(3 * nthr, 0.0);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthr) reduction(+ : ncomp, nskip)
+#endif
+    {
+      const int tid = magi_thread_id();
+      int lo, hi;
+      MagiThreadAccum::range(tid, nthr, hl.inum, lo, hi);
+      thr_accum->zero(tid, nacc_cols, ntouch, touch, nacc);
+      const MagiHalfList sub{hi - lo, hl.ilist + lo, hl.numneigh, hl.firstneigh};
+      run(sub, tid ? thr_accum->copy(tid) : accum, &ifn[3 * tid], ncomp, nskip);
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+      thr_accum->reduce(accum[0], nthr, nacc_cols, ntouch, touch, nacc);
+    }
+    if (MIRROR)
+      for (int t = 0; t < nthr; t++)
+        for (int c = 0; c < 3; c++) image_fn[c] += ifn[3 * t + c];
   }
   npair_computed += ncomp;
   npair_skipped += nskip;

@@ -25,6 +25,17 @@ often. Prints katom-step/s of each and the ratio magi/stock.
     python bench.py --terms        the cost of each optional physics term:
                                    the solid4 rod with strength, viscosity
                                    wall heating and artificial stress switched on
+
+    python bench.py --threads 2 [--rounds 5] [--case gas]
+                                   each case with 'package omp T' and 'suffix
+                                   omp' at T = 1 and T = 2 threads, in the same
+                                   process: magi/omp, the stock /omp styles
+                                   (sph/rhosum/omp + sph/idealgas/omp; smd/ulsph
+                                   has no /omp variant and stays serial) and
+                                   lj/cut/omp; rounds alternate the styles. A
+                                   table of medians: each style's 1 -> T
+                                   speed-up, MAGI against stock at 1 and T
+                                   threads, the load average beside each round.
 """
 
 from __future__ import annotations
@@ -275,6 +286,69 @@ MEMORY = [
 ]
 
 
+def omp(setup: str, nthreads: int) -> str:
+    """setup with LAMMPS's OPENMP package on nthreads threads: every style
+    with an /omp variant takes it (pair magi/omp, lj/cut/omp, sph/rhosum/omp,
+    sph/idealgas/omp, fix nve/omp); smd/ulsph has none and runs serial."""
+    return f"package omp {nthreads}\nsuffix omp\n" + setup
+
+
+def median(values):
+    v = sorted(values)
+    n = len(v)
+    return v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+
+
+def threads_bench(args, comm) -> dict:
+    """--threads N: rounds of every case's three styles at 1 and N threads;
+    speed-ups and ratios are medians of per-round values (same round, same
+    load), printed as a table."""
+    names = list(CASES) if args.case == "all" else [args.case]
+    nt = args.threads
+    rows = {name: [] for name in names}
+    for rnd in range(args.rounds):
+        for name in names:
+            stock, magi, _ = CASES[name]
+            r = {}
+            for t in (1, nt):
+                for style, setup in (("stock", stock), ("magi", magi), ("lj", LJ[name])):
+                    r[(style, t)] = measure(omp(setup, t), args.steps, comm)["katom_step_per_s"]
+            load = os.getloadavg()[0]
+            rows[name].append({"load": load, **{f"{s}_{t}": v for (s, t), v in r.items()}})
+            if comm.rank == 0:
+                print(f"round {rnd + 1} {name:7s} load {load:4.2f}: " + ", ".join(
+                    f"{s} {t}t {v:8.1f}" for (s, t), v in r.items()) + " katom-step/s", flush=True)
+    out = {}
+    if comm.rank == 0:
+        print(f"\nthreads 1 -> {nt}, {comm.size} rank(s), {args.steps} steps, median of {args.rounds} round(s)"
+              " (per-round ratios); katom-step/s at 1 and {nt} threads".replace("{nt}", str(nt)))
+        print(f"{'case':8s} {'load':>9s} {'magi 1t':>9s} {'magi Nt':>9s} {'x magi':>7s} {'x stock':>7s} "
+              f"{'x lj':>6s} {'m/s 1t':>7s} {'m/s Nt':>7s} {'m/lj 1t':>7s} {'m/lj Nt':>7s}")
+    for name, rs in rows.items():
+        med = lambda f: median([f(r) for r in rs])  # noqa: E731
+        o = {
+            "rounds": rs,
+            "load_min": min(r["load"] for r in rs), "load_max": max(r["load"] for r in rs),
+            "magi_1": med(lambda r: r["magi_1"]), f"magi_{nt}": med(lambda r: r[f"magi_{nt}"]),
+            "speedup_magi": med(lambda r: r[f"magi_{nt}"] / r["magi_1"]),
+            "speedup_stock": med(lambda r: r[f"stock_{nt}"] / r["stock_1"]),
+            "speedup_lj": med(lambda r: r[f"lj_{nt}"] / r["lj_1"]),
+            "magi_stock_1": med(lambda r: r["magi_1"] / r["stock_1"]),
+            f"magi_stock_{nt}": med(lambda r: r[f"magi_{nt}"] / r[f"stock_{nt}"]),
+            "magi_lj_1": med(lambda r: r["magi_1"] / r["lj_1"]),
+            f"magi_lj_{nt}": med(lambda r: r[f"magi_{nt}"] / r[f"lj_{nt}"]),
+        }
+        out[name] = o
+        if comm.rank == 0:
+            print(f"{name:8s} {o['load_min']:4.2f}-{o['load_max']:4.2f} {o['magi_1']:9.1f} {o[f'magi_{nt}']:9.1f} "
+                  f"{o['speedup_magi']:7.2f} {o['speedup_stock']:7.2f} {o['speedup_lj']:6.2f} "
+                  f"{o['magi_stock_1']:7.2f} {o[f'magi_stock_{nt}']:7.2f} {o['magi_lj_1']:7.2f} "
+                  f"{o[f'magi_lj_{nt}']:7.2f}", flush=True)
+    if comm.rank == 0:
+        print("x: speed-up 1 -> N threads; m/s: MAGI over stock (smd/ulsph: serial at N); m/lj: over lj/cut/omp")
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=100)
@@ -283,9 +357,17 @@ def main():
     ap.add_argument("--terms", action="store_true", help="cost of each optional physics term")
     ap.add_argument("--memory", action="store_true", help="bytes per atom of each style (LAMMPS's count)")
     ap.add_argument("--no-lj", action="store_true", help="skip the lj/cut reference runs")
+    ap.add_argument("--threads", type=int, default=0, help="package omp: 1 against this many threads")
+    ap.add_argument("--rounds", type=int, default=3, help="rounds of --threads (medians)")
     args = ap.parse_args()
     comm = MPI.COMM_WORLD
     results = {}
+    if args.threads:
+        results = threads_bench(args, comm)
+        if comm.rank == 0 and args.json:
+            with open(args.json, "w") as fh:
+                json.dump(results, fh, indent=1)
+        return
     if args.memory:
         for label, setup_of, sizes in MEMORY:
             b = bytes_per_atom(setup_of, sizes, comm)
