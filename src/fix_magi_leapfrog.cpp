@@ -270,9 +270,17 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   if (total) pair->tl_step(dt);
 
   int *active = avec->active;
+  // pair_style magi/omp: the per-atom updates on its threads (none with
+  // activity on: its flags are shared); the mirror planes' reflections
+  // after the loop, in atom order (they sum the moving planes' work)
+  const int nthr = act || nlocal < 4 * pair->threads() ? 1 : pair->threads();
+  bigint nup = 0, nskipped = 0;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) reduction(+ : nup, nskipped) if (nthr > 1)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    nupdate++;
+    nup++;
     if (active[i] == 2) active[i] = 1;
     if (act && !act->is_updated(i)) {
       // not updated: its rates are taken as zero (exactly zero with
@@ -290,7 +298,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       }
       if (mirror) mirror->constrain(i);
       avec->epspdot[i] = 0.0;    // no plastic return this step: no plastic flow
-      nupdate_skipped++;
+      nskipped++;
       continue;
     }
     const double im = 1.0 / rmass[i];
@@ -300,7 +308,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       x[i][k] += dt * vhalf[i][k];
       v[i][k] = vhalf[i][k] + dth * a;    // estimate of v^{n+1} for the rates
     }
-    if (mirror) mirror->constrain(i);
+    if (mirror && nthr == 1) mirror->constrain(i);
     if (total) {
       // formulation total: the pair advances rho, S and the elastic work at
       // the force (pair_magi_tl.cpp); here the first half of the heat
@@ -332,6 +340,11 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
     // failure and damage on the predicted state only (material.h)
     if (failure) mat.check_failure(i, depsp, dt);
   }
+  nupdate += nup;
+  nupdate_skipped += nskipped;
+  if (mirror && nthr > 1)
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) mirror->constrain(i);
   // smoothing density: h from the new density; a drift plus growth of h
   // beyond skin/2 since the last build forces one now
   if (smoothing) {
@@ -376,6 +389,11 @@ void FixMagiLeapfrog::final_integrate()
   const bool total = pair->total_lagrangian();
   if (guard) guard->force_evaluated();    // before v changes: the velocities the force saw
 
+  // pair_style magi/omp: per atom on its threads (not with activity on)
+  const int nthr = act || nlocal < 4 * pair->threads() ? 1 : pair->threads();
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double im = 1.0 / rmass[i];
@@ -513,56 +531,6 @@ void FixMagiLeapfrog::post_run()
     for (int k = MagiAccount::TIME; k < MagiAccount::SIZE; k++) held_times[k - MagiAccount::TIME] += a.v[k];
   } else if (set.account && account_wanted())
     print_account();
-}
-
-/* ----------------------------------------------------------------------
-   the account goes with LAMMPS's statistics of a run: not after run 0
-   (nothing to account) nor after "run N post no" (Run::command keeps its
-   post keyword to itself: it is read from the command being executed)
-------------------------------------------------------------------------- */
-
-bool FixMagiLeapfrog::account_wanted() const
-{
-  if (update->nsteps == 0) return false;
-  if (!input->command || strcmp(input->command, "run") != 0) return true;
-  for (int k = 1; k + 1 < input->narg; k++)
-    if (strcmp(input->arg[k], "post") == 0) return utils::logical(FLERR, input->arg[k + 1], false, lmp) != 0;
-  return true;
-}
-
-/* ----------------------------------------------------------------------
-   magi/run makes one or more LAMMPS runs: its account is printed once, at
-   its end, with LAMMPS's times of all of them added up
-------------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::hold_account()
-{
-  held = true;
-  for (double &t : held_times) t = 0.0;
-}
-
-void FixMagiLeapfrog::release_account(bool print)
-{
-  if (print && set.account) print_account();
-  held = false;
-}
-
-/* ----------------------------------------------------------------------
-   the scene's account of this run (account.h), totals over all ranks; the
-   times are LAMMPS's timers
-------------------------------------------------------------------------- */
-
-MagiAccount FixMagiLeapfrog::account() const
-{
-  return MagiAccount::collect(lmp, *pair, activity.get(), nupdate, nupdate_skipped, near_builds0);
-}
-
-void FixMagiLeapfrog::print_account()
-{
-  MagiAccount a = account();
-  if (held)
-    for (int k = MagiAccount::TIME; k < MagiAccount::SIZE; k++) a.v[k] = held_times[k - MagiAccount::TIME];
-  if (comm->me == 0) utils::logmesg(lmp, a.text(pair->describe(), activity.get(), atom->natoms));
 }
 
 /* ----------------------------------------------------------------------

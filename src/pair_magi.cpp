@@ -26,6 +26,7 @@
 #include "neighbor.h"
 #include "setup_checks.h"
 #include "smoothing.h"
+#include "thread_accum.h"
 #include "update.h"
 
 #include <algorithm>
@@ -46,6 +47,7 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp), set(lmp), records(lmp)
   comm_reverse = 0;
 
   material = std::make_unique<MagiMaterials>(lmp);
+  thr_accum = std::make_unique<MagiThreadAccum>(lmp);
   dimension = 3;
   avec = nullptr;
   selection = nullptr;
@@ -153,6 +155,7 @@ void PairMagi::init_style()
   comm->ghost_velocity = 1;
 
   if (!allocated) allocate();
+  omp_clear = modify->get_fix_by_id("package_omp") != nullptr;    // as Verlet::init
   material->init();
   set.check_conduction(material->count_strength());
 
@@ -301,6 +304,9 @@ double PairMagi::mirror_reach() const
 void PairMagi::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
+  // package omp: Verlet leaves the clearing to fix package_omp, which
+  // clears f and drho only; de and the velocity gradient are cleared here
+  if (omp_clear) avec->force_clear(0, sizeof(double) * (atom->nlocal + (force->newton_pair ? atom->nghost : 0)));
 
   if (total()) {
     comm_stage = COMM_STATE;
@@ -319,7 +325,12 @@ void PairMagi::compute(int eflag, int vflag)
       m ? sum_density<1, 1>() : sum_density<1, 0>();
     else
       m ? sum_density<0, 1>() : sum_density<0, 0>();
-    material->update_eos_all(atom->nlocal);
+    // per atom, no sums: the same values on any number of threads
+    const int nlocal = atom->nlocal, nthr = threads_for(nlocal);
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
+#endif
+    for (int i = 0; i < nlocal; i++) material->update_eos(i);
     comm_stage = COMM_STATE;
     comm->forward_comm(this);
   }
@@ -359,161 +370,57 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
     return sum;
   };
 
-  const int inum = list->inum;
-  const int *ilist = list->ilist, *numneigh = list->numneigh;
-  int **firstneigh = list->firstneigh;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = ilist[ii];
-    const int maski = MIRROR ? mirror.mask(x[i], reach) : 0;
-    rho[i] += rmass[i] * kern.w(0.0, h[i]);
-    if (MIRROR) rho[i] += rmass[i] * image_sum(x[i], x[i], h[i], maski);
-    const int *jlist = firstneigh[i];
-    for (int jj = 0; jj < numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-      const double rsq = dx * dx + dy * dy + dz * dz;
-      if (rsq >= cutsq[type[i]][type[j]]) continue;
-      const double hij = 0.5 * (h[i] + h[j]);
-      double w = kern.w(std::sqrt(rsq), hij);
-      if (MIRROR) {
-        const int common = maski & mirror.mask(x[j], reach);
-        // |x_i - x_j'| = |x_j - x_i'|: one image sum serves both particles
-        if (common) w += image_sum(x[i], x[j], hij, common);
+  // the sums of the owned atoms ilist[lo..hi) into r (rho, or a thread's
+  // copy of it under magi/omp: thread_accum.h)
+  auto run = [&](int lo, int hi, double *r) {
+    const int *ilist = list->ilist, *numneigh = list->numneigh;
+    int **firstneigh = list->firstneigh;
+    for (int ii = lo; ii < hi; ii++) {
+      const int i = ilist[ii];
+      const int maski = MIRROR ? mirror.mask(x[i], reach) : 0;
+      r[i] += rmass[i] * kern.w(0.0, h[i]);
+      if (MIRROR) r[i] += rmass[i] * image_sum(x[i], x[i], h[i], maski);
+      const int *jlist = firstneigh[i];
+      for (int jj = 0; jj < numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= cutsq[type[i]][type[j]]) continue;
+        const double hij = 0.5 * (h[i] + h[j]);
+        double w = kern.w(std::sqrt(rsq), hij);
+        if (MIRROR) {
+          const int common = maski & mirror.mask(x[j], reach);
+          // |x_i - x_j'| = |x_j - x_i'|: one image sum serves both particles
+          if (common) w += image_sum(x[i], x[j], hij, common);
+        }
+        r[i] += rmass[j] * w;
+        if (NEWTON || j < nlocal) r[j] += rmass[i] * w;
       }
-      rho[i] += rmass[j] * w;
-      if (NEWTON || j < nlocal) rho[j] += rmass[i] * w;
+    }
+  };
+  const int inum = list->inum, nthr = threads_for(inum), nacc = NEWTON ? nall : nlocal;
+  if (nthr == 1)
+    run(0, inum, rho);
+  else {
+    thr_accum->grow(nthr, 1);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthr)
+#endif
+    {
+      const int tid = magi_thread_id();
+      int lo, hi;
+      MagiThreadAccum::range(tid, nthr, inum, lo, hi);
+      thr_accum->zero(tid, 1, 0, nullptr, nacc);
+      run(lo, hi, tid ? thr_accum->copy(tid)[0] : rho);
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+      thr_accum->reduce(rho, nthr, 1, 0, nullptr, nacc);
     }
   }
   if (NEWTON) {
     comm_stage = COMM_RHO;
     comm->reverse_comm(this);
-  }
-}
-
-/* ---------------------------------------------------------------------- */
-
-int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/, int * /*pbc*/)
-{
-  int m = 0;
-  if (comm_stage == COMM_GRAD) {
-    const int ng = rgrad_size();
-    for (int k = 0; k < n; k++)
-      for (int c = 0; c < ng; c++) buf[m++] = rgrad[list[k]][c];
-    return m;
-  }
-  if (comm_stage == COMM_TL_VH) {
-    for (int k = 0; k < n; k++)
-      for (int c = 0; c < 3; c++) buf[m++] = avec->vhalf[list[k]][c];
-    return m;
-  }
-  if (comm_stage == COMM_TL_REF || comm_stage == COMM_TL_QF) {
-    for (int k = 0; k < n; k++) {
-      const int j = list[k];
-      if (comm_stage == COMM_TL_QF)
-        for (int c = 0; c < TL_QF; c++) buf[m++] = tlqf[j][c];
-      else
-        for (int c = 0; c < 4; c++) buf[m++] = c < 3 ? avec->x0[j][c] : avec->v0[j];
-    }
-    return m;
-  }
-  const bool strength = material->count_strength() > 0;
-  const bool sw = visc_switch() != 0, bal = balsara();
-  for (int k = 0; k < n; k++) {
-    const int j = list[k];
-    buf[m++] = avec->rho[j];
-    buf[m++] = avec->e[j];
-    buf[m++] = avec->p[j];
-    buf[m++] = avec->cs[j];
-    if (strength)
-      for (int c = 0; c < 6; c++) buf[m++] = avec->s[j][c];
-    if (set.wallheat) buf[m++] = avec->divv[j];
-    if (set.smoothing) buf[m++] = avec->h[j];
-    if (sw) buf[m++] = avec->alpha[j];
-    if (bal) buf[m++] = avec->balsara[j];
-  }
-  return m;
-}
-
-void PairMagi::unpack_forward_comm(int n, int first, double *buf)
-{
-  int m = 0;
-  if (comm_stage == COMM_GRAD) {
-    const int ng = rgrad_size();
-    for (int i = first; i < first + n; i++)
-      for (int c = 0; c < ng; c++) rgrad[i][c] = buf[m++];
-    return;
-  }
-  if (comm_stage == COMM_TL_VH) {
-    for (int i = first; i < first + n; i++)
-      for (int c = 0; c < 3; c++) avec->vhalf[i][c] = buf[m++];
-    return;
-  }
-  if (comm_stage == COMM_TL_REF || comm_stage == COMM_TL_QF) {
-    for (int i = first; i < first + n; i++) {
-      if (comm_stage == COMM_TL_QF)
-        for (int c = 0; c < TL_QF; c++) tlqf[i][c] = buf[m++];
-      else {
-        for (int c = 0; c < 3; c++) avec->x0[i][c] = buf[m++];
-        avec->v0[i] = buf[m++];
-      }
-    }
-    return;
-  }
-  const bool strength = material->count_strength() > 0;
-  const bool sw = visc_switch() != 0, bal = balsara();
-  for (int i = first; i < first + n; i++) {
-    avec->rho[i] = buf[m++];
-    avec->e[i] = buf[m++];
-    avec->p[i] = buf[m++];
-    avec->cs[i] = buf[m++];
-    if (strength)
-      for (int c = 0; c < 6; c++) avec->s[i][c] = buf[m++];
-    if (set.wallheat) avec->divv[i] = buf[m++];
-    if (set.smoothing) avec->h[i] = buf[m++];
-    if (sw) avec->alpha[i] = buf[m++];
-    if (bal) avec->balsara[i] = buf[m++];
-  }
-}
-
-int PairMagi::pack_reverse_comm(int n, int first, double *buf)
-{
-  int m = 0;
-  const int ng = set.riemann ? rgrad_size() : 0;
-  for (int i = first; i < first + n; i++) {
-    if (comm_stage == COMM_COUNT)
-      buf[m++] = nneigh[i];
-    else if (comm_stage == COMM_RHO)
-      buf[m++] = avec->rho[i];
-    else if (comm_stage == COMM_GRAD)
-      for (int c = 0; c < ng; c++) buf[m++] = rgrad[i][c];
-    else if (comm_stage == COMM_MATRIX)
-      for (int c = 0; c < 6; c++) buf[m++] = mgrad[i][c];
-    else if (comm_stage == COMM_TL_SUM)
-      for (int c = 0; c < TL_SUM; c++) buf[m++] = tlsum[i][c];
-    else
-      for (int c = 0; c < 9; c++) buf[m++] = avec->vgrad[i][c];
-  }
-  return m;
-}
-
-void PairMagi::unpack_reverse_comm(int n, int *list, double *buf)
-{
-  int m = 0;
-  const int ng = set.riemann ? rgrad_size() : 0;
-  for (int k = 0; k < n; k++) {
-    const int j = list[k];
-    if (comm_stage == COMM_COUNT)
-      nneigh[j] += buf[m++];
-    else if (comm_stage == COMM_RHO)
-      avec->rho[j] += buf[m++];
-    else if (comm_stage == COMM_GRAD)
-      for (int c = 0; c < ng; c++) rgrad[j][c] += buf[m++];
-    else if (comm_stage == COMM_MATRIX)
-      for (int c = 0; c < 6; c++) mgrad[j][c] += buf[m++];
-    else if (comm_stage == COMM_TL_SUM)
-      for (int c = 0; c < TL_SUM; c++) tlsum[j][c] += buf[m++];
-    else
-      for (int c = 0; c < 9; c++) avec->vgrad[j][c] += buf[m++];
   }
 }
 
@@ -573,5 +480,5 @@ std::string PairMagi::describe() const
 
 double PairMagi::memory_usage()
 {
-  return Pair::memory_usage() + records.memory_usage() + static_cast<double>(nmax_rgrad) * grec::SIZE_SOLID * sizeof(double);
+  return Pair::memory_usage() + records.memory_usage() + thr_accum->memory_usage() + static_cast<double>(nmax_rgrad) * grec::SIZE_SOLID * sizeof(double);
 }
