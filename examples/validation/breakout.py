@@ -27,7 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
-from magisph import env
+from magisph import env, io
 from magisph.analysis import shock
 from magisph.materials import ALUMINIUM_HVI as AL
 
@@ -116,12 +116,14 @@ def run(v0: float, dx: float = 0.01, geom: str = "1d", hfac: float = 1.5, d: flo
     with tempfile.TemporaryDirectory() as tmp:
         wd = Path(workdir) if workdir else Path(tmp)
         wd.mkdir(parents=True, exist_ok=True)
-        (wd / "in.breakout").write_text(script(v0, dx, geom, hfac, d, t_end, cfl, gamma, strength, pair, coeff))
+        (wd / "in.breakout").write_text(script(v0, dx, geom, hfac, d, t_end, cfl, gamma, strength, pair, coeff,
+                                                dump=0.6 * t_b))
         proc = subprocess.run([str(env.lmp_executable()), "-in", "in.breakout", "-log", "log.lammps",
                                "-nocite", "-screen", "none"], cwd=wd, capture_output=True, text=True)
         if proc.returncode != 0:
             raise RuntimeError(f"lmp failed: {proc.stdout[-2000:]}{proc.stderr[-2000:]}")
         h = np.loadtxt(wd / "hist.txt", comments="#")
+        frames = io.read_dump_frames(wd / "dump.breakout")
     t, dt = h[:, 1], h[:, 2]
     lay = [h[:, 3 + 4 * k: 7 + 4 * k] for k in range(NLAYERS)]     # vx, rho, e, P
     tot = h[:, 3 + 4 * NLAYERS:]
@@ -146,6 +148,16 @@ def run(v0: float, dx: float = 0.01, geom: str = "1d", hfac: float = 1.5, d: flo
                               "e": float(lay[0][j, 2]), "P": float(lay[0][j, 3])}
     out["last_at_peak"] = {"t": float(t[i_pk]), "v": float(v1[i_pk]), "rho": float(lay[0][i_pk, 1]),
                            "e": float(lay[0][i_pk, 2]), "P": float(lay[0][i_pk, 3])}
+    # the incident shock inside the target, before any release (0.6 t_b):
+    # its largest velocity over up (the front's spike) and the mean of the
+    # plateau from 0.1 to 0.4 d behind the front
+    f = min(frames, key=lambda fr: abs(fr.time - 0.6 * t_b))
+    x, vx = f["x"], f["vx"]
+    front = x[vx > 0.5 * up].max()
+    plateau = (x < front - 0.1 * d) & (x > front - 0.4 * d)
+    near = (x > front - 0.1 * d) & (x <= front)
+    out["shock"] = {"t": float(f.time), "spike": float(vx[near].max() / up - 1.0),
+                    "plateau": float(vx[plateau].mean() / up - 1.0)}
     out["energy_drift"] = float((tot[-1, 2] - tot[0, 2]) / tot[0, 2])
     out["momentum_drift"] = float((tot[-1, 3] - tot[0, 3]) / tot[0, 3])
     out["history"] = {"t": t.tolist(), "v": [l[:, 0].tolist() for l in lay]}
@@ -159,6 +171,8 @@ def report(r: dict) -> str:
              "  layer (1 = free surface): peak, late mean: " + "; ".join(
                  f"{k + 1}: {p:.4f} ({p / r['u_release'] - 1:+.1%}), {m:.4f}"
                  for k, (p, m) in enumerate(zip(r["peak"], r["late_mean"]))),
+             f"  incident shock at t {r['shock']['t']:.4f}: front spike {r['shock']['spike']:+.1%} of up, "
+             f"plateau {r['shock']['plateau']:+.2%}",
              f"  last layer at max rho: {r['last_at_rho_max']}",
              f"  last layer at peak v:  {r['last_at_peak']}",
              f"  dt at breakout {r['dt_at_breakout']:.3e} (median {r['dt_median']:.3e}), steps {r['steps']}, "
