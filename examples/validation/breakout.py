@@ -4,11 +4,14 @@ the shock is up = v0/2 exactly), and the shock breaks out at the target's
 free rear surface. The last layers' velocity history against the exact
 release of the solver's own EOS (Mie-Gruneisen, Gamma0 0 by default:
 magisph.analysis.shock.release_velocity) and against 2 up, with the last
-layer's state (rho, e, P, mechanical energy) and the step at breakout.
+layer's state (rho, e, P) at its densest and at its fastest, the incident
+shock inside the target before breakout (its front spike above up and its
+plateau), the step at breakout and the conservation of the run
+(docs/validation.md, "Free-surface breakout of a strong shock").
 
     python examples/validation/breakout.py                        # weak, medium, strong; 1-D
     python examples/validation/breakout.py --v0 8 --geom 3d       # one case, 3-D column
-    python examples/validation/breakout.py --v0 8 --pair "viscosity 1.0 2.0 0.1"
+    python examples/validation/breakout.py --v0 8 --pair "viscosity riemann limiter off"
     python examples/validation/breakout.py --json out.json        # the numbers, for docs/validation.md
 
 1-D: SPH on a line (pair_style magi dimension 1), as examples/spall. 3-D:
@@ -141,8 +144,7 @@ def run(v0: float, dx: float = 0.01, geom: str = "1d", hfac: float = 1.5, d: flo
            "dt_at_breakout": float(dt[i_b]), "dt_median": float(np.median(dt)),
            "steps": int(len(t))}
     # the last layer's state when the shock reaches it (its peak density)
-    # and at its peak velocity: rho, e, P and its mechanical energy per
-    # mass, v^2/2 + e (E = KE + IE is conserved by the scheme as a whole)
+    # and at its peak velocity: rho, e, P
     j = int(np.argmax(lay[0][:, 1]))
     out["last_at_rho_max"] = {"t": float(t[j]), "v": float(lay[0][j, 0]), "rho": float(lay[0][j, 1]),
                               "e": float(lay[0][j, 2]), "P": float(lay[0][j, 3])}
