@@ -19,6 +19,9 @@
        e and S likewise, the plastic return, the EOS: second order in dt.
      scheme report: the forward values of initial_integrate are kept, as
        eqs. (41), (43), (44) print them: first order in dt for rho, e, S.
+     pair_style magi formulation total advances rho, S and the elastic part
+       of e at the force of the step (time-centred, pair_magi_tl.cpp); this
+       fix integrates only the heat there, half before the force, half after.
    end_of_step: dt^{n+1} from the state at t^{n+1} (physics/timestep.h).
 
    The materials (EOS, strength) are the pair's table (material.h); the
@@ -134,6 +137,10 @@ void FixMagiLeapfrog::init()
   for (const auto &f : modify->get_fix_by_style("^wall/reflect"))
     error->all(FLERR, "fix magi/leapfrog cannot use fix {} {}: it reverses v, not the half-step velocity; "
                "use fix magi/mirror", f->style, f->id);
+  // formulation total advances rho, e, S time-centred at the force itself
+  if (pair->total_lagrangian() && !set.centred)
+    error->all(FLERR, "fix magi/leapfrog scheme report with pair_style magi formulation total is not supported: "
+                      "that formulation advances rho, e and S time-centred itself; use scheme centred");
   // smoothing density: h from rho, the list radii, the reneighbor trigger
   // (Neighbor::init, after this, lists the fix for next_reneighbor)
   smoothing.reset();
@@ -259,11 +266,21 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   double *rhoh = avec->rhoh, *eh = avec->eh, *epsp = avec->epsp;
   // the updated set of the last force evaluation (no exchange since)
   const MagiActivity *act = activity.get();
+  const bool total = pair->total_lagrangian();
+  if (total) pair->tl_step(dt);
 
   int *active = avec->active;
+  // pair_style magi/omp: the per-atom updates on its threads (none with
+  // activity on: its flags are shared); the mirror planes' reflections
+  // after the loop, in atom order (they sum the moving planes' work)
+  const int nthr = act || nlocal < 4 * pair->threads() ? 1 : pair->threads();
+  bigint nup = 0, nskipped = 0;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) reduction(+ : nup, nskipped) if (nthr > 1)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    nupdate++;
+    nup++;
     if (active[i] == 2) active[i] = 1;
     if (act && !act->is_updated(i)) {
       // not updated: its rates are taken as zero (exactly zero with
@@ -281,7 +298,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       }
       if (mirror) mirror->constrain(i);
       avec->epspdot[i] = 0.0;    // no plastic return this step: no plastic flow
-      nupdate_skipped++;
+      nskipped++;
       continue;
     }
     const double im = 1.0 / rmass[i];
@@ -291,7 +308,13 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
       x[i][k] += dt * vhalf[i][k];
       v[i][k] = vhalf[i][k] + dth * a;    // estimate of v^{n+1} for the rates
     }
-    if (mirror) mirror->constrain(i);
+    if (mirror && nthr == 1) mirror->constrain(i);
+    if (total) {
+      // formulation total: the pair advances rho, S and the elastic work at
+      // the force (pair_magi_tl.cpp); here the first half of the heat
+      e[i] += dth * (de[i] - pair->tl_elastic_rate(i));
+      continue;
+    }
     if (set.centred) {
       rhoh[i] = rho[i] + dth * drho[i];
       eh[i] = e[i] + dth * de[i];
@@ -317,6 +340,11 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
     // failure and damage on the predicted state only (material.h)
     if (failure) mat.check_failure(i, depsp, dt);
   }
+  nupdate += nup;
+  nupdate_skipped += nskipped;
+  if (mirror && nthr > 1)
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) mirror->constrain(i);
   // smoothing density: h from the new density; a drift plus growth of h
   // beyond skin/2 since the last build forces one now
   if (smoothing) {
@@ -358,8 +386,14 @@ void FixMagiLeapfrog::final_integrate()
   int *active = avec->active;
   MagiActivity *act = activity.get();
   const double dt = update->dt;
+  const bool total = pair->total_lagrangian();
   if (guard) guard->force_evaluated();    // before v changes: the velocities the force saw
 
+  // pair_style magi/omp: per atom on its threads (not with activity on)
+  const int nthr = act || nlocal < 4 * pair->threads() ? 1 : pair->threads();
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
+#endif
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
     const double im = 1.0 / rmass[i];
@@ -384,6 +418,17 @@ void FixMagiLeapfrog::final_integrate()
         act->activate(i);
     }
     for (int k = 0; k < 3; k++) correct(v[i][k], vhalf[i][k] + dth * f[i][k] * im, voff[i][k]);
+    if (total) {
+      // formulation total: rho and S are the step's (no offsets), e gains
+      // the second half of the heat (pair_magi_tl.cpp)
+      correct(e[i], e[i] + dth * (de[i] - pair->tl_elastic_rate(i)), eoff[i]);
+      if (keep) {
+        rhooff[i] = 0.0;
+        for (int k = 0; k < 6; k++) soff[i][k] = 0.0;
+      }
+      mat.update_eos(i);
+      continue;
+    }
     if (!set.centred) {
       if (act && !active[i] && act->departed(i)) act->activate(i);
       continue;
@@ -486,56 +531,6 @@ void FixMagiLeapfrog::post_run()
     for (int k = MagiAccount::TIME; k < MagiAccount::SIZE; k++) held_times[k - MagiAccount::TIME] += a.v[k];
   } else if (set.account && account_wanted())
     print_account();
-}
-
-/* ----------------------------------------------------------------------
-   the account goes with LAMMPS's statistics of a run: not after run 0
-   (nothing to account) nor after "run N post no" (Run::command keeps its
-   post keyword to itself: it is read from the command being executed)
-------------------------------------------------------------------------- */
-
-bool FixMagiLeapfrog::account_wanted() const
-{
-  if (update->nsteps == 0) return false;
-  if (!input->command || strcmp(input->command, "run") != 0) return true;
-  for (int k = 1; k + 1 < input->narg; k++)
-    if (strcmp(input->arg[k], "post") == 0) return utils::logical(FLERR, input->arg[k + 1], false, lmp) != 0;
-  return true;
-}
-
-/* ----------------------------------------------------------------------
-   magi/run makes one or more LAMMPS runs: its account is printed once, at
-   its end, with LAMMPS's times of all of them added up
-------------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::hold_account()
-{
-  held = true;
-  for (double &t : held_times) t = 0.0;
-}
-
-void FixMagiLeapfrog::release_account(bool print)
-{
-  if (print && set.account) print_account();
-  held = false;
-}
-
-/* ----------------------------------------------------------------------
-   the scene's account of this run (account.h), totals over all ranks; the
-   times are LAMMPS's timers
-------------------------------------------------------------------------- */
-
-MagiAccount FixMagiLeapfrog::account() const
-{
-  return MagiAccount::collect(lmp, *pair, activity.get(), nupdate, nupdate_skipped, near_builds0);
-}
-
-void FixMagiLeapfrog::print_account()
-{
-  MagiAccount a = account();
-  if (held)
-    for (int k = MagiAccount::TIME; k < MagiAccount::SIZE; k++) a.v[k] = held_times[k - MagiAccount::TIME];
-  if (comm->me == 0) utils::logmesg(lmp, a.text(pair->describe(), activity.get(), atom->natoms));
 }
 
 /* ----------------------------------------------------------------------
