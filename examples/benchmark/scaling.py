@@ -24,8 +24,8 @@ Where the numbers come from:
   here with mpicc and preloaded into every rank), as the difference of two
   runs of different lengths (what a run costs once cancels);
 * the doubles each ghost carries: the pack functions' field counts
-  (scaling_model.doubles_per_ghost, from src/atom_vec_magi.cpp and
-  src/pair_magi.cpp).
+  (scaling_model.doubles_per_ghost, from src/atom_vec_magi.cpp,
+  src/pair_magi.cpp and src/pair_magi_comm.cpp).
 """
 
 from __future__ import annotations

@@ -19,14 +19,15 @@ import re
 from dataclasses import dataclass, field
 
 # ---------------------------------------------------------------------------
-# what MAGI communicates: doubles per ghost atom and per phase (counted from
-# the pack functions). Comm timer: LAMMPS's own forward (x and v: pair magi
-# sets comm->ghost_velocity), reverse (f + atom_style magi's fields_reverse
-# drho, de) and borders (x, tag, type, mask, v + fields_border: rmass, rho,
-# e, h, s[6], p, cs, divv, active, x0[3], v0). Pair timer: the pair's own
-# forward of the state (PairMagi::forward_size: rho, e, p, c [+ S 6, divv,
-# h, alpha, balsara]) and, with strength, the reverse of the velocity
-# gradient (9).
+# what MAGI communicates: doubles per ghost atom and per phase, counted from
+# the pack functions (src/atom_vec_magi.cpp; PairMagi::forward_size and
+# reverse_size in src/pair_magi.cpp, the packing in src/pair_magi_comm.cpp).
+# Comm timer: LAMMPS's own forward (x and v: pair magi sets
+# comm->ghost_velocity), reverse (f + atom_style magi's fields_reverse drho,
+# de) and borders (x, tag, type, mask, v + fields_border: rmass, rho, e, h,
+# s[6], p, cs, divv, active, x0[3], v0). Pair timer: the pair's own forward
+# of the state (rho, e, p, c [+ S 6, divv, h, alpha, balsara]) and, with
+# strength, the reverse of the velocity gradient (9).
 # ---------------------------------------------------------------------------
 
 
