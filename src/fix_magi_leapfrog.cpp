@@ -22,6 +22,8 @@
      pair_style magi formulation total advances rho, S and the elastic part
        of e at the force of the step (time-centred, pair_magi_tl.cpp); this
        fix integrates only the heat there, half before the force, half after.
+     scheme staggered: rho, e, S advance at the force (pair_magi_stagger.cpp)
+       with the half-step velocities from the midpoint state predicted here.
    end_of_step: dt^{n+1} from the state at t^{n+1} (physics/timestep.h).
 
    The materials (EOS, strength) are the pair's table (material.h); the
@@ -141,6 +143,7 @@ void FixMagiLeapfrog::init()
   if (pair->total_lagrangian() && !set.centred)
     error->all(FLERR, "fix magi/leapfrog scheme report with pair_style magi formulation total is not supported: "
                       "that formulation advances rho, e and S time-centred itself; use scheme centred");
+  if (set.staggered) pair->stagger_init();    // the options it refuses
   // smoothing density: h from rho, the list radii, the reneighbor trigger
   // (Neighbor::init, after this, lists the fix for next_reneighbor)
   smoothing.reset();
@@ -268,6 +271,7 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   const MagiActivity *act = activity.get();
   const bool total = pair->total_lagrangian();
   if (total) pair->tl_step(dt);
+  if (set.staggered) pair->stagger_step(dt, groupbit);
 
   int *active = avec->active;
   // pair_style magi/omp: the per-atom updates on its threads (none with
@@ -318,6 +322,15 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
     if (set.centred) {
       rhoh[i] = rho[i] + dth * drho[i];
       eh[i] = e[i] + dth * de[i];
+    }
+    if (set.staggered) {
+      // the midpoint state the pair's step predicts from; rho, e, S wait
+      if (strength) {
+        double ds[6];
+        mat.stress_rate(i, s[i], ds);
+        for (int k = 0; k < 6; k++) sh[i][k] = s[i][k] + dth * ds[k];
+      }
+      continue;
     }
     if (advance_rho) rho[i] += dt * drho[i];
     e[i] += dt * de[i];
@@ -427,6 +440,11 @@ void FixMagiLeapfrog::final_integrate()
         for (int k = 0; k < 6; k++) soff[i][k] = 0.0;
       }
       mat.update_eos(i);
+      continue;
+    }
+    if (set.staggered) {
+      // rho, e, S are the step's (pair_magi_stagger.cpp): no offsets
+      if (keep) rhooff[i] = eoff[i] = soff[i][0] = soff[i][1] = soff[i][2] = soff[i][3] = soff[i][4] = soff[i][5] = 0.0;
       continue;
     }
     if (!set.centred) {

@@ -1,6 +1,6 @@
 /* ----------------------------------------------------------------------
    MAGI-SPH: the settings of fix magi/leapfrog (see leapfrog_settings.h).
-   fix ID group magi/leapfrog [cfl omega] [signal report|viscous] [scheme centred|report]
+   fix ID group magi/leapfrog [cfl omega] [signal report|viscous] [scheme centred|report|staggered]
                               [tstop T] [dtmin dt] [dtmax dt]
                               [activity on [vref vx vy vz] [threshold eps] [neighbors near|all] | off]
                               [account yes|no] [guard energy TOL | guard off]
@@ -50,8 +50,10 @@ void MagiLeapfrogSettings::parse(LAMMPS *lmp, int narg, char **arg)
         centred = true;
       else if (strcmp(arg[iarg + 1], "report") == 0)
         centred = false;
+      else if (strcmp(arg[iarg + 1], "staggered") == 0)
+        staggered = true;
       else
-        error->all(FLERR, "fix magi/leapfrog: unknown scheme {}; use centred or report", arg[iarg + 1]);
+        error->all(FLERR, "fix magi/leapfrog: unknown scheme {}; use centred, report or staggered", arg[iarg + 1]);
       iarg += 2;
     } else if (key == "tstop") {
       if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "fix magi/leapfrog tstop", error);

@@ -17,6 +17,7 @@ namespace LAMMPS_NS {
 struct MagiLeapfrogSettings {
   magi::CflLaw law;             // cfl and signal (the pair's terms are set at init)
   bool centred = true;          // time-centred rho, e, S (2nd order); false: as printed
+  bool staggered = false;       // rho, e, S advanced by the pair at the force (pair_magi_stagger.cpp)
   double tstop = -1.0;          // < 0: no stop time
   double dtmin = 0.0;           // smallest allowed step
   double dtmax = 0.0;           // largest step, <= 0: no cap

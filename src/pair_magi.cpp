@@ -69,6 +69,8 @@ PairMagi::~PairMagi()
   memory->destroy(tlsum);
   memory->destroy(tlqf);
   memory->destroy(tlpow);
+  memory->destroy(st_save);
+  memory->destroy(st_xmid);
 }
 
 /* ---------------------------------------------------------------------- */
@@ -316,6 +318,9 @@ void PairMagi::compute(int eflag, int vflag)
   }
   // ghosts get the fields that changed since borders (rho, e, p, c, [S],
   // [divv], [h], [alpha], [balsara])
+  // scheme staggered: rho, e, S advance to the step's end first
+  // (pair_magi_stagger.cpp), then the ghosts get them here
+  if (st_dt > 0.0) stagger_advance();
   comm_stage = COMM_STATE;
   comm->forward_comm(this);
 

@@ -70,6 +70,17 @@ class PairMagi : public Pair {
   bool total_lagrangian() const { return total(); }
   void tl_step(double dt) { tl_dt = dt; }
   double tl_elastic_rate(int i) const { return tlpow[i]; }
+  // fix magi/leapfrog scheme staggered (pair_magi_stagger.cpp): the
+  // integrator announces the step dt (and its group) before the force and
+  // predicts the midpoint state (rhoh, eh, sh); the pair advances rho, e, S
+  // of the group's atoms time-centred before its force loop.
+  // stagger_init refuses the options that step does not support.
+  void stagger_init() const;
+  void stagger_step(double dt, int groupbit)
+  {
+    st_dt = dt;
+    st_group = groupbit;
+  }
   // the per-particle viscosity options (the switch, the Balsara limiter)
   int visc_switch() const { return set.viscosity ? set.visc_switch : 0; }
   bool balsara() const { return set.viscosity && set.balsara; }
@@ -162,6 +173,14 @@ class PairMagi : public Pair {
   bool reference_pair(int i, int j, double *D, double &R, double &hij) const;
   template <int NEWTON> void total_sums();
   template <int NEWTON> void total_forces();
+
+  // scheme staggered: the announced step, its group, the state of step n
+  // of the owned atoms and the midpoint positions (pair_magi_stagger.cpp)
+  double st_dt = 0.0;
+  int st_group = 1;
+  double **st_save = nullptr, **st_xmid = nullptr;
+  int nmax_st = 0;
+  void stagger_advance();
 
   // pair_style magi/omp: the threads of the pair's loops (1: serial) and
   // their private accumulators

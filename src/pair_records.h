@@ -33,6 +33,9 @@ class MagiPairRecords : protected Pointers {
   double **work = nullptr;       // what the pair terms read (rec::)
   double **accum = nullptr;      // what they add (acc::)
   double **astress = nullptr;    // the artificial-stress records (asr::)
+  // where prepare() reads x and v (null: atom->x, atom->v); scheme
+  // staggered's midpoint pass sets them (pair_magi_stagger.cpp)
+  double **xsrc = nullptr, **vsrc = nullptr;
 
   // Fill the records of the atoms touch[0..ntouch) (touch null: atoms
   // 0..ntouch), and zero the accumulators of those below nacc (touch
@@ -48,7 +51,7 @@ class MagiPairRecords : protected Pointers {
     constexpr bool RSOLID = VISC == magi::VISC_RIEMANN && STRENGTH;
     grow(STRENGTH == 2 || RSOLID);
     auto avec = static_cast<AtomVecMagi *>(atom->avec);
-    double **x = atom->x, **v = atom->v, **s = avec->s;
+    double **x = xsrc ? xsrc : atom->x, **v = vsrc ? vsrc : atom->v, **s = avec->s;
     const double *rmass = atom->rmass, *rho = avec->rho, *p = avec->p, *cs = avec->cs, *e = avec->e;
     const double *h = avec->h, *divv = avec->divv;
     const double ialpha = t.alpha > 0.0 ? 1.0 / t.alpha : 0.0;

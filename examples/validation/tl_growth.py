@@ -8,6 +8,11 @@ between 1e-2 and 5, and the velocity's checkerboard content at the end.
 
     python examples/validation/tl_growth.py total "hourglass 0" 0.3 0.15 0.075
     python examples/validation/tl_growth.py updated "" 0.3 0.15
+    python examples/validation/tl_growth.py staggered "" 0.3 0.15
+
+(staggered: the updated-Lagrangian block with fix magi/leapfrog scheme
+staggered, docs/validation.md "Time-centred step for updated-Lagrangian
+solids".)
 """
 import json
 import sys
@@ -22,10 +27,11 @@ from test_total_lagrangian import BLOCK, VIBRATE, owned  # noqa: E402
 def run(form, hg, cfl, tmax=150.0, chunk=1.0):
     inst = env.lammps_instance()
     txt = BLOCK.format(nx=8, ny=6, h=1.3, visc="off", hg=hg, c0=1.0, strength="strength elastic shear 0.5", skin=0.4)
-    if form == "updated":
+    if form in ("updated", "staggered"):
         txt = txt.replace("formulation total " + hg, "")
+    scheme = " scheme staggered" if form == "staggered" else ""
     inst.commands_string(txt)
-    inst.commands_string(VIBRATE.format(cfl=cfl).replace("account no", "account no guard off"))
+    inst.commands_string(VIBRATE.format(cfl=cfl).replace("account no", "account no guard off" + scheme))
     inst.command("run 0")
     e0 = inst.extract_compute("g", 0, 1)[2]
     ke0 = 0.5 * 48 * 0.01**2
