@@ -205,3 +205,23 @@ def test_unknown_scheme_names_staggered(lmp):
     with pytest.raises(Exception) as ex:
         lmp.command("fix step all magi/leapfrog scheme heun")
     assert "use centred, report or staggered" in str(ex.value)
+
+
+def test_omp_threads_agree():
+    """pair_style magi/omp: the midpoint pass and the per-atom step on
+    package omp's threads; 1 thread bit for bit, 2 threads to round-off."""
+    out = {}
+    for n in (0, 1, 2):
+        inst = env.lammps_instance()
+        txt = BLOCK.format(nx=16, ny=8, h=1.3, visc="0.5 1.0 0.1", hg="", c0=1.0,
+                           strength="strength elastic shear 0.5", skin=0.4).replace("formulation total ", "")
+        if n:
+            txt = f"package omp {n}\n" + txt.replace("pair_style magi", "pair_style magi/omp")
+        inst.commands_string(txt)
+        inst.commands_string(VIBRATE.format(cfl=0.3).replace("account no", "account no scheme staggered"))
+        inst.command("run 200")
+        out[n] = np.hstack([owned(inst, "x"), owned(inst, "v"), owned(inst, "s")])
+        inst.close()
+    assert np.array_equal(out[1], out[0])
+    assert np.abs(out[2] - out[0]).max() < 1e-13
+    assert np.abs(out[0][:, 3:5]).max() > 1e-3    # it moved
