@@ -2,7 +2,8 @@
    MAGI-SPH: pair style magi, the force evaluation with the pairwise
    Riemann solver in place of the artificial viscosity (viscosity riemann;
    physics/riemann.h): its gradient pass and its instantiations of the pair
-   loop (pair_magi_eval.h), apart from the others'. Density continuity or
+   loop (pair_magi_eval.h), apart from the others'. Density continuity,
+   continuity/volume (eq. 19's energy form, physics/riemann.h) or
    summation; gases with any heat terms, solids (the contact of Parshikov
    & Medin 2002) with or without wall heating.
 ------------------------------------------------------------------------- */
@@ -143,6 +144,7 @@ void PairMagi::eval_dispatch_riemann()
   MAGI_EVAL_NM(D, VISC_RIEMANN, 0, 0) MAGI_EVAL_NM(D, VISC_RIEMANN, 1, 0) MAGI_EVAL_NM(D, VISC_RIEMANN, 2, 0) \
   MAGI_EVAL_NM(D, VISC_RIEMANN, 3, 0) MAGI_EVAL_NM(D, VISC_RIEMANN, 0, 1) MAGI_EVAL_NM(D, VISC_RIEMANN, 1, 1)
   MAGI_EVAL_RH(CONTINUITY)
+  MAGI_EVAL_RH(CONTINUITY_VOLUME)
   MAGI_EVAL_RH(SUMMATION)
 #undef MAGI_EVAL_RH
   error->all(FLERR, "pair_style magi: internal error, no viscosity riemann kernel for these options");

@@ -393,9 +393,11 @@ int MagiPairSettings::parse_riemann_options(int narg, char **arg, int iarg)
    The Riemann solver: with strength the contact of Parshikov & Medin
    (normal stress and shear traction, physics/riemann.h). Not built for it:
    the artificial stress (a term of the stress form the contact replaces),
-   continuity/volume's force form, the activity's partial lists, and the
+   the activity's partial lists, and the
    corrected gradient with strength (the velocity gradient comes from the
    contact velocities in the force loop; M^-1 was not derived for it).
+   Density continuity/volume takes eq. 19's energy form of the contact
+   (physics/riemann.h).
 ------------------------------------------------------------------------- */
 
 void MagiPairSettings::check_riemann(int nstrength, bool activity) const
@@ -403,9 +405,6 @@ void MagiPairSettings::check_riemann(int nstrength, bool activity) const
   if (!riemann) return;
   if (terms.astress_eps > 0.0)
     error->all(FLERR, "pair_style magi viscosity riemann with artificial/stress is not supported (a solids' term)");
-  if (density == CONTINUITY_VOLUME)
-    error->all(FLERR, "pair_style magi viscosity riemann with density continuity/volume is not supported; "
-                      "use continuity or summation");
   if (activity)
     error->all(FLERR, "pair_style magi viscosity riemann with fix magi/leapfrog activity on is not supported");
   if (gradient && nstrength > 0)

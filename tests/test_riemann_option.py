@@ -54,7 +54,8 @@ def by_id(lmp):
 
 # ------------------------------------------------------------ conservation
 
-@pytest.mark.parametrize("pair", [RIEMANN, "viscosity riemann limiter minmod conduction price"])
+@pytest.mark.parametrize("pair", [RIEMANN, "viscosity riemann limiter minmod conduction price",
+                                  "density continuity/volume viscosity riemann limiter vanleer shock 1.2"])
 def test_conservation(pair):
     """Momentum to round-off; energy to the time integration's error
     (second order: half the step, about a quarter of the error)."""
@@ -146,9 +147,12 @@ compute g all magi/global
 """
 
 SOLID_RIEMANN = "density continuity viscosity riemann limiter vanleer shock 1.0"
+# eq. 19's density rate with the contact (its energy form, physics/riemann.h)
+SOLID_RIEMANN_VOLUME = "density continuity/volume viscosity riemann limiter vanleer shock 1.0"
 
 
-@pytest.mark.parametrize("pair", [SOLID_RIEMANN, "density summation viscosity riemann limiter minmod wallheat 0.5 1.0"])
+@pytest.mark.parametrize("pair", [SOLID_RIEMANN, "density summation viscosity riemann limiter minmod wallheat 0.5 1.0",
+                                  SOLID_RIEMANN_VOLUME])
 def test_conservation_with_strength(pair):
     """With strength: momentum to round-off, energy to the time
     integration's error (second order), and the collision's plastic work
@@ -172,9 +176,11 @@ def test_conservation_with_strength(pair):
     assert errs[1] < errs[0] / 3.0, errs
 
 
-def test_two_ranks_match_serial_with_strength(tmp_path):
-    """The spins travel with the gradients: 2 ranks give the serial run."""
-    script = SOLID_STREAMS.format(pair=SOLID_RIEMANN, cfl=0.3) + """compute q all property/atom rho e
+@pytest.mark.parametrize("pair", [SOLID_RIEMANN, SOLID_RIEMANN_VOLUME])
+def test_two_ranks_match_serial_with_strength(tmp_path, pair):
+    """The spins travel with the gradients: 2 ranks give the serial run
+    (eq. 24 and eq. 19's density rate)."""
+    script = SOLID_STREAMS.format(pair=pair, cfl=0.3) + """compute q all property/atom rho e
 run 60
 write_dump all custom dump.final id x y vx vy c_q[*] modify sort id format float %.17g
 """
@@ -299,8 +305,9 @@ def test_bad_keywords(args, message):
     ("viscosity riemann gradient corrected",
      "eos linear rho0 1.0 c0 1.0 strength elastic/plastic shear 0.5 yield 0.05", "",
      "viscosity riemann with gradient corrected and strength"),
-    ("viscosity riemann density continuity/volume", "eos ideal/gas 1.4", "",
-     "viscosity riemann with density continuity/volume is not supported"),
+    ("viscosity riemann density continuity/volume gradient corrected",
+     "eos linear rho0 1.0 c0 1.0 strength elastic/plastic shear 0.5 yield 0.05", "",
+     "viscosity riemann with gradient corrected and strength"),
     ("viscosity riemann artificial/stress 0.3 4", "eos ideal/gas 1.4", "",
      "viscosity riemann with artificial/stress is not supported"),
     ("viscosity riemann", "eos ideal/gas 1.4", "activity on",

@@ -21,7 +21,31 @@
    shear impedance rho c_s (Parshikov & Medin 2002); the pair force is
    m_a m_b 2 T* / (rho_a rho_b) |grad W| with T* the contact traction, the
    energy rate -m_b 2 T* . (v_a - v*)/(rho_a rho_b) |grad W|, and the
-   velocity gradient 2 sum V_b (v* - v_a) (x) grad_a W_ab. */
+   velocity gradient 2 sum V_b (v* - v_a) (x) grad_a W_ab.
+
+   With `density continuity/volume` (eq. 19) the force stays the one
+   above: its weight m_a m_b/(rho_a rho_b) = V_a V_b is already eq. 19's,
+   whose force is f_a = V_a V_b (sigma_a + sigma_b) . g (g = grad_a W_ab =
+   |g| n), so that a contact traction T* equal to the mean traction
+   (tau_a + tau_b)/2, tau = sigma . n, gives eq. 19's force. The energy
+   rate is not: eq. 19's is m_a de_a = -V_a V_b tau_a . v_ab |g| (each
+   particle's own stress times its own volume change, de_a = (P_a/rho_a^2)
+   drho_a for a gas), while the contact's, -2 V_a V_b T* . (v_a - v*) |g|,
+   gives each side the mean traction's work, -V_a V_b tau_bar . v_ab |g|,
+   when T* = tau_bar and v* = (v_a + v_b)/2. Against eq. 19's density rate
+   the difference V_a V_b (tau_b - tau_a)/2 . v_ab |g| would heat or cool
+   a particle in smooth flow where no wave dissipates. So eq. 19's form
+   takes the reversible work from eq. 19 and only the contact's excess
+   from the Riemann solution:
+     m_a de_a = V_a V_b |g| [-tau_a . v_ab - 2 T* . (v_a - v*) + tau_bar . v_ab]
+              = -2 V_a V_b |g| T* . (v_a - v*) + V_a V_b |g| (tau_b - tau_a)/2 . v_ab,
+   m_b de_b the same with a and b exchanged (v* - v_b for v_a - v*). The
+   added terms are equal and opposite (volume_exchange), so the pair's
+   energy balance m_a de_a + m_b de_b + f_a . v_ab = 0 and the force are
+   those of the contact; with T* = tau_bar and v* = the mean (a linear
+   field, reconstructed with a limiter) the terms are eq. 19's, force,
+   density rate and energy rate. For a gas tau = -P n and the added term
+   is V_a V_b (P_a - P_b)/2 (u_a - u_b) |g|, u = v . n. */
 #ifndef MAGI_PHYSICS_RIEMANN_H
 #define MAGI_PHYSICS_RIEMANN_H
 
@@ -237,6 +261,25 @@ inline RiemannContact riemann_solid_pair(const RiemannTerms &t, const double *n,
     c.t[k] = (zsb * ta[k] + zsa * tb[k] + zsa * zsb * (vtb[k] - vta[k])) * iz;
   }
   return c;
+}
+
+// The energy exchange of eq. 19's form (density continuity/volume; the
+// head of this file): (tau_b - tau_a)/2 . dv, dv = v_a - v_b, with the
+// tractions tau = (-P I + S) n of the particles' own P and S (xx yy zz xy
+// xz yz; s null: a gas). Times V_a V_b |g| it is added to m_a de_a and
+// taken from m_b de_b.
+inline double volume_exchange(const double *n, double pa, const double *sa, double pb, const double *sb,
+                              const double *dv)
+{
+  const double dun = dv[0] * n[0] + dv[1] * n[1] + dv[2] * n[2];
+  double x = 0.5 * (pa - pb) * dun;
+  if (sa && sb) {
+    double ta[3], tb[3];
+    tdot_sym(sa, n, ta);
+    tdot_sym(sb, n, tb);
+    x += 0.5 * ((tb[0] - ta[0]) * dv[0] + (tb[1] - ta[1]) * dv[1] + (tb[2] - ta[2]) * dv[2]);
+  }
+  return x;
 }
 
 // The gradient record of a particle: the symmetric velocity gradient D

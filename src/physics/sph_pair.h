@@ -258,6 +258,12 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
     pa = pb = 0.0;
     wa = -ps * wsa;
     wb = -ps * wsb;
+    if constexpr (DENS == CONTINUITY_VOLUME) {
+      // eq. 19's reversible work, the contact's excess (physics/riemann.h)
+      const double x = a[rec::IRHO] * b[rec::IRHO] * (-fw * r) * volume_exchange(n, a[rec::P], ra, b[rec::P], rb, dv);
+      wa += x;
+      wb -= x;
+    }
     const double va2 = 2.0 * a[rec::VOL], vb2 = 2.0 * b[rec::VOL];
     for (int aa = 0; aa < 3; aa++)
       for (int bb = 0; bb < 3; bb++) {
@@ -281,6 +287,12 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
     pa = ps, pb = 0.0;
     wa = ps * (ua - st.u) * ng;
     wb = ps * (st.u - ub) * ng;
+    if constexpr (DENS == CONTINUITY_VOLUME) {
+      // eq. 19's reversible work, the contact's excess (physics/riemann.h)
+      const double x = a[rec::IRHO] * b[rec::IRHO] * ng * volume_exchange(n, a[rec::P], nullptr, b[rec::P], nullptr, dv);
+      wa += x;
+      wb -= x;
+    }
   } else {
     wa = pa * vdotg, wb = pb * vdotg;    // work terms of eq. (21)
   }

@@ -181,7 +181,7 @@ void expect_conserving(const Particle &pa, const Particle &pb, const double *ca,
 }
 
 // per pair: f_b = -f_a along r_ab, and m_a de_a + m_b de_b + f_a . (v_a - v_b) = 0
-// to round-off, for every limiter, both density forms, with conduction
+// to round-off, for every limiter, the three density forms, with conduction
 TEST(RiemannPair, AntisymmetryAndEnergy)
 {
   std::mt19937 gen(7);
@@ -193,9 +193,11 @@ TEST(RiemannPair, AntisymmetryAndEnergy)
       double a[rec::SIZE], b[rec::SIZE], ca[acc::SIZE], cb[acc::SIZE];
       record(t, pa, a);
       record(t, pb, b);
-      for (int dens : {CONTINUITY, SUMMATION}) {
+      for (int dens : {CONTINUITY, CONTINUITY_VOLUME, SUMMATION}) {
         if (dens == CONTINUITY)
           pair<CONTINUITY, HEAT_CONDUCTION>(t, a, b, ca, cb);
+        else if (dens == CONTINUITY_VOLUME)
+          pair<CONTINUITY_VOLUME, HEAT_CONDUCTION>(t, a, b, ca, cb);
         else
           pair<SUMMATION, 0>(t, a, b, ca, cb);
         expect_conserving(pa, pb, ca, cb);
@@ -255,6 +257,69 @@ TEST(RiemannPair, EqualPressureAtRest)
   EXPECT_NEAR(ca[acc::F], -2.0 * 0.5 / 2.0 * fw * 0.3, 1e-14);
   EXPECT_EQ(ca[acc::DE], 0.0);
   EXPECT_EQ(cb[acc::DE], 0.0);
+}
+
+// density continuity/volume (eq. 19's energy form, physics/riemann.h): a
+// linear pressure and velocity field on two particles of different
+// densities and pressures, the gradients the field's. With a limiter the
+// midpoint states are equal (P* and v* the midpoint's, the means), and
+// force, density rate and energy rates are eq. 19's standard terms to
+// round-off: de_a = (P_a/rho_a^2) drho_a, no heating. Eq. 24's force and
+// the contact's own energy split (the continuity form's) are not.
+TEST(RiemannPair, LinearFieldIsEq19)
+{
+  std::mt19937 gen(43);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Kernel kern(KernelType::CUBIC, 3);
+  int checked = 0;
+  double split_gap = 0.0, eq24_gap = 0.0;
+  for (int lim : {LIMITER_MINMOD, LIMITER_VANLEER})
+    for (int trial = 0; trial < 100; trial++) {
+      const PairTerms t = terms(kern, lim);
+      Particle pa = random_particle(gen, 1.0), pb = random_particle(gen, 1.0);
+      for (int k = 0; k < 3; k++) pb.x[k] = pa.x[k] + 0.7 * u(gen);
+      const double dx[3] = {pb.x[0] - pa.x[0], pb.x[1] - pa.x[1], pb.x[2] - pa.x[2]};
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      if (rsq >= 4.0) continue;
+      double L[9];
+      for (double &k : L) k = u(gen);
+      for (int i = 0; i < 3; i++) pb.v[i] = pa.v[i] + L[3 * i] * dx[0] + L[3 * i + 1] * dx[1] + L[3 * i + 2] * dx[2];
+      const double d[6] = {L[0], L[4], L[8], 0.5 * (L[1] + L[3]), 0.5 * (L[2] + L[6]), 0.5 * (L[5] + L[7])};
+      for (int k = 0; k < 6; k++) pa.d[k] = pb.d[k] = d[k];
+      // grad P along the pair: r n . grad P = P_b - P_a
+      for (int k = 0; k < 3; k++) pa.gp[k] = pb.gp[k] = (pb.p - pa.p) * dx[k] / rsq;
+      double a[rec::SIZE], b[rec::SIZE], ca[acc::SIZE], cb[acc::SIZE];
+      record(t, pa, a);
+      record(t, pb, b);
+      pair<CONTINUITY_VOLUME, 0>(t, a, b, ca, cb);
+      double a0[rec::SIZE], b0[rec::SIZE], ca0[acc::SIZE], cb0[acc::SIZE];
+      for (int k = 0; k < rec::SIZE; k++) a0[k] = b0[k] = 0.0;
+      fill_record<0, 0>(t, a0, pa.x, pa.v, pa.m, pa.rho, pa.p, pa.c, pa.e, pa.h, 0.0, nullptr, 1.0);
+      fill_record<0, 0>(t, b0, pb.x, pb.v, pb.m, pb.rho, pb.p, pb.c, pb.e, pb.h, 0.0, nullptr, 1.0);
+      for (int k = 0; k < acc::SIZE; k++) ca0[k] = cb0[k] = 0.0;
+      sph_pair<CONTINUITY_VOLUME, VISC_OFF, 0, 0>(t, a0, b0, rsq, 1.0, ca0, cb0, nullptr, nullptr);
+      double scale = 0.0;
+      for (int k = 0; k <= acc::DE; k++) scale = std::max(scale, std::max(std::fabs(ca0[k]), std::fabs(cb0[k])));
+      for (int k = 0; k <= acc::DE; k++) {
+        EXPECT_NEAR(ca[k], ca0[k], 1e-12 * scale) << "a " << k << " limiter " << lim;
+        EXPECT_NEAR(cb[k], cb0[k], 1e-12 * scale) << "b " << k << " limiter " << lim;
+      }
+      // each particle's energy rate is its own P/rho^2 times its density rate
+      EXPECT_NEAR(ca[acc::DE], pa.p / (pa.rho * pa.rho) * ca[acc::DRHO], 1e-12 * scale);
+      EXPECT_NEAR(cb[acc::DE], pb.p / (pb.rho * pb.rho) * cb[acc::DRHO], 1e-12 * scale);
+      // the continuity form's split (the mean traction's work on each side)
+      // and eq. 24's force are different terms here
+      double c2[acc::SIZE], d2[acc::SIZE], c24[acc::SIZE], d24[acc::SIZE];
+      pair<CONTINUITY, 0>(t, a, b, c2, d2);
+      for (int k = 0; k < acc::SIZE; k++) c24[k] = d24[k] = 0.0;
+      sph_pair<CONTINUITY, VISC_OFF, 0, 0>(t, a0, b0, rsq, 1.0, c24, d24, nullptr, nullptr);
+      split_gap = std::max(split_gap, std::fabs(c2[acc::DE] - ca0[acc::DE]) / scale);
+      eq24_gap = std::max(eq24_gap, std::fabs(c24[acc::F] - ca0[acc::F]) / scale);
+      checked++;
+    }
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(split_gap, 1e-3);
+  EXPECT_GT(eq24_gap, 1e-3);
 }
 
 // the gradient pair terms: the SPH difference gradient of a linear field
@@ -395,24 +460,32 @@ TEST(RiemannSolid, ReducesToTheGasSolver)
       record(t, pb, b);
       fill_riemann_solid(ra, pa.s, pa.rho, 0.0);
       fill_riemann_solid(rb, pb.s, pb.rho, 0.0);
-      pair<CONTINUITY, 0>(t, a, b, ca0, cb0);
       const double rsq = r * r;
-      for (int k = 0; k < acc::SIZE; k++) ca[k] = cb[k] = 0.0;
-      sph_pair<CONTINUITY, VISC_RIEMANN, 0, 1>(t, a, b, rsq, 1.0, ca, cb, ra, rb);
-      // the scale of the terms (|v| < 2): the energy rate is a difference
-      // of P* (u - U*) terms of that size
-      double scale = 0.0;
-      for (int k = 0; k <= acc::DE; k++) scale = std::max(scale, std::max(std::fabs(ca0[k]), std::fabs(cb0[k])));
-      for (int k = 0; k <= acc::DE; k++) {
-        EXPECT_NEAR(ca[k], ca0[k], 1e-13 * scale) << k;
-        EXPECT_NEAR(cb[k], cb0[k], 1e-13 * scale) << k;
+      for (int dens : {CONTINUITY, CONTINUITY_VOLUME}) {
+        for (int k = 0; k < acc::SIZE; k++) ca[k] = cb[k] = 0.0;
+        if (dens == CONTINUITY) {
+          pair<CONTINUITY, 0>(t, a, b, ca0, cb0);
+          sph_pair<CONTINUITY, VISC_RIEMANN, 0, 1>(t, a, b, rsq, 1.0, ca, cb, ra, rb);
+        } else {
+          pair<CONTINUITY_VOLUME, 0>(t, a, b, ca0, cb0);
+          sph_pair<CONTINUITY_VOLUME, VISC_RIEMANN, 0, 1>(t, a, b, rsq, 1.0, ca, cb, ra, rb);
+        }
+        // the scale of the terms (|v| < 2): the energy rate is a difference
+        // of P* (u - U*) terms of that size
+        double scale = 0.0;
+        for (int k = 0; k <= acc::DE; k++) scale = std::max(scale, std::max(std::fabs(ca0[k]), std::fabs(cb0[k])));
+        for (int k = 0; k <= acc::DE; k++) {
+          EXPECT_NEAR(ca[k], ca0[k], 1e-13 * scale) << k << " density " << dens;
+          EXPECT_NEAR(cb[k], cb0[k], 1e-13 * scale) << k << " density " << dens;
+        }
       }
     }
 }
 
 // per pair, with stress and shear impedances: f_b = -f_a exactly, and
 // m_a de_a + m_b de_b + f_a . (v_a - v_b) = 0 to round-off (the contact
-// traction's work at the contact velocity cancels), for every limiter
+// traction's work at the contact velocity cancels), for every limiter,
+// with summation and with continuity/volume (whose exchange is zero-sum)
 TEST(RiemannSolidPair, AntisymmetryAndEnergy)
 {
   std::mt19937 gen(37);
@@ -433,6 +506,12 @@ TEST(RiemannSolidPair, AntisymmetryAndEnergy)
       for (int k = 0; k < acc::SIZE; k++) ca[k] = cb[k] = 0.0;
       sph_pair<SUMMATION, VISC_RIEMANN, HEAT_WALL, 1>(t, a, b, rsq, 1.0, ca, cb, ra, rb);
       expect_conserving(pa, pb, ca, cb);
+      // eq. 19's form: the same force, the energy exchanged between the two
+      double cv[acc::SIZE], dv[acc::SIZE];
+      for (int k = 0; k < acc::SIZE; k++) cv[k] = dv[k] = 0.0;
+      sph_pair<CONTINUITY_VOLUME, VISC_RIEMANN, HEAT_WALL, 1>(t, a, b, rsq, 1.0, cv, dv, ra, rb);
+      expect_conserving(pa, pb, cv, dv);
+      for (int k = 0; k < 3; k++) EXPECT_EQ(cv[acc::F + k], ca[acc::F + k]);
     }
 }
 
@@ -484,6 +563,58 @@ TEST(RiemannSolidPair, LinearFieldIsTheStandardForm)
         EXPECT_NEAR(cb[k], cb0[k], 1e-12 * scale) << "b " << k << " limiter " << lim;
       }
     }
+}
+
+// density continuity/volume with strength: a uniform S, a linear pressure
+// and velocity field (any L) on two particles of different densities and
+// pressures. With a limiter the contact traction is the mean traction and
+// v* the midpoint's, and force, density rate, energy rates and velocity
+// gradient are eq. 19's standard stress terms to round-off
+TEST(RiemannSolidPair, LinearFieldIsEq19)
+{
+  std::mt19937 gen(47);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Kernel kern(KernelType::CUBIC, 3);
+  int checked = 0;
+  for (int lim : {LIMITER_MINMOD, LIMITER_VANLEER})
+    for (int trial = 0; trial < 60; trial++) {
+      const PairTerms t = terms(kern, lim);
+      Particle pa = random_solid(gen, 1.0), pb = random_solid(gen, 1.0);
+      for (int k = 0; k < 6; k++) pb.s[k] = pa.s[k];
+      for (int k = 0; k < 3; k++) pb.x[k] = pa.x[k] + 0.7 * u(gen);
+      const double dx[3] = {pb.x[0] - pa.x[0], pb.x[1] - pa.x[1], pb.x[2] - pa.x[2]};
+      const double rsq = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+      if (rsq >= 4.0) continue;
+      double L[9];
+      for (double &k : L) k = u(gen);
+      for (int i = 0; i < 3; i++) pb.v[i] = pa.v[i] + L[3 * i] * dx[0] + L[3 * i + 1] * dx[1] + L[3 * i + 2] * dx[2];
+      const double d[6] = {L[0], L[4], L[8], 0.5 * (L[1] + L[3]), 0.5 * (L[2] + L[6]), 0.5 * (L[5] + L[7])};
+      const double w[3] = {0.5 * (L[1] - L[3]), 0.5 * (L[2] - L[6]), 0.5 * (L[5] - L[7])};
+      for (int k = 0; k < 6; k++) pa.d[k] = pb.d[k] = d[k];
+      for (int k = 0; k < 3; k++) pa.gp[k] = pb.gp[k] = (pb.p - pa.p) * dx[k] / rsq;
+      double a[rec::SIZE], b[rec::SIZE], ra[asr::SIZE], rb[asr::SIZE], ca[acc::SIZE], cb[acc::SIZE];
+      record(t, pa, a);
+      record(t, pb, b);
+      for (int k = 0; k < 3; k++) a[rec::WSPIN + k] = b[rec::WSPIN + k] = w[k];
+      fill_riemann_solid(ra, pa.s, pa.rho, 0.9);
+      fill_riemann_solid(rb, pb.s, pb.rho, 0.9);
+      for (int k = 0; k < acc::SIZE; k++) ca[k] = cb[k] = 0.0;
+      sph_pair<CONTINUITY_VOLUME, VISC_RIEMANN, 0, 1>(t, a, b, rsq, 1.0, ca, cb, ra, rb);
+      double a0[rec::SIZE], b0[rec::SIZE], ca0[acc::SIZE], cb0[acc::SIZE];
+      for (int k = 0; k < rec::SIZE; k++) a0[k] = b0[k] = 0.0;
+      fill_record<0, 1>(t, a0, pa.x, pa.v, pa.m, pa.rho, pa.p, pa.c, pa.e, pa.h, 0.0, pa.s, 1.0);
+      fill_record<0, 1>(t, b0, pb.x, pb.v, pb.m, pb.rho, pb.p, pb.c, pb.e, pb.h, 0.0, pb.s, 1.0);
+      for (int k = 0; k < acc::SIZE; k++) ca0[k] = cb0[k] = 0.0;
+      sph_pair<CONTINUITY_VOLUME, VISC_OFF, 0, 1>(t, a0, b0, rsq, 1.0, ca0, cb0, nullptr, nullptr);
+      double scale = 0.0;
+      for (int k = 0; k < acc::SIZE; k++) scale = std::max(scale, std::max(std::fabs(ca0[k]), std::fabs(cb0[k])));
+      for (int k = 0; k < acc::L + 9; k++) {
+        EXPECT_NEAR(ca[k], ca0[k], 1e-12 * scale) << "a " << k << " limiter " << lim;
+        EXPECT_NEAR(cb[k], cb0[k], 1e-12 * scale) << "b " << k << " limiter " << lim;
+      }
+      checked++;
+    }
+  EXPECT_GT(checked, 60);
 }
 
 }    // namespace
