@@ -57,6 +57,41 @@ def serial_and_two_ranks(script: str, tmp_path: Path, dump: str = "dump.final", 
     return out[1], out[2], text
 
 
+def continuation_runs(lmp, setup, final, restart_file: Path, fix_line: str, n: int = 150):
+    """The three ways of running 2n steps: one run of 2n on lmp; run n,
+    write_restart, run n on a second instance; read_restart of that file
+    and run n on a third, after the list settings and fix_line (the fix
+    magi/leapfrog line). setup(inst) builds the scene, final(inst) reads
+    the state compared; returns (one run, split, restarted, the restarted
+    instance's atom count)."""
+    setup(lmp)
+    lmp.command(f"run {2 * n}")
+    ref = final(lmp)
+    two = env.lammps_instance()
+    try:
+        setup(two)
+        two.command(f"run {n}")
+        two.command(f"write_restart {restart_file}")
+        two.command(f"run {n}")
+        split = final(two)
+    finally:
+        two.close()
+    rs = env.lammps_instance()
+    try:
+        rs.command(f"read_restart {restart_file}")
+        rs.commands_string(f"""
+neighbor 0.4 bin
+neigh_modify every 1 delay 0 check yes
+{fix_line}
+""")
+        natoms = rs.get_thermo("atoms")
+        rs.command(f"run {n}")
+        restarted = final(rs)
+    finally:
+        rs.close()
+    return ref, split, restarted, natoms
+
+
 def max_column_error(a: np.ndarray, b: np.ndarray) -> float:
     """The largest |a - b| of each column relative to that column's largest
     |a| (columns that are zero in a: absolute)."""

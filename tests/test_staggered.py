@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import run_lmp
+from conftest import continuation_runs, run_lmp
 from magisph import env
 from test_solver_1d import final_state, L as L1D
 from test_total_lagrangian import BLOCK, VIBRATE, owned
@@ -117,26 +117,8 @@ def test_continuation_exact(lmp, tmp_path):
         ul_block(inst, visc="0.5 1.0 0.1", strength="strength elastic/plastic shear 0.5 yield 2e-3")
         inst.commands_string(VIBRATE.format(cfl=0.3).replace("account no", "account no scheme staggered"))
 
-    setup(lmp)
-    lmp.command("run 300")
-    ref = final(lmp)
-    two = env.lammps_instance()
-    setup(two)
-    two.command("run 150")
-    two.command(f"write_restart {tmp_path / 'st.restart'}")
-    two.command("run 150")
-    split = final(two)
-    two.close()
-    rs = env.lammps_instance()
-    rs.command(f"read_restart {tmp_path / 'st.restart'}")
-    rs.commands_string("""
-neighbor 0.4 bin
-neigh_modify every 1 delay 0 check yes
-fix step all magi/leapfrog cfl 0.3 account no scheme staggered
-""")
-    rs.command("run 150")
-    restarted = final(rs)
-    rs.close()
+    ref, split, restarted, _ = continuation_runs(lmp, setup, final, tmp_path / "st.restart",
+                                                 "fix step all magi/leapfrog cfl 0.3 account no scheme staggered")
     scale = np.abs(ref).max(axis=0) + 1e-300
     assert np.abs(ref[:, 3:5]).max() > 1e-3    # it moved
     assert np.abs(split - ref).max() < 1e-13 * scale.max()

@@ -17,7 +17,7 @@ import re
 import numpy as np
 import pytest
 
-from conftest import lammps_error, run_lmp
+from conftest import continuation_runs, lammps_error, run_lmp
 from magisph import cli, env, extract_atom, io
 from magisph.analysis import beam
 from magisph.scene import header
@@ -191,30 +191,14 @@ def test_continuation_exact(lmp, tmp_path):
         inst.commands_string(VIBRATE.format(cfl=0.3))
 
     def final(inst):
-        return np.hstack([owned(inst, "x"), owned(inst, "v"), owned(inst, "rho")[:, None], owned(inst, "s")])
+        # x0 last: the restarted run's reference must be the file's
+        return np.hstack([owned(inst, "x"), owned(inst, "v"), owned(inst, "rho")[:, None], owned(inst, "s"),
+                          owned(inst, "x0")])
 
-    setup(lmp)
-    lmp.command("run 300")
-    ref = final(lmp)
-    two = env.lammps_instance()
-    setup(two)
-    two.command("run 150")
-    two.command(f"write_restart {tmp_path / 'tl.restart'}")
-    two.command("run 150")
-    split = final(two)
-    two.close()
-    rs = env.lammps_instance()
-    rs.command(f"read_restart {tmp_path / 'tl.restart'}")
-    rs.commands_string("""
-neighbor 0.4 bin
-neigh_modify every 1 delay 0 check yes
-fix step all magi/leapfrog cfl 0.3 account no
-""")
-    assert rs.get_thermo("atoms") == 48
-    rs.command("run 150")
-    restarted = final(rs)
-    x0 = owned(rs, "x0")
-    rs.close()
+    ref, split, restarted, natoms = continuation_runs(lmp, setup, final, tmp_path / "tl.restart",
+                                                      "fix step all magi/leapfrog cfl 0.3 account no")
+    assert natoms == 48
+    x0 = restarted[:, -3:]
     assert np.abs(x0[:, :2] - np.round(x0[:, :2] - 0.5) - 0.5).max() == 0.0    # the lattice sites
     scale = np.abs(ref).max(axis=0) + 1e-300
     assert np.abs(split - ref).max(axis=0).max() < 1e-13 * scale.max()

@@ -430,6 +430,22 @@ Particle random_solid(std::mt19937 &gen, double h)
   return magi_test::random_particle(gen, h, w);
 }
 
+// the standard stress form of the pair (records with S/rho^2, no
+// viscosity) for density form DENS: what the contact reduces to on a
+// linear field
+template <int DENS>
+void standard_stress_terms(const PairTerms &t, const Particle &pa, const Particle &pb, double rsq, double *ca0,
+                           double *cb0)
+{
+  double a0[rec::SIZE], b0[rec::SIZE];
+  for (int k = 0; k < rec::SIZE; k++) a0[k] = b0[k] = 0.0;
+  fill_record<0, 1>(t, a0, pa.x, pa.v, pa.m, pa.rho, pa.p, pa.c, pa.e, pa.h, 0.0, pa.s, 1.0);
+  fill_record<0, 1>(t, b0, pb.x, pb.v, pb.m, pb.rho, pb.p, pb.c, pb.e, pb.h, 0.0, pb.s, 1.0);
+  for (int k = 0; k < acc::SIZE; k++) ca0[k] = cb0[k] = 0.0;
+  sph_pair<DENS, VISC_OFF, 0, 1>(t, a0, b0, rsq, 1.0, ca0, cb0, nullptr, nullptr);
+}
+
+
 // S = 0 and G = 0: the gas solver's P* and U* to the bit, for every limiter;
 // the pair's force and energy rates those of the gas path (to round-off:
 // the force is formed as T* |g| instead of P* g)
@@ -550,12 +566,8 @@ TEST(RiemannSolidPair, LinearFieldIsTheStandardForm)
       for (int k = 0; k < acc::SIZE; k++) ca[k] = cb[k] = 0.0;
       sph_pair<CONTINUITY, VISC_RIEMANN, 0, 1>(t, a, b, rsq, 1.0, ca, cb, ra, rb);
       // the standard stress form: records with S/rho^2, no viscosity
-      double a0[rec::SIZE], b0[rec::SIZE], ca0[acc::SIZE], cb0[acc::SIZE];
-      for (int k = 0; k < rec::SIZE; k++) a0[k] = b0[k] = 0.0;
-      fill_record<0, 1>(t, a0, pa.x, pa.v, pa.m, pa.rho, pa.p, pa.c, pa.e, pa.h, 0.0, pa.s, 1.0);
-      fill_record<0, 1>(t, b0, pb.x, pb.v, pb.m, pb.rho, pb.p, pb.c, pb.e, pb.h, 0.0, pb.s, 1.0);
-      for (int k = 0; k < acc::SIZE; k++) ca0[k] = cb0[k] = 0.0;
-      sph_pair<CONTINUITY, VISC_OFF, 0, 1>(t, a0, b0, rsq, 1.0, ca0, cb0, nullptr, nullptr);
+      double ca0[acc::SIZE], cb0[acc::SIZE];
+      standard_stress_terms<CONTINUITY>(t, pa, pb, rsq, ca0, cb0);
       double scale = 0.0;
       for (int k = 0; k < acc::SIZE; k++) scale = std::max(scale, std::fabs(ca0[k]));
       for (int k = 0; k < acc::L + 9; k++) {
@@ -600,12 +612,8 @@ TEST(RiemannSolidPair, LinearFieldIsEq19)
       fill_riemann_solid(rb, pb.s, pb.rho, 0.9);
       for (int k = 0; k < acc::SIZE; k++) ca[k] = cb[k] = 0.0;
       sph_pair<CONTINUITY_VOLUME, VISC_RIEMANN, 0, 1>(t, a, b, rsq, 1.0, ca, cb, ra, rb);
-      double a0[rec::SIZE], b0[rec::SIZE], ca0[acc::SIZE], cb0[acc::SIZE];
-      for (int k = 0; k < rec::SIZE; k++) a0[k] = b0[k] = 0.0;
-      fill_record<0, 1>(t, a0, pa.x, pa.v, pa.m, pa.rho, pa.p, pa.c, pa.e, pa.h, 0.0, pa.s, 1.0);
-      fill_record<0, 1>(t, b0, pb.x, pb.v, pb.m, pb.rho, pb.p, pb.c, pb.e, pb.h, 0.0, pb.s, 1.0);
-      for (int k = 0; k < acc::SIZE; k++) ca0[k] = cb0[k] = 0.0;
-      sph_pair<CONTINUITY_VOLUME, VISC_OFF, 0, 1>(t, a0, b0, rsq, 1.0, ca0, cb0, nullptr, nullptr);
+      double ca0[acc::SIZE], cb0[acc::SIZE];
+      standard_stress_terms<CONTINUITY_VOLUME>(t, pa, pb, rsq, ca0, cb0);
       double scale = 0.0;
       for (int k = 0; k < acc::SIZE; k++) scale = std::max(scale, std::max(std::fabs(ca0[k]), std::fabs(cb0[k])));
       for (int k = 0; k < acc::L + 9; k++) {
