@@ -152,6 +152,7 @@ SERIES = {
     "beam": {
         "runs": [({"N": n, "formulation": "updated"}, 1) for n in ("5", "10", "20")],
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
+        "label": "MAGI-SPH, updated Lagrangian",
     },
     # the same at half the tip speed (0.005), where N 5 and 10 do not pair:
     # the solver's convergence without the tensile instability; drawn in
@@ -159,7 +160,7 @@ SERIES = {
     "beam-linear": {
         "runs": [("beam", {"N": n, "vtip": "0.005", "formulation": "updated"}, 1) for n in ("5", "10", "20")],
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
-        "panel": "beam", "label": "MAGI-SPH, tip speed 0.005",
+        "panel": "beam", "label": "MAGI-SPH, updated Lagrangian, tip speed 0.005",
     },
     # the total-Lagrangian form (pair_style magi formulation total, its
     # default hourglass 10, viscosity on), and without viscosity (the

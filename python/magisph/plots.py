@@ -448,7 +448,7 @@ def accuracy_cost_figure(series: list[dict], spec: dict, png, machine: str = "2-
         err = [abs(r[s["metric"]]) for r in rows]
         # Taylor's metrics are L/L0 and D/D0: name them when there are two
         ratio = lambda key: f"{key.split('_')[0]}/{key.split('_')[0]}0"  # noqa: E731
-        main = "MAGI-SPH" + (f", {ratio(s['metric'])}" if sp.get("extra_metrics") else "")
+        main = sp.get("label", "MAGI-SPH" + (f", {ratio(s['metric'])}" if sp.get("extra_metrics") else ""))
         ax.loglog(cost, err, "o-", color="C0", label=main)
         for r, c, e in zip(rows, cost, err):
             ax.annotate(f"{r['natoms']}", (c, e), textcoords="offset points", xytext=(3, 3), fontsize=6.5,
