@@ -53,7 +53,8 @@ target_compile_options(magiplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -f
 # loops stay scalar. The values are the same (nothing here reads the
 # floating-point exception flags); only these files need it.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/pair_magi_eval.cpp
-  ${PROJECT_SOURCE_DIR}/src/pair_magi_eval_particle.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+  ${PROJECT_SOURCE_DIR}/src/pair_magi_eval_particle.cpp
+  ${PROJECT_SOURCE_DIR}/src/pair_magi_eval_corrected.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 # MAGISPH_NATIVE=ON: the plugin for this machine's instruction set
 # (-march=native: wider vectors for the pair loop; the library then runs
 # only on CPUs like this one). Off by default: the build runs on any x86-64.

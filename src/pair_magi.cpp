@@ -182,10 +182,8 @@ void PairMagi::init_style()
     int dim = 0;
     if (void *p = f->extract("magi/selection", dim)) selection = static_cast<MagiSelection *>(p);
   }
+  check_gradient();    // pair_magi_gradient.cpp
   set.check_riemann(material->count_strength(), selection != nullptr);
-  if (set.gradient && !gradient_on())
-    error->all(FLERR, "pair_style magi gradient corrected needs a velocity gradient: a type with strength, "
-                      "or viscosity ... balsara yes");
   if (total()) init_total();    // pair_magi_tl.cpp
   comm_forward = forward_size();
   comm_reverse = reverse_size();

@@ -191,11 +191,12 @@ class PairMagi : public Pair {
   int threads_for(int n) const { return n >= 4 * nthreads_run ? nthreads_run : 1; }
 
   void allocate();
-  template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR> void eval();
+  template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR, int CORR = 0> void eval();
   template <int NEWTON, int MIRROR> void sum_density();
   void eval_dispatch();             // pair_magi_eval.cpp
   void eval_dispatch_particle();    // pair_magi_eval_particle.cpp
   void eval_dispatch_riemann();     // pair_magi_eval_riemann.cpp
+  void eval_dispatch_corrected();   // gradient corrected/forces: pair_magi_eval_corrected.cpp
   // viscosity riemann: the gradients into the records, ghosts' included
   template <int NEWTON, int MIRROR> void riemann_gradients(const struct MagiHalfList &hl);
   void reflect_vector(int P, double *u) const;    // in the planes of P (pair_magi_eval.h)
@@ -205,6 +206,10 @@ class PairMagi : public Pair {
   // gradient corrected: L M^{-1} for the owned atoms (pair_magi_gradient.cpp)
   template <int NEWTON, int MIRROR> void gradient_matrix();
   void correct_gradient();
+  // gradient corrected/forces: M^-1 of every atom, ghosts' included, into
+  // the records' MINV slots before the force loop; the options it refuses
+  void corrected_inverse();
+  void check_gradient();
   // the velocity gradient is accumulated (strength, the Balsara limiter)
   bool gradient_on() const;
   int forward_size() const;

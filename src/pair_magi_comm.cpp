@@ -20,6 +20,11 @@ int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
       for (int c = 0; c < ng; c++) buf[m++] = rgrad[list[k]][c];
     return m;
   }
+  if (comm_stage == COMM_MATRIX) {    // gradient corrected/forces: M^-1 (6, symmetric)
+    for (int k = 0; k < n; k++)
+      for (int c = 0; c < 6; c++) buf[m++] = mgrad[list[k]][c];
+    return m;
+  }
   if (comm_stage == COMM_TL_VH) {
     for (int k = 0; k < n; k++)
       for (int c = 0; c < 3; c++) buf[m++] = avec->vhalf[list[k]][c];
@@ -60,6 +65,11 @@ void PairMagi::unpack_forward_comm(int n, int first, double *buf)
     const int ng = rgrad_size();
     for (int i = first; i < first + n; i++)
       for (int c = 0; c < ng; c++) rgrad[i][c] = buf[m++];
+    return;
+  }
+  if (comm_stage == COMM_MATRIX) {
+    for (int i = first; i < first + n; i++)
+      for (int c = 0; c < 6; c++) mgrad[i][c] = buf[m++];
     return;
   }
   if (comm_stage == COMM_TL_VH) {

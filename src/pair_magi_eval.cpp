@@ -11,6 +11,7 @@ using namespace LAMMPS_NS;
 
 void PairMagi::eval_dispatch()
 {
+  if (set.gradient == MagiPairSettings::GRADIENT_FORCES) return eval_dispatch_corrected();
   const int v = set.visc_form();
   if (v == VISC_RIEMANN) return eval_dispatch_riemann();
   if (v >= VISC_PARTICLE) return eval_dispatch_particle();

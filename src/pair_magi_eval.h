@@ -46,7 +46,7 @@ inline void PairMagi::reflect_vector(int P, double *u) const
     if (P & (1 << k)) mirror.planes[k].reflect_vector(u);
 }
 
-template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR>
+template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int MIRROR, int CORR>
 void PairMagi::eval()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
@@ -71,6 +71,8 @@ void PairMagi::eval()
   // the velocity gradient: with strength, or for the Balsara factor
   constexpr int GRAD = STRENGTH || VISC == VISC_BALSARA;
   const int nacc_cols = MagiPairRecords::columns(GRAD);
+  // gradient corrected/forces: M^-1 into the records (its own pass)
+  if constexpr (CORR) corrected_inverse();
 
   const MagiHalfList hl = half_list();
   // the Riemann solver's gradients, into the records (its own pass)
@@ -86,7 +88,7 @@ void PairMagi::eval()
   // the standard terms without images: the block form (pair_magi_block.h),
   // the same sums; the artificial stress, the Riemann solver and mirror
   // images: the scalar loop below
-  constexpr bool BLOCK = !MIRROR && VISC <= VISC_BALSARA && STRENGTH <= 1;
+  constexpr bool BLOCK = !MIRROR && VISC <= VISC_BALSARA && STRENGTH <= 1 && !CORR;
   // the pairs of the owned atoms in h (all of hl, or one thread's range),
   // added to acc (the records' accumulators, or a thread's copy), the
   // images' normal forces to ifn
@@ -123,7 +125,7 @@ void PairMagi::eval()
         if (rsq >= s2 * hij * hij) continue;
         double *cj = (NEWTON || j < nlocal) ? out[j] : discard;
         const double *asj = SREC ? astress[j] : nullptr;
-        sph_pair<DENS, VISC, HEAT, STRENGTH>(pt, wi, wj, rsq, hij, ci, cj, asi, asj);
+        sph_pair<DENS, VISC, HEAT, STRENGTH, CORR>(pt, wi, wj, rsq, hij, ci, cj, asi, asj);
         if (MIRROR) {
           const int common = maski & mirror.mask(wj + rec::X, reach);
           for (int P = common; P; P = (P - 1) & common) {

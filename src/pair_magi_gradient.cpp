@@ -7,6 +7,11 @@
    field, at free surfaces too. The forces and the energy rate are those of
    the plain pair terms (momentum and energy conserved pair by pair); the
    corrected L drives the stress rate and the Balsara factor.
+   gradient corrected/forces (Bonet & Lok 1999): the same M before the
+   force loop, inverted per owned atom and sent to the ghosts, so that
+   every pair term uses the corrected kernel gradient M^-1 grad W
+   (physics/sph_pair.h, CORR): L comes out corrected, and the forces are
+   the variationally consistent ones of that L.
 ------------------------------------------------------------------------- */
 
 #include "pair_magi.h"
@@ -14,6 +19,7 @@
 #include "atom.h"
 #include "atom_vec_magi.h"
 #include "comm.h"
+#include "error.h"
 #include "force.h"
 #include "magi_selection.h"
 #include "memory.h"
@@ -107,6 +113,8 @@ template <int NEWTON, int MIRROR> void PairMagi::gradient_matrix()
 
 void PairMagi::correct_gradient()
 {
+  // corrected/forces: L was summed with the corrected gradient
+  if (set.gradient == MagiPairSettings::GRADIENT_FORCES) return;
   const bool m = !mirror.empty();
   if (force->newton_pair) {
     m ? gradient_matrix<1, 1>() : gradient_matrix<1, 0>();
@@ -124,4 +132,58 @@ void PairMagi::correct_gradient()
     corrected_gradient(vgrad[i], M, dimension, out);
     for (int c = 0; c < 9; c++) vgrad[i][c] = out[c];
   }
+}
+
+/* ----------------------------------------------------------------------
+   gradient corrected/forces: M of every owned atom (the pairs of the
+   records the force loop is about to read; ghosts' shares return to their
+   owners), M^-1 in its place (the plain gradient, M^-1 = I, where M is
+   singular: an atom with neighbours on one line or none), forwarded to
+   the ghosts, and into every record's MINV slots.
+------------------------------------------------------------------------- */
+
+void PairMagi::corrected_inverse()
+{
+  if (force->newton_pair) {
+    gradient_matrix<1, 0>();
+    comm_stage = COMM_MATRIX;
+    comm->reverse_comm(this);
+  } else
+    gradient_matrix<0, 0>();
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  for (int i = 0; i < nlocal; i++) {
+    double inv[6];
+    symmetric_inverse(mgrad[i], dimension, inv);
+    for (int c = 0; c < 6; c++) mgrad[i][c] = inv[c];
+  }
+  comm_stage = COMM_MATRIX;
+  comm->forward_comm(this);
+  comm_stage = COMM_STATE;
+  double **work = records.work;
+  for (int i = 0; i < nall; i++)
+    for (int c = 0; c < 6; c++) work[i][rec::MINV + c] = mgrad[i][c];
+}
+
+/* ----------------------------------------------------------------------
+   at init: the gradient choice against the other options
+------------------------------------------------------------------------- */
+
+void PairMagi::check_gradient()
+{
+  if (!set.gradient) return;
+  const char *name = set.gradient == MagiPairSettings::GRADIENT_FORCES ? "corrected/forces" : "corrected";
+  if (set.gradient == MagiPairSettings::GRADIENT_CORRECTED && !gradient_on())
+    error->all(FLERR, "pair_style magi gradient corrected needs a velocity gradient: a type with strength, "
+                      "or viscosity ... balsara yes");
+  if (set.gradient != MagiPairSettings::GRADIENT_FORCES) return;
+  // the corrected forces: built and tested for the updated-Lagrangian
+  // solid with a continuity density and the standard viscosities
+  auto refuse = [&](const char *what, const char *why) {
+    error->all(FLERR, "pair_style magi gradient {} with {} is not supported: {}", name, what, why);
+  };
+  if (material->count_strength() == 0) refuse("no type with strength", "it is for solids");
+  if (set.riemann) refuse("viscosity riemann", "the contact's terms have no corrected form");
+  if (set.terms.astress_eps > 0.0) refuse("artificial/stress", "not derived with M^-1");
+  if (set.density == SUMMATION) refuse("density summation", "its energy rate would not match the density");
+  if (selection) refuse("fix magi/leapfrog activity on", "M^-1 needs every atom's pairs");
 }

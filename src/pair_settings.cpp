@@ -202,9 +202,12 @@ void MagiPairSettings::parse(int narg, char **arg)
       if (strcmp(arg[iarg + 1], "plain") == 0)
         gradient = 0;
       else if (strcmp(arg[iarg + 1], "corrected") == 0)
-        gradient = 1;
+        gradient = GRADIENT_CORRECTED;
+      else if (strcmp(arg[iarg + 1], "corrected/forces") == 0)
+        gradient = GRADIENT_FORCES;
       else
-        error->all(FLERR, "pair_style magi: unknown gradient {}; use plain or corrected", arg[iarg + 1]);
+        error->all(FLERR, "pair_style magi: unknown gradient {}; use plain, corrected or corrected/forces",
+                   arg[iarg + 1]);
       iarg += 2;
     } else if (key == "formulation") {
       iarg = parse_formulation(narg, arg, iarg);    // pair_settings_total.cpp
@@ -532,10 +535,11 @@ void MagiPairSettings::read_restart(FILE *fp)
   vswitch.alpha_min = dval[9];
   vswitch.decay = dval[10];
   vswitch.alpha_max = terms.alpha;
-  // ival[13]: riemann, and the corrected gradient in its second bit (files
-  // from before the gradient choice hold 0 or 1 there: plain)
+  // ival[13]: riemann, and the gradient choice in its second and third
+  // bits (files from before the gradient choice hold 0 or 1 there: plain;
+  // from before corrected/forces 0 or 1 in the second bit)
   riemann = ival[13] & 1;
-  gradient = (ival[13] >> 1) & 1;
+  gradient = (ival[13] >> 1) & 3;
   terms.riemann.limiter = ival[14];
   terms.riemann.shock = dval[11];
   formulation = ival[15];
@@ -563,7 +567,9 @@ std::string MagiPairSettings::describe(int dimension) const
   if (viscosity && balsara) out += "  viscosity limiter: balsara (Balsara 1995)\n";
   if (formulation == TOTAL)
     out += fmt::format("  formulation: total Lagrangian (reference configuration), hourglass {}\n", hourglass);
-  if (gradient) out += "  velocity gradient: corrected, L M^-1 (Randles & Libersky 1996)\n";
+  if (gradient == GRADIENT_CORRECTED) out += "  velocity gradient: corrected, L M^-1 (Randles & Libersky 1996)\n";
+  if (gradient == GRADIENT_FORCES)
+    out += "  kernel gradient: corrected, M^-1 grad W in every pair term (Bonet & Lok 1999)\n";
   out += wallheat ? fmt::format("  wall heating: g1 {} g2 {} eps {}\n", terms.g1, terms.g2, terms.eps_heat)
                   : std::string("  wall heating: off\n");
   // (off: no line, the account of runs without it is as it was)

@@ -46,8 +46,11 @@ class MagiPairSettings : protected Pointers {
   // (physics/riemann.h; its constants are terms.riemann); viscosity is 0
   int riemann = 0;
   // the velocity gradient: plain (eq. 36) or corrected, L M^{-1}
-  // (physics/corrected_gradient.h)
-  int gradient = 0;
+  // (physics/corrected_gradient.h), or the corrected kernel gradient
+  // M^{-1} grad W in every pair term (corrected/forces: the forces, the
+  // density and energy rates and L; pair_magi_gradient.cpp)
+  enum { GRADIENT_PLAIN = 0, GRADIENT_CORRECTED = 1, GRADIENT_FORCES = 2 };
+  int gradient = GRADIENT_PLAIN;
   // smoothing length: fixed (h as set) or density (h = eta (m/rho)^(1/d),
   // physics/smoothing.h); eta 0 = initial (each atom's from its h at the
   // first run); at a bound hmin/hmax: stop with an error or clamp

@@ -6,7 +6,10 @@
    M_a = sum_b V_b (x_b - x_a) (x) grad_a W_ab is the identity: in the bulk
    of a regular lattice, not at a free surface, where half the neighbours
    are missing, nor in a disordered set. L_a M_a^{-1} is exact for every
-   linear field wherever M_a can be inverted (first-order consistency). */
+   linear field wherever M_a can be inverted (first-order consistency).
+   The corrected forces (pair_style magi gradient corrected/forces) use
+   the corrected kernel gradient g~_ab = M_a^{-1} grad_a W_ab in every
+   pair term (physics/sph_pair.h): symmetric_inverse() gives M_a^{-1}. */
 #ifndef MAGI_PHYSICS_CORRECTED_GRADIENT_H
 #define MAGI_PHYSICS_CORRECTED_GRADIENT_H
 
@@ -62,6 +65,41 @@ inline bool corrected_gradient(const double *L, const double *M, int dim, double
       for (int c = 0; c < 3; c++) sum += L[3 * a + c] * inv[3 * c + b];
       out[3 * a + b] = sum;
     }
+  return true;
+}
+
+// inv = M^{-1} for a symmetric M, both as xx yy zz xy xz yz, in dim
+// dimensions (the leading dim x dim block; the unused diagonal of inv is 1,
+// its unused off-diagonal 0). Returns false, with inv = I, where M is too
+// close to singular (the test of corrected_gradient()): that atom keeps
+// the plain kernel gradient.
+inline bool symmetric_inverse(const double *m, int dim, double *inv)
+{
+  inv[0] = inv[1] = inv[2] = 1.0;
+  inv[3] = inv[4] = inv[5] = 0.0;
+  if (dim == 1) {
+    if (!(std::fabs(m[0]) > 0.0)) return false;
+    inv[0] = 1.0 / m[0];
+    return true;
+  }
+  if (dim == 2) {
+    const double det = m[0] * m[1] - m[3] * m[3];
+    if (!(std::fabs(det) > 1e-6 * std::fabs(m[0] * m[1]))) return false;
+    inv[0] = m[1] / det;
+    inv[1] = m[0] / det;
+    inv[3] = -m[3] / det;
+    return true;
+  }
+  const double c00 = m[1] * m[2] - m[5] * m[5], c01 = m[5] * m[4] - m[3] * m[2], c02 = m[3] * m[5] - m[1] * m[4];
+  const double det = m[0] * c00 + m[3] * c01 + m[4] * c02;
+  if (!(std::fabs(det) > 1e-6 * std::fabs(m[0] * m[1] * m[2]))) return false;
+  const double id = 1.0 / det;
+  inv[0] = c00 * id;
+  inv[1] = (m[0] * m[2] - m[4] * m[4]) * id;
+  inv[2] = (m[0] * m[1] - m[3] * m[3]) * id;
+  inv[3] = c01 * id;
+  inv[4] = c02 * id;
+  inv[5] = (m[4] * m[3] - m[0] * m[5]) * id;
   return true;
 }
 

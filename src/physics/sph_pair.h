@@ -47,10 +47,12 @@ enum DensityForm { CONTINUITY = 0, CONTINUITY_VOLUME = 1, SUMMATION = 2 };
 // The Riemann solver (VISC == VISC_RIEMANN, no strength) reads the
 // symmetric velocity gradient in T's slots (DSYM) and the pressure
 // gradient GP (physics/riemann.h), with P; with strength also the spin
-// WSPIN (xy xz yz).
+// WSPIN (xy xz yz). The corrected forces (CORR, never with the Riemann
+// solver) read M^-1 (xx yy zz xy xz yz, physics/corrected_gradient.h) in
+// the same six slots (MINV).
 namespace rec {
   enum { X = 0, H = 3, V = 4, M = 7, PR2 = 8, VOL = 9, RHO = 10, C = 11, IH = 12, IRHO = 13, E = 14, XI = 15,
-         T = 16, ACT = 22, P = 23, ALPHA = 24, BAL = 25, GP = 26, WSPIN = GP + 3, SIZE = 32, DSYM = T };
+         T = 16, ACT = 22, P = 23, ALPHA = 24, BAL = 25, GP = 26, WSPIN = GP + 3, SIZE = 32, DSYM = T, MINV = GP };
 }
 // What the pair terms add to a particle: force, density rate, energy rate,
 // velocity gradient (9, row major; with strength, or with the Balsara
@@ -172,13 +174,24 @@ inline void fill_riemann_solid(double *as, const double *s, double rho, double s
 // artificial-stress records (STRENGTH == 2 only). STRENGTH: 0 no deviatoric
 // stress, 1 with it, 2 with it and the artificial stress. HEAT: the heat
 // terms on (HeatTerms bits: wall heating, conduction). VISC: ViscosityForm.
+// CORR (gradient corrected/forces, Bonet & Lok 1999): the stress terms,
+// the density rate and the velocity gradient of each side use its
+// corrected kernel gradient, g~_ab = M_a^-1 grad_a W_ab on a and g~_ba =
+// -M_b^-1 grad_a W_ab on b (M^-1 in the records' MINV slots):
+// f_a = m_a m_b (sigma_a/rho_a^2 g~_ab - sigma_b/rho_b^2 g~_ba),
+// drho_a = m_b v_ab . g~_ab, L_a = V_b (v_b - v_a) (x) g~_ab and
+// de_a = -m_b sigma_a/rho_a^2 : v_ab (x) g~_ab, so the pair still
+// conserves momentum and energy exactly; the viscosity, its heating and
+// the heat terms keep the plain gradient (a symmetric pair term balanced
+// on its own). Not with the Riemann solver or the artificial stress.
 // The force on b is
 // minus the force on a; the energy rates balance the work of the force
 // (conservation to round-off, tests/cpp/test_sph_pair.cpp).
-template <int DENS, int VISC, int HEAT, int STRENGTH>
+template <int DENS, int VISC, int HEAT, int STRENGTH, int CORR = 0>
 MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double *b, double rsq, double hij,
                      double *ca, double *cb, const double *ra, const double *rb)
 {
+  static_assert(!CORR || (VISC != VISC_RIEMANN && STRENGTH <= 1), "corrected forces: no Riemann solver, no astress");
   const Kernel &kern = *t.kernel;
   const double r = std::sqrt(rsq);
   const double inv_r = 1.0 / r;
@@ -191,14 +204,24 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
   const double vdotr = dv[0] * dx[0] + dv[1] * dx[1] + dv[2] * dx[2];
   const double vdotg = fw * vdotr;
   const double ma = a[rec::M], mb = b[rec::M];
+  // the kernel gradients of the two sides: g, or (CORR) M_a^-1 g and
+  // M_b^-1 g (g~_ba = -M_b^-1 g: the sign is the pair's, as for g)
+  double gca[3], gcb[3];
+  if constexpr (CORR) {
+    tdot(a + rec::MINV, g, gca);
+    tdot(b + rec::MINV, g, gcb);
+  }
+  const double *ga = CORR ? gca : g, *gb = CORR ? gcb : g;
+  const double vdotga = CORR ? dv[0] * ga[0] + dv[1] * ga[1] + dv[2] * ga[2] : vdotg;
+  const double vdotgb = CORR ? dv[0] * gb[0] + dv[1] * gb[1] + dv[2] * gb[2] : vdotg;
 
   // density rate: eq. (24) m_b v_ab . grad W, or eq. (19) rho_a V_b v_ab . grad W
   if (DENS == CONTINUITY_VOLUME) {
-    ca[acc::DRHO] += a[rec::RHO] * b[rec::VOL] * vdotg;
-    cb[acc::DRHO] += b[rec::RHO] * a[rec::VOL] * vdotg;
+    ca[acc::DRHO] += a[rec::RHO] * b[rec::VOL] * vdotga;
+    cb[acc::DRHO] += b[rec::RHO] * a[rec::VOL] * vdotgb;
   } else {
-    ca[acc::DRHO] += mb * vdotg;
-    cb[acc::DRHO] += ma * vdotg;
+    ca[acc::DRHO] += mb * vdotga;
+    cb[acc::DRHO] += ma * vdotgb;
   }
 
   double visc = 0.0;
@@ -294,25 +317,32 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
       wb -= x;
     }
   } else {
-    wa = pa * vdotg, wb = pb * vdotg;    // work terms of eq. (21)
+    wa = pa * vdotga, wb = pb * vdotgb;    // work terms of eq. (21)
   }
   const double iso = pa + pb + visc;
   const double mm = ma * mb;
   double fa[3] = {-mm * iso * g[0], -mm * iso * g[1], -mm * iso * g[2]};
+  if constexpr (CORR)
+    for (int k = 0; k < 3; k++) fa[k] = -mm * (pa * ga[k] + pb * gb[k] + visc * g[k]);
   if constexpr (RSOLID)
     for (int k = 0; k < 3; k++) fa[k] = fsol[k];
   // dv (x) g serves the work terms S : (dv (x) g) and the velocity
   // gradient L^ab = sum V_j (v_j - v_i)^a grad^b W_ij (eq. 36), which the
   // stress rate and the Balsara factor read
   constexpr bool GRAD = (STRENGTH || VISC == VISC_BALSARA) && !RSOLID;
-  double dvg[9];
+  // (CORR: dvg = dv (x) g~ of a, dvgb of b)
+  double dvg[9], dvgb[CORR ? 9 : 1];
   if constexpr (GRAD) {
     for (int aa = 0; aa < 3; aa++)
-      for (int bb = 0; bb < 3; bb++) dvg[3 * aa + bb] = dv[aa] * g[bb];
+      for (int bb = 0; bb < 3; bb++) dvg[3 * aa + bb] = dv[aa] * ga[bb];
+    if constexpr (CORR)
+      for (int aa = 0; aa < 3; aa++)
+        for (int bb = 0; bb < 3; bb++) dvgb[3 * aa + bb] = dv[aa] * gb[bb];
+    const double *dgb = CORR ? dvgb : dvg;
     const double va = a[rec::VOL], vb = b[rec::VOL];
     for (int k = 0; k < 9; k++) {
       ca[acc::L + k] -= vb * dvg[k];
-      cb[acc::L + k] -= va * dvg[k];
+      cb[acc::L + k] -= va * dgb[k];
     }
   }
   if constexpr (STRENGTH && !RSOLID) {
@@ -324,12 +354,22 @@ MAGI_HOT_INLINE void sph_pair(const PairTerms &t, const double *a, const double 
       tbq[k] = b[rec::T + k] * qb;
       tsum[k] = taq[k] + tbq[k];
     }
-    tdot(tsum, g, tg);
-    for (int k = 0; k < 3; k++) fa[k] += mm * tg[k];
     const double *ta = taq, *tb = tbq;
     const double sxy = dvg[1] + dvg[3], sxz = dvg[2] + dvg[6], syz = dvg[5] + dvg[7];
     wa -= ta[0] * dvg[0] + ta[1] * dvg[4] + ta[2] * dvg[8] + ta[3] * sxy + ta[4] * sxz + ta[5] * syz;
-    wb -= tb[0] * dvg[0] + tb[1] * dvg[4] + tb[2] * dvg[8] + tb[3] * sxy + tb[4] * sxz + tb[5] * syz;
+    if constexpr (CORR) {
+      // S_a/rho_a^2 g~_ab - S_b/rho_b^2 g~_ba, and b's work with its own g~
+      double tgb[3];
+      tdot(taq, ga, tg);
+      tdot(tbq, gb, tgb);
+      for (int k = 0; k < 3; k++) fa[k] += mm * (tg[k] + tgb[k]);
+      const double bxy = dvgb[1] + dvgb[3], bxz = dvgb[2] + dvgb[6], byz = dvgb[5] + dvgb[7];
+      wb -= tb[0] * dvgb[0] + tb[1] * dvgb[4] + tb[2] * dvgb[8] + tb[3] * bxy + tb[4] * bxz + tb[5] * byz;
+    } else {
+      tdot(tsum, g, tg);
+      for (int k = 0; k < 3; k++) fa[k] += mm * tg[k];
+      wb -= tb[0] * dvg[0] + tb[1] * dvg[4] + tb[2] * dvg[8] + tb[3] * sxy + tb[4] * sxz + tb[5] * syz;
+    }
     if (STRENGTH == 2 && ra[asr::ON] + rb[asr::ON] > 0.0) {
       // artificial stress (Gray, Monaghan and Swift 2001, eq. 4.10): the
       // pair's R_a + R_b weighted by f^n, f = W(r)/W(dp), repels particles
