@@ -128,7 +128,7 @@ def test_momentum_round_off_and_energy_error():
 
 @pytest.mark.parametrize("commands,pattern", [
     ("pair_style magi gradient\n", r"Illegal pair_style magi gradient command: missing argument"),
-    ("pair_style magi gradient foo\n", r"pair_style magi: unknown gradient foo; use plain or corrected"),
+    ("pair_style magi gradient foo\n", r"pair_style magi: unknown gradient foo; use plain, corrected or corrected/forces"),
     ("pair_style magi gradient corrected\npair_coeff 1 1 eos ideal/gas 1.4\nfix step all magi/leapfrog\nrun 0",
      r"pair_style magi gradient corrected needs a velocity gradient"),
 ])
