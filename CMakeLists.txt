@@ -47,13 +47,15 @@ target_include_directories(magiplugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # test; about 3 % of an HVI step)
 target_compile_options(magiplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -funroll-loops
   -fno-semantic-interposition)
-# The pair loop's block form (src/pair_magi_block.h, physics/sph_pair_block.h)
+# The pair loop's block form (src/pair_magi_block.h, physics/sph_pair_block.h;
+# the summation density's, pair_magi_sum.cpp, with Kernel::w_block)
 # selects between values computed both ways; without -fno-trapping-math GCC
 # will not compute a floating-point operation a branch might skip, and the
 # loops stay scalar. The values are the same (nothing here reads the
 # floating-point exception flags); only these files need it.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/pair_magi_eval.cpp
-  ${PROJECT_SOURCE_DIR}/src/pair_magi_eval_particle.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+  ${PROJECT_SOURCE_DIR}/src/pair_magi_eval_particle.cpp ${PROJECT_SOURCE_DIR}/src/pair_magi_sum.cpp
+  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 # MAGISPH_NATIVE=ON: the plugin for this machine's instruction set
 # (-march=native: wider vectors for the pair loop; the library then runs
 # only on CPUs like this one). Off by default: the build runs on any x86-64.

@@ -6,7 +6,8 @@
    energy rate and velocity gradient. The pair terms are physics/sph_pair.h,
    the mirror images physics/mirror.h, the materials material.h; this file
    holds the settings and the communication; the neighbor loop of the
-   force evaluation is pair_magi_eval.h.
+   force evaluation is pair_magi_eval.h, the summation density's
+   pair_magi_sum.cpp.
 ------------------------------------------------------------------------- */
 
 #include "pair_magi.h"
@@ -348,85 +349,6 @@ void PairMagi::compute(int eflag, int vflag)
   }
   if (set.gradient) correct_gradient();    // pair_magi_gradient.cpp
   if (vflag_fdotr) virial_fdotr_compute();
-}
-
-/* ----------------------------------------------------------------------
-   summation density, eq. (23): rho_i = sum_j m_j W_ij, self and images
-   included; ghosts' partial sums return to their owners
-------------------------------------------------------------------------- */
-
-template <int NEWTON, int MIRROR> void PairMagi::sum_density()
-{
-  double **x = atom->x;
-  const double *rmass = atom->rmass;
-  const int *type = atom->type;
-  double *rho = avec->rho;
-  const double *h = avec->h;
-  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
-  const Kernel &kern = kernel;
-  const double reach = mirror_reach();
-
-  for (int i = 0; i < (NEWTON ? nall : nlocal); i++) rho[i] = 0.0;
-
-  // sum of m W over the images of particle b (mask P) seen from point a
-  auto image_sum = [&](const double *xa, const double *xb, double hij, int mask) {
-    double sum = 0.0;
-    for (int P = mask; P; P = (P - 1) & mask) sum += kern.w(std::sqrt(mirror.image_distsq(xa, xb, P)), hij);
-    return sum;
-  };
-
-  // the sums of the owned atoms ilist[lo..hi) into r (rho, or a thread's
-  // copy of it under magi/omp: thread_accum.h)
-  auto run = [&](int lo, int hi, double *r) {
-    const int *ilist = list->ilist, *numneigh = list->numneigh;
-    int **firstneigh = list->firstneigh;
-    for (int ii = lo; ii < hi; ii++) {
-      const int i = ilist[ii];
-      const int maski = MIRROR ? mirror.mask(x[i], reach) : 0;
-      r[i] += rmass[i] * kern.w(0.0, h[i]);
-      if (MIRROR) r[i] += rmass[i] * image_sum(x[i], x[i], h[i], maski);
-      const int *jlist = firstneigh[i];
-      for (int jj = 0; jj < numneigh[i]; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        if (rsq >= cutsq[type[i]][type[j]]) continue;
-        const double hij = 0.5 * (h[i] + h[j]);
-        double w = kern.w(std::sqrt(rsq), hij);
-        if (MIRROR) {
-          const int common = maski & mirror.mask(x[j], reach);
-          // |x_i - x_j'| = |x_j - x_i'|: one image sum serves both particles
-          if (common) w += image_sum(x[i], x[j], hij, common);
-        }
-        r[i] += rmass[j] * w;
-        if (NEWTON || j < nlocal) r[j] += rmass[i] * w;
-      }
-    }
-  };
-  const int inum = list->inum, nthr = threads_for(inum), nacc = NEWTON ? nall : nlocal;
-  if (nthr == 1)
-    run(0, inum, rho);
-  else {
-    thr_accum->grow(nthr, 1);
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(nthr)
-#endif
-    {
-      const int tid = magi_thread_id();
-      int lo, hi;
-      MagiThreadAccum::range(tid, nthr, inum, lo, hi);
-      thr_accum->zero(tid, 1, 0, nullptr, nacc);
-      run(lo, hi, tid ? thr_accum->copy(tid)[0] : rho);
-#if defined(_OPENMP)
-#pragma omp barrier
-#endif
-      thr_accum->reduce(rho, nthr, 1, 0, nullptr, nacc);
-    }
-  }
-  if (NEWTON) {
-    comm_stage = COMM_RHO;
-    comm->reverse_comm(this);
-  }
 }
 
 /* ----------------------------------------------------------------------

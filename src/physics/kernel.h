@@ -187,6 +187,52 @@ class Kernel {
     }
   }
 
+  // w of n pairs at once (r, h per pair), each value the same to the bit
+  // as w(r[k], h[k]): as grad_over_r_block, the shape chosen once for the
+  // block, every piece of f(q) computed (the same expressions as f) and
+  // one selected, so that the loop has no branches and vectorises (the
+  // summation density's block pass, pair_magi_sum.cpp). q >= support, or
+  // q not a number, gives 0 as w does.
+  void w_block(int n, const double *r, const double *h, double *out) const
+  {
+    switch (shape) {
+      case CUBIC:
+        return wblock(n, r, h, out, [](double q) {
+          const double t = 2.0 - q;
+          const double inner = 2.0 / 3.0 - q * q + 0.5 * q * q * q, outer = t * t * t / 6.0;
+          return q < 1.0 ? inner : outer;
+        });
+      case QUINTIC:
+        return wblock(n, r, h, out, [](double q) {
+          const double t3 = 3.0 - q, t3_5 = t3 * t3 * t3 * t3 * t3, q2 = q * q, t2 = 2.0 - q;
+          const double f1 = 66.0 + q2 * (-60.0 + q2 * (30.0 - 10.0 * q));
+          const double f2 = t3_5 - 6.0 * t2 * t2 * t2 * t2 * t2;
+          const double f23 = q < 2.0 ? f2 : t3_5;
+          return q < 1.0 ? f1 : f23;
+        });
+      case WC2:
+        return wblock(n, r, h, out, [](double q) {
+          const double s = 0.5 * q, t = 1.0 - s, t2 = t * t;
+          return t2 * t2 * (1.0 + 4.0 * s);
+        });
+      case WC4:
+        return wblock(n, r, h, out, [](double q) {
+          const double s = 0.5 * q, t = 1.0 - s, t2 = t * t;
+          return t2 * t2 * t2 * (1.0 + s * (6.0 + s * (35.0 / 3.0)));
+        });
+      case WC2_1D:
+        return wblock(n, r, h, out, [](double q) {
+          const double s = 0.5 * q, t = 1.0 - s;
+          return t * t * t * (1.0 + 3.0 * s);
+        });
+      case WC4_1D:
+        return wblock(n, r, h, out, [](double q) {
+          const double s = 0.5 * q, t = 1.0 - s, t2 = t * t;
+          return t2 * t2 * t * (1.0 + s * (5.0 + 8.0 * s));
+        });
+    }
+  }
+
   // (dW/dr)/r, so that grad_i W_ij = (x_i - x_j) * grad_over_r(r_ij, h).
   // Finite at r = 0 (sigma g(0)/h^(d+2)); negative inside the support.
   double grad_over_r(double r, double h) const
@@ -240,6 +286,20 @@ class Kernel {
       const double ih = inv_h[k], q = r[k] * ih, ih2 = ih * ih;
       const double dpow = d == 1 ? ih : d == 2 ? ih2 : ih2 * ih;
       const double val = sg * gq(q, h[k], inv_r[k]) * ih2 * dpow;
+      out[k] = q < sp ? val : 0.0;
+    }
+  }
+
+  // the block loop of w_block for one shape's f(q): w's arithmetic,
+  // sigma f(q) / h^d, and its test, !(q < support) -> 0
+  template <class F> void wblock(int n, const double *r, const double *h, double *out, F fq) const
+  {
+    const double sg = sigma, sp = supp;
+    const int d = dim;
+    for (int k = 0; k < n; k++) {
+      const double hk = h[k], q = r[k] / hk;
+      const double hp = d == 1 ? hk : d == 2 ? hk * hk : hk * hk * hk;
+      const double val = sg * fq(q) / hp;
       out[k] = q < sp ? val : 0.0;
     }
   }

@@ -8,3 +8,5 @@ gtest_discover_tests(magi_physics_tests)
 # the block form of the pair terms, compiled as the pair loop compiles it
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_sph_pair_block.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-trapping-math")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_kernel_block.cpp PROPERTIES COMPILE_OPTIONS
+  "-fno-trapping-math")

@@ -1,0 +1,183 @@
+/* ----------------------------------------------------------------------
+   MAGI-SPH: pair style magi, the summation density pass, eq. (23):
+   rho_i = sum_j m_j W_ij, the self term and mirror images included; the
+   ghosts' partial sums return to their owners.
+
+   Without mirror planes the pass runs in block form (issue 19), as the
+   force loop does (pair_magi_block.h): per atom i its half list is taken
+   64 candidates at a time, those inside the support kept without a
+   branch, W of the kept pairs computed in one loop the compiler
+   vectorises (Kernel::w_block), and m_j W, m_i W added to i and j in
+   neighbor order: the sums of the scalar pass, bit for bit. With mirror
+   planes the scalar pass (the image masks branch per pair on data).
+   Compiled with -fno-trapping-math (CMakeLists.txt): the values are the
+   same, only the vectorisation needs it.
+------------------------------------------------------------------------- */
+
+#include "pair_magi.h"
+
+#include "atom.h"
+#include "atom_vec_magi.h"
+#include "comm.h"
+#include "force.h"
+#include "neigh_list.h"
+#include "thread_accum.h"
+
+#include <cmath>
+
+using namespace LAMMPS_NS;
+using namespace magi;
+
+namespace {
+
+// the kept candidates of one block of i's list: which atom j, |x_i - x_j|
+// and h_ij (in), W, then m_j W and m_i W (out)
+struct SumBlock {
+  static constexpr int B = 64;
+  int j[B];
+  double rsq[B], hij[B], r[B], w[B], mj[B], wi[B], wj[B];
+};
+
+}    // namespace
+
+template <int NEWTON, int MIRROR> void PairMagi::sum_density()
+{
+  double **x = atom->x;
+  const double *rmass = atom->rmass;
+  const int *type = atom->type;
+  double *rho = avec->rho;
+  const double *h = avec->h;
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  const Kernel &kern = kernel;
+  const double reach = mirror_reach();
+  // the block's keep: inside the pair's cutoff (the scalar pass's test) and
+  // inside the support to a relative 1e-12 (a few ulps would do): a pair
+  // kept with W = 0 adds +0 (the sums are positive), so what decides the
+  // bits is w_block's own test, the scalar w's
+  const double s2 = kern.support() * kern.support() * (1.0 + 1e-12);
+
+  for (int i = 0; i < (NEWTON ? nall : nlocal); i++) rho[i] = 0.0;
+
+  // sum of m W over the images of particle b (mask P) seen from point a
+  auto image_sum = [&](const double *xa, const double *xb, double hij, int mask) {
+    double sum = 0.0;
+    for (int P = mask; P; P = (P - 1) & mask) sum += kern.w(std::sqrt(mirror.image_distsq(xa, xb, P)), hij);
+    return sum;
+  };
+
+  // the block pass over ilist[lo..hi) into r
+  auto run_block = [&](int lo, int hi, double *r) {
+    const int *ilist = list->ilist, *numneigh = list->numneigh;
+    int **firstneigh = list->firstneigh;
+    if (lo >= hi) return;
+    const double *xa = x[0];    // Memory::grow: one contiguous array
+    SumBlock blk;
+    for (int ii = lo; ii < hi; ii++) {
+      const int i = ilist[ii];
+      const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2], hi_ = h[i], mi = rmass[i];
+      const double *cuti = cutsq[type[i]];
+      // r[i] is added to in the scalar pass's order: what it holds (j's
+      // shares of earlier atoms), the self term, the neighbors in order
+      double ri = r[i] + mi * kern.w(0.0, hi_);
+      const int *jlist = firstneigh[i];
+      const int jnum = numneigh[i];
+      for (int j0 = 0; j0 < jnum; j0 += SumBlock::B) {
+        const int j1 = jnum - j0 < SumBlock::B ? jnum : j0 + SumBlock::B;
+        // every candidate written at slot n, n advanced for a kept one
+        int n = 0;
+        for (int jj = j0; jj < j1; jj++) {
+          const int j = jlist[jj] & NEIGHMASK;
+          const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+          const double rsq = dx * dx + dy * dy + dz * dz;
+          const double hij = 0.5 * (hi_ + h[j]);
+          blk.j[n] = j;
+          blk.rsq[n] = rsq;
+          blk.hij[n] = hij;
+          n += (rsq < cuti[type[j]]) & (rsq < s2 * hij * hij);
+        }
+        if (n == 0) continue;
+        for (int k = 0; k < n; k++) blk.mj[k] = rmass[blk.j[k]];
+        for (int k = 0; k < n; k++) blk.r[k] = std::sqrt(blk.rsq[k]);
+        kern.w_block(n, blk.r, blk.hij, blk.w);
+        for (int k = 0; k < n; k++) {
+          blk.wi[k] = blk.mj[k] * blk.w[k];
+          blk.wj[k] = mi * blk.w[k];
+        }
+        // the scalar pass's additions, in neighbor order
+        for (int k = 0; k < n; k++) {
+          ri += blk.wi[k];
+          const int j = blk.j[k];
+          if (NEWTON || j < nlocal) r[j] += blk.wj[k];
+        }
+      }
+      r[i] = ri;
+    }
+  };
+
+  // the scalar pass (mirror planes) over ilist[lo..hi) into r
+  auto run_scalar = [&](int lo, int hi, double *r) {
+    const int *ilist = list->ilist, *numneigh = list->numneigh;
+    int **firstneigh = list->firstneigh;
+    for (int ii = lo; ii < hi; ii++) {
+      const int i = ilist[ii];
+      const int maski = MIRROR ? mirror.mask(x[i], reach) : 0;
+      r[i] += rmass[i] * kern.w(0.0, h[i]);
+      if (MIRROR) r[i] += rmass[i] * image_sum(x[i], x[i], h[i], maski);
+      const int *jlist = firstneigh[i];
+      for (int jj = 0; jj < numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        if (rsq >= cutsq[type[i]][type[j]]) continue;
+        const double hij = 0.5 * (h[i] + h[j]);
+        double w = kern.w(std::sqrt(rsq), hij);
+        if (MIRROR) {
+          const int common = maski & mirror.mask(x[j], reach);
+          // |x_i - x_j'| = |x_j - x_i'|: one image sum serves both particles
+          if (common) w += image_sum(x[i], x[j], hij, common);
+        }
+        r[i] += rmass[j] * w;
+        if (NEWTON || j < nlocal) r[j] += rmass[i] * w;
+      }
+    }
+  };
+
+  // the sums of the owned atoms ilist[lo..hi) into r (rho, or a thread's
+  // copy of it under magi/omp: thread_accum.h)
+  auto run = [&](int lo, int hi, double *r) {
+    if constexpr (MIRROR)
+      run_scalar(lo, hi, r);
+    else
+      run_block(lo, hi, r);
+  };
+  const int inum = list->inum, nthr = threads_for(inum), nacc = NEWTON ? nall : nlocal;
+  if (nthr == 1)
+    run(0, inum, rho);
+  else {
+    thr_accum->grow(nthr, 1);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthr)
+#endif
+    {
+      const int tid = magi_thread_id();
+      int lo, hi;
+      MagiThreadAccum::range(tid, nthr, inum, lo, hi);
+      thr_accum->zero(tid, 1, 0, nullptr, nacc);
+      run(lo, hi, tid ? thr_accum->copy(tid)[0] : rho);
+#if defined(_OPENMP)
+#pragma omp barrier
+#endif
+      thr_accum->reduce(rho, nthr, 1, 0, nullptr, nacc);
+    }
+  }
+  if (NEWTON) {
+    comm_stage = COMM_RHO;
+    comm->reverse_comm(this);
+  }
+}
+
+// PairMagi::compute (pair_magi.cpp) calls these four
+template void PairMagi::sum_density<0, 0>();
+template void PairMagi::sum_density<0, 1>();
+template void PairMagi::sum_density<1, 0>();
+template void PairMagi::sum_density<1, 1>();
