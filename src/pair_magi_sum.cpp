@@ -30,12 +30,12 @@ using namespace magi;
 
 namespace {
 
-// the kept candidates of one block of i's list: which atom j, |x_i - x_j|
-// and h_ij (in), W, then m_j W and m_i W (out)
+// the kept candidates of one block of i's list: which atom j, |x_i - x_j|^2
+// and h_ij, then |x_i - x_j| and W
 struct SumBlock {
   static constexpr int B = 64;
   int j[B];
-  double rsq[B], hij[B], r[B], w[B], mj[B], wi[B], wj[B];
+  double rsq[B], hij[B], r[B], w[B];
 };
 
 }    // namespace
@@ -96,18 +96,15 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
           n += (rsq < cuti[type[j]]) & (rsq < s2 * hij * hij);
         }
         if (n == 0) continue;
-        for (int k = 0; k < n; k++) blk.mj[k] = rmass[blk.j[k]];
         for (int k = 0; k < n; k++) blk.r[k] = std::sqrt(blk.rsq[k]);
         kern.w_block(n, blk.r, blk.hij, blk.w);
+        // the scalar pass's products and additions, in neighbor order (one
+        // loop: each loop over n costs a mispredicted exit per block)
         for (int k = 0; k < n; k++) {
-          blk.wi[k] = blk.mj[k] * blk.w[k];
-          blk.wj[k] = mi * blk.w[k];
-        }
-        // the scalar pass's additions, in neighbor order
-        for (int k = 0; k < n; k++) {
-          ri += blk.wi[k];
           const int j = blk.j[k];
-          if (NEWTON || j < nlocal) r[j] += blk.wj[k];
+          const double w = blk.w[k];
+          ri += rmass[j] * w;
+          if (NEWTON || j < nlocal) r[j] += mi * w;
         }
       }
       r[i] = ri;
