@@ -49,6 +49,7 @@ PairMagi::PairMagi(LAMMPS *lmp) : Pair(lmp), set(lmp), records(lmp)
 
   material = std::make_unique<MagiMaterials>(lmp);
   thr_accum = std::make_unique<MagiThreadAccum>(lmp);
+  thr_rho = std::make_unique<MagiThreadAccum>(lmp);
   dimension = 3;
   avec = nullptr;
   selection = nullptr;
@@ -405,5 +406,6 @@ std::string PairMagi::describe() const
 
 double PairMagi::memory_usage()
 {
-  return Pair::memory_usage() + records.memory_usage() + thr_accum->memory_usage() + static_cast<double>(nmax_rgrad) * grec::SIZE_SOLID * sizeof(double);
+  return Pair::memory_usage() + records.memory_usage() + thr_accum->memory_usage() +
+      thr_rho->memory_usage() + static_cast<double>(nmax_rgrad) * grec::SIZE_SOLID * sizeof(double);
 }

@@ -186,7 +186,9 @@ class PairMagi : public Pair {
   // their private accumulators
   int nthreads_run = 1;
   bool omp_clear = false;    // package omp clears the forces (not all rates)
-  std::unique_ptr<class MagiThreadAccum> thr_accum;
+  // the force loop's (acc::SIZE columns) and the summation pass's (one):
+  // apart, so that neither reallocates when the other runs
+  std::unique_ptr<class MagiThreadAccum> thr_accum, thr_rho;
   // the threads for a loop over n owned atoms: one for small loops
   int threads_for(int n) const { return n >= 4 * nthreads_run ? nthreads_run : 1; }
 

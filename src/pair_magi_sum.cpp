@@ -151,7 +151,7 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
   if (nthr == 1)
     run(0, inum, rho);
   else {
-    thr_accum->grow(nthr, 1);
+    thr_rho->grow(nthr, 1);
 #if defined(_OPENMP)
 #pragma omp parallel num_threads(nthr)
 #endif
@@ -159,12 +159,12 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
       const int tid = magi_thread_id();
       int lo, hi;
       MagiThreadAccum::range(tid, nthr, inum, lo, hi);
-      thr_accum->zero(tid, 1, 0, nullptr, nacc);
-      run(lo, hi, tid ? thr_accum->copy(tid)[0] : rho);
+      thr_rho->zero(tid, 1, 0, nullptr, nacc);
+      run(lo, hi, tid ? thr_rho->copy(tid)[0] : rho);
 #if defined(_OPENMP)
 #pragma omp barrier
 #endif
-      thr_accum->reduce(rho, nthr, 1, 0, nullptr, nacc);
+      thr_rho->reduce(rho, nthr, 1, 0, nullptr, nacc);
     }
   }
   if (NEWTON) {
