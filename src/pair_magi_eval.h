@@ -66,6 +66,7 @@ void PairMagi::eval()
   // per-particle viscosity: the switch's alpha and the Balsara factors
   const double *alpha = VISC >= VISC_PARTICLE && set.visc_switch ? avec->alpha : nullptr;
   const double *bal = VISC == VISC_BALSARA ? avec->balsara : nullptr;
+  records.nthreads = threads_for(ntouch);
   records.prepare<VISC, HEAT, STRENGTH>(pt, *material, upd, ntouch, touch, nacc, alpha, bal);
   double **work = records.work, **accum = records.accum, **astress = records.astress;
   // the velocity gradient: with strength, or for the Balsara factor

@@ -55,6 +55,10 @@ class MagiPairRecords : protected Pointers {
     const double *rmass = atom->rmass, *rho = avec->rho, *p = avec->p, *cs = avec->cs, *e = avec->e;
     const double *h = avec->h, *divv = avec->divv;
     const double ialpha = t.alpha > 0.0 ? 1.0 / t.alpha : 0.0;
+    // per atom, independent: on the pair's threads under magi/omp
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
     for (int k = 0; k < ntouch; k++) {
       const int i = touch ? touch[k] : k;
       magi::fill_record<HEAT, STRENGTH>(t, work[i], x[i], v[i], rmass[i], rho[i], p[i], cs[i], e[i], h[i],
@@ -66,10 +70,12 @@ class MagiPairRecords : protected Pointers {
         magi::fill_astress(t, astress[i], s[i], p[i], rho[i], rmass[i], mat.reference_density(atom->type[i]),
                            h[i], avec->eta[i]);
     }
-    const int ncols = columns(STRENGTH || VISC == magi::VISC_BALSARA);
-    for (int k = 0; k < ntouch; k++) {
+    const int ncols = columns(STRENGTH || VISC == magi::VISC_BALSARA), nk = below(ntouch, touch, nacc);
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
+    for (int k = 0; k < nk; k++) {
       const int i = touch ? touch[k] : k;
-      if (i >= nacc) break;
       for (int c = 0; c < ncols; c++) accum[i][c] = 0.0;
     }
   }
@@ -82,9 +88,12 @@ class MagiPairRecords : protected Pointers {
     auto avec = static_cast<AtomVecMagi *>(atom->avec);
     double **f = atom->f, **vgrad = avec->vgrad;
     double *drho = avec->drho, *de = avec->de;
-    for (int k = 0; k < ntouch; k++) {
+    const int nk = below(ntouch, touch, nacc);
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#endif
+    for (int k = 0; k < nk; k++) {
       const int i = touch ? touch[k] : k;
-      if (i >= nacc) break;
       const double *a = accum[i];
       for (int c = 0; c < 3; c++) f[i][c] += a[magi::acc::F + c];
       drho[i] += a[magi::acc::DRHO];
@@ -93,6 +102,9 @@ class MagiPairRecords : protected Pointers {
         for (int c = 0; c < 9; c++) vgrad[i][c] += a[magi::acc::L + c];
     }
   }
+
+  // the threads of prepare and scatter (pair_style magi/omp; 1: serial)
+  int nthreads = 1;
 
   // accumulator columns in use: the velocity gradient only where accumulated
   static constexpr int columns(int grad) { return grad ? magi::acc::L + 9 : magi::acc::L; }
@@ -105,6 +117,21 @@ class MagiPairRecords : protected Pointers {
 
  private:
   int nmax_work = 0, nmax_astress = 0;
+
+  // how many of touch[0..ntouch) (ascending; null: 0..ntouch) are below nacc
+  static int below(int ntouch, const int *touch, int nacc)
+  {
+    if (!touch) return ntouch < nacc ? ntouch : nacc;
+    int lo = 0, hi = ntouch;
+    while (lo < hi) {
+      const int mid = lo + (hi - lo) / 2;
+      if (touch[mid] < nacc)
+        lo = mid + 1;
+      else
+        hi = mid;
+    }
+    return lo;
+  }
 
   void grow(bool with_astress)
   {
