@@ -17,10 +17,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import lammps_error, run_lmp
+from conftest import lammps_error, serial_and_two_ranks
 from magisph import cli, env, io
 from magisph.analysis import beam
-from test_total_lagrangian import BEAM_SHORT, BLOCK, VIBRATE, owned
+from test_total_lagrangian import BEAM_SHORT, BLOCK, VIBRATE, assert_one_evaluation_balance, owned
 
 
 def block(lmp, nx=8, ny=6, visc="off", extra="", strength="strength elastic shear 0.5"):
@@ -32,27 +32,12 @@ def ul_block(nx=8, ny=6, visc="off", extra="", strength="strength elastic shear 
         "formulation total ", f"gradient corrected/forces {extra}")
 
 
-def test_one_evaluation_conserves_and_is_exact_for_linear_fields(lmp):
+def test_one_evaluation_conserves(lmp):
     """A randomly displaced, stressed, moving block with the viscosity on:
-    sum f = 0 and sum f.v + sum m de = 0 to round-off; then an affine
-    velocity on the regular block: L = B at every particle (the plain
-    gradient misses at the surfaces by 30 % and more)."""
+    sum f = 0 and sum f.v + sum m de = 0 to round-off (the exact L of a
+    linear field: velocity_gradient_error below)."""
     block(lmp, visc="0.5 1.0 0.1")
-    lmp.commands_string("""
-fix step all magi/leapfrog cfl 0.3 account no
-run 0
-displace_atoms all random 0.12 0.12 0.0 4821 units box
-velocity all create 0.01 881 dist gaussian
-velocity all set NULL NULL 0.0
-magi/set group all rho 1.02 sxx 0.003 sxy -0.002 syy 0.001
-run 0
-""")
-    f, v, m, de = owned(lmp, "f"), owned(lmp, "v"), owned(lmp, "rmass"), owned(lmp, "de")
-    fv = np.sum(f * v, axis=1)
-    scale = np.abs(fv).sum()
-    assert scale > 1e-6
-    assert abs(fv.sum() + np.sum(m * de)) < 1e-13 * scale
-    assert np.abs(f.sum(axis=0)).max() < 1e-14 * np.abs(f).sum()
+    assert_one_evaluation_balance(lmp)
 
 
 def velocity_gradient_error(gradient):
@@ -115,13 +100,13 @@ def test_two_ranks_agree_with_one(tmp_path):
 run 400
 write_dump all custom final.dump x y vx vy modify format float %.17g sort id
 """
-    out = {}
-    for np_ in (1, 2):
-        d = tmp_path / f"np{np_}"
-        d.mkdir()
-        run_lmp(script.replace("boundary s s p", "boundary s s p\nprocessors * 1 1"), d, np_)
-        a = np.loadtxt(d / "final.dump", skiprows=9)
-        out[np_] = a[np.lexsort((np.round(a[:, 1], 6), np.round(a[:, 0], 6)))]
+    def by_position(path):
+        a = np.loadtxt(path, skiprows=9)
+        return a[np.lexsort((np.round(a[:, 1], 6), np.round(a[:, 0], 6)))]
+
+    one, two, _ = serial_and_two_ranks(script.replace("boundary s s p", "boundary s s p\nprocessors * 1 1"),
+                                       tmp_path, "final.dump", by_position)
+    out = {1: one, 2: two}
     assert np.abs(out[1][:, :2] - out[2][:, :2]).max() < 1e-12
     assert np.abs(out[1][:, 2:] - out[2][:, 2:]).max() < 1e-11 * np.abs(out[1][:, 2:]).max()
     assert np.abs(out[1][:, 2:]).max() > 1e-3    # it moved

@@ -16,7 +16,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from conftest import continuation_runs, run_lmp
+from conftest import continuation_runs, serial_and_two_ranks
 from magisph import env
 from test_solver_1d import final_state, L as L1D
 from test_total_lagrangian import BLOCK, VIBRATE, owned
@@ -136,17 +136,17 @@ write_dump all custom start.dump id x y modify format float %.17g
 run 400
 write_dump all custom final.dump id x y vx vy modify format float %.17g
 """
-    out = {}
-    for np_ in (1, 2):
-        d = tmp_path / f"np{np_}"
-        d.mkdir()
-        run_lmp(script.replace("boundary s s p", "boundary s s p\nprocessors * 1 1"), d, np_)
-        a0 = np.loadtxt(d / "start.dump", skiprows=9)
-        a = np.loadtxt(d / "final.dump", skiprows=9)
+    def by_site(path):
         # by lattice site (the atom IDs of create_atoms depend on the ranks)
+        a0 = np.loadtxt(path.parent / "start.dump", skiprows=9)
+        a = np.loadtxt(path, skiprows=9)
         site = {int(r[0]): (r[1], r[2]) for r in a0}
         a[:, 0] = [site[int(i)][0] * 100 + site[int(i)][1] for i in a[:, 0]]
-        out[np_] = a[np.argsort(a[:, 0])]
+        return a[np.argsort(a[:, 0])]
+
+    one, two, _ = serial_and_two_ranks(script.replace("boundary s s p", "boundary s s p\nprocessors * 1 1"),
+                                       tmp_path, "final.dump", by_site)
+    out = {1: one, 2: two}
     assert np.array_equal(out[1][:, 0], out[2][:, 0])
     assert np.abs(out[1][:, 1:3] - out[2][:, 1:3]).max() < 1e-12
     assert np.abs(out[1][:, 3:] - out[2][:, 3:]).max() < 1e-11 * np.abs(out[1][:, 3:]).max()

@@ -17,7 +17,7 @@ import re
 import numpy as np
 import pytest
 
-from conftest import continuation_runs, lammps_error, run_lmp
+from conftest import continuation_runs, lammps_error, serial_and_two_ranks
 from magisph import cli, env, extract_atom, io
 from magisph.analysis import beam
 from magisph.scene import header
@@ -160,11 +160,10 @@ def test_inviscid_block_energy_stays_bounded_over_many_periods():
     assert c.max() < 2e-2 and d.max() < 0.2 * c.max(), (c, d)      # measured 1.0e-2, ratio 0.13
 
 
-def test_energy_identity_in_one_evaluation(lmp):
-    """sum f.v + sum m de = 0 and sum f = 0 to round-off in one force
-    evaluation of a randomly displaced, stressed, moving block, with the
-    viscosity and the hourglass control on (total_lagrangian.h TL.5-8)."""
-    block(lmp, visc="0.5 1.0 0.1")
+def assert_one_evaluation_balance(lmp):
+    """On the block already set up in lmp: displace it at random, stress and
+    move it, evaluate once; sum f.v + sum m de = 0 and sum f = 0 to
+    round-off."""
     lmp.commands_string("""
 fix step all magi/leapfrog cfl 0.3 account no
 run 0
@@ -180,6 +179,14 @@ run 0
     assert scale > 1e-6
     assert abs(fv.sum() + np.sum(m * de)) < 1e-13 * scale
     assert np.abs(f.sum(axis=0)).max() < 1e-14 * np.abs(f).sum()
+
+
+def test_energy_identity_in_one_evaluation(lmp):
+    """sum f.v + sum m de = 0 and sum f = 0 to round-off in one force
+    evaluation of a randomly displaced, stressed, moving block, with the
+    viscosity and the hourglass control on (total_lagrangian.h TL.5-8)."""
+    block(lmp, visc="0.5 1.0 0.1")
+    assert_one_evaluation_balance(lmp)
 
 
 def test_continuation_exact(lmp, tmp_path):
@@ -214,14 +221,14 @@ compute r all property/atom x0x x0y
 run 400
 write_dump all custom final.dump c_r[1] c_r[2] x y vx vy modify format float %.17g
 """
-    out = {}
-    for np_ in (1, 2):
-        d = tmp_path / f"np{np_}"
-        d.mkdir()
-        run_lmp(script.replace("boundary s s p", "boundary s s p\nprocessors * 1 1"), d, np_)
-        a = np.loadtxt(d / "final.dump", skiprows=9)
+    def by_site(path):
         # by reference site (the atom IDs of create_atoms depend on the ranks)
-        out[np_] = a[np.lexsort((a[:, 1], a[:, 0]))]
+        a = np.loadtxt(path, skiprows=9)
+        return a[np.lexsort((a[:, 1], a[:, 0]))]
+
+    one, two, _ = serial_and_two_ranks(script.replace("boundary s s p", "boundary s s p\nprocessors * 1 1"),
+                                       tmp_path, "final.dump", by_site)
+    out = {1: one, 2: two}
     assert np.array_equal(out[1][:, :2], out[2][:, :2])
     assert np.abs(out[1][:, 2:4] - out[2][:, 2:4]).max() < 1e-12
     # round-off of the ghosts' sums in another order, relative to |v| ~ 1e-2
