@@ -17,47 +17,53 @@
 
 namespace magi {
 
-// out = L M^{-1} for 3x3 row-major L and M in dim (1, 2 or 3) dimensions:
-// only the leading dim x dim block of M is inverted (a 2-D run has no z
-// gradient; M's z row and column are zero). Returns false, with out = L,
-// where M is too close to singular to invert (|det| below 1e-6 of the
-// product of its diagonal: an atom with neighbours on one line or none).
-inline bool corrected_gradient(const double *L, const double *M, int dim, double *out)
+// inv = M^{-1} for a 3x3 row-major M in dim (1, 2 or 3) dimensions: only
+// the leading dim x dim block is inverted (a 2-D run has no z gradient;
+// M's z row and column are zero), the rest of inv is zero. Returns false,
+// with inv = 0, where M is too close to singular to invert (|det| below
+// 1e-6 of the product of its diagonal: neighbours on one line or none).
+inline bool leading_block_inverse(const double *M, int dim, double *inv)
 {
-  double inv[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  for (int k = 0; k < 9; k++) inv[k] = 0.0;
   if (dim == 1) {
-    if (!(std::fabs(M[0]) > 0.0)) {
-      for (int k = 0; k < 9; k++) out[k] = L[k];
-      return false;
-    }
+    if (!(std::fabs(M[0]) > 0.0)) return false;
     inv[0] = 1.0 / M[0];
-  } else if (dim == 2) {
+    return true;
+  }
+  if (dim == 2) {
     const double det = M[0] * M[4] - M[1] * M[3];
-    if (!(std::fabs(det) > 1e-6 * std::fabs(M[0] * M[4]))) {
-      for (int k = 0; k < 9; k++) out[k] = L[k];
-      return false;
-    }
+    if (!(std::fabs(det) > 1e-6 * std::fabs(M[0] * M[4]))) return false;
     inv[0] = M[4] / det;
     inv[1] = -M[1] / det;
     inv[3] = -M[3] / det;
     inv[4] = M[0] / det;
-  } else {
-    const double c00 = M[4] * M[8] - M[5] * M[7], c01 = M[5] * M[6] - M[3] * M[8], c02 = M[3] * M[7] - M[4] * M[6];
-    const double det = M[0] * c00 + M[1] * c01 + M[2] * c02;
-    if (!(std::fabs(det) > 1e-6 * std::fabs(M[0] * M[4] * M[8]))) {
-      for (int k = 0; k < 9; k++) out[k] = L[k];
-      return false;
-    }
-    const double id = 1.0 / det;
-    inv[0] = c00 * id;
-    inv[1] = (M[2] * M[7] - M[1] * M[8]) * id;
-    inv[2] = (M[1] * M[5] - M[2] * M[4]) * id;
-    inv[3] = c01 * id;
-    inv[4] = (M[0] * M[8] - M[2] * M[6]) * id;
-    inv[5] = (M[2] * M[3] - M[0] * M[5]) * id;
-    inv[6] = c02 * id;
-    inv[7] = (M[1] * M[6] - M[0] * M[7]) * id;
-    inv[8] = (M[0] * M[4] - M[1] * M[3]) * id;
+    return true;
+  }
+  const double c00 = M[4] * M[8] - M[5] * M[7], c01 = M[5] * M[6] - M[3] * M[8], c02 = M[3] * M[7] - M[4] * M[6];
+  const double det = M[0] * c00 + M[1] * c01 + M[2] * c02;
+  if (!(std::fabs(det) > 1e-6 * std::fabs(M[0] * M[4] * M[8]))) return false;
+  const double id = 1.0 / det;
+  inv[0] = c00 * id;
+  inv[1] = (M[2] * M[7] - M[1] * M[8]) * id;
+  inv[2] = (M[1] * M[5] - M[2] * M[4]) * id;
+  inv[3] = c01 * id;
+  inv[4] = (M[0] * M[8] - M[2] * M[6]) * id;
+  inv[5] = (M[2] * M[3] - M[0] * M[5]) * id;
+  inv[6] = c02 * id;
+  inv[7] = (M[1] * M[6] - M[0] * M[7]) * id;
+  inv[8] = (M[0] * M[4] - M[1] * M[3]) * id;
+  return true;
+}
+
+// out = L M^{-1} for 3x3 row-major L and M in dim dimensions (M's leading
+// block, leading_block_inverse). Returns false, with out = L, where M is
+// too close to singular to invert.
+inline bool corrected_gradient(const double *L, const double *M, int dim, double *out)
+{
+  double inv[9];
+  if (!leading_block_inverse(M, dim, inv)) {
+    for (int k = 0; k < 9; k++) out[k] = L[k];
+    return false;
   }
   for (int a = 0; a < 3; a++)
     for (int b = 0; b < 3; b++) {

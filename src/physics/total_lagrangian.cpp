@@ -1,6 +1,8 @@
 /* MAGI-SPH physics unit: the total-Lagrangian SPH solid (total_lagrangian.h). */
 #include "total_lagrangian.h"
 
+#include "corrected_gradient.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,27 +10,7 @@ namespace magi {
 
 bool tl_correction(const double *M, int dim, double *L0)
 {
-  for (int k = 0; k < 9; k++) L0[k] = 0.0;
-  if (dim == 1) {
-    if (!(std::fabs(M[0]) > 0.0)) return false;
-    L0[0] = 1.0 / M[0];
-    return true;
-  }
-  if (dim == 2) {
-    const double det = M[0] * M[4] - M[1] * M[3];
-    // singular relative to the diagonal's scale (as corrected_gradient.h)
-    if (!(std::fabs(det) > 1e-6 * std::fabs(M[0] * M[4]))) return false;
-    L0[0] = M[4] / det;
-    L0[1] = -M[1] / det;
-    L0[3] = -M[3] / det;
-    L0[4] = M[0] / det;
-    return true;
-  }
-  double inv[9];
-  const double det = tl_inverse(M, inv);
-  if (!(std::fabs(det) > 1e-6 * std::fabs(M[0] * M[4] * M[8]))) return false;
-  for (int k = 0; k < 9; k++) L0[k] = inv[k];
-  return true;
+  return leading_block_inverse(M, dim, L0);
 }
 
 void tl_apply(const double *A, const double *L0, int dim, bool identity, double *F)
