@@ -1,11 +1,12 @@
 /* ----------------------------------------------------------------------
    MAGI-SPH: fix magi/mirror
    fix ID all magi/mirror plane-spec [plane-spec ...]
-     plane-spec = face coord [vel w] | plane px py pz nx ny nz [vel w]
+     plane-spec = face coord [vel w] [clamp] | plane px py pz nx ny nz [vel w] [clamp]
      face = xlo | xhi | ylo | yhi | zlo | zhi (material on the inner side)
      coord = plane position, or EDGE for the box face
      plane: through point p with normal n (material on the side n points to)
      vel w = the plane moves along its normal at speed w (n.x = d0 + w t)
+     clamp = the images carry the negated displacement (formulation total)
 ------------------------------------------------------------------------- */
 
 #include "fix_magi_mirror.h"
@@ -119,6 +120,11 @@ void FixMagiMirror::parse_plane(int narg, char **arg, int &iarg)
     moving = moving || pl.w != 0.0;
     iarg += 2;
   }
+  if (iarg < narg && strcmp(arg[iarg], "clamp") == 0) {
+    if (pl.w != 0.0) error->all(FLERR, "fix magi/mirror: a clamp plane cannot move (vel {})", pl.w);
+    pl.clamp = true;
+    iarg += 1;
+  }
   planes.push_back(pl);
   origin.push_back(pl.d);
   edge.push_back(is_edge);
@@ -174,6 +180,12 @@ void FixMagiMirror::init()
       if (f->extract("magi/selection", dim))
         error->all(FLERR, "fix magi/mirror: a moving plane (vel) needs activity off in fix {}", f->id);
     }
+  // a clamp images the displacement from the reference: only the
+  // total-Lagrangian solid has one
+  for (size_t k = 0; k < planes.size(); k++)
+    if (planes[k].clamp && !pair->total_lagrangian())
+      error->all(FLERR, "fix magi/mirror: clamp plane {} needs pair_style magi formulation total",
+                 plane_name(planes[k], k));
   if (!placed) place();
   synced = -1;
   sync();

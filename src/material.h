@@ -67,6 +67,16 @@ class MagiMaterials : protected Pointers {
   int count_strength() const { return nstrength; }
   // G of the type (0 without strength), after init()
   double shear_modulus(int type) const { return shear[type]; }
+  // rho0 c^2 of the type in its reference state (rho0, e = 0), K + 4G/3 of
+  // a solid; 0 where the EOS has no reference density
+  double reference_modulus(int type) const
+  {
+    const double r0 = eos[type]->reference_density();
+    if (!(r0 > 0.0)) return 0.0;
+    double p, c;
+    eos[type]->evaluate(r0, 0.0, p, c);
+    return r0 * c * c + (strength[type] ? strength_c2[type] : 0.0);
+  }
 
   // Pressure and sound speed of atom i from its EOS (the sound speed
   // includes the elastic part for solids: c^2 = c_eos^2 + 4G/(3 rho)).

@@ -69,6 +69,7 @@ PairMagi::~PairMagi()
   memory->destroy(rgrad);
   memory->destroy(mgrad);
   memory->destroy(tlsum);
+  memory->destroy(tlaux);
   memory->destroy(tlqf);
   memory->destroy(tlpow);
   memory->destroy(st_save);
@@ -215,7 +216,7 @@ int PairMagi::forward_size() const
       (visc_switch() ? 1 : 0) + (balsara() ? 1 : 0);
   // formulation total: also Q and F (TL_QF); viscosity riemann: also the
   // gradients (rgrad_size())
-  if (total()) return std::max(state, std::max(TL_QF, 4));
+  if (total()) return std::max(state, std::max(tl_nq() + TL_QF - TQ_F, 4));
   return set.riemann ? std::max(state, rgrad_size()) : state;
 }
 
@@ -235,7 +236,7 @@ MagiHalfList PairMagi::half_list() const
 int PairMagi::reverse_size() const
 {
   // at least 1: the neighbor count of the setup check
-  if (total()) return std::max(9, TL_SUM);
+  if (total()) return std::max(9, tl_nsum());
   return std::max(gradient_on() ? 9 : 0, set.riemann ? rgrad_size() : 1);
 }
 

@@ -18,6 +18,7 @@
 #include "physics/mirror.h"
 #include "physics/sph_pair.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -142,7 +143,7 @@ class PairMagi : public Pair {
   class AtomVecMagi *avec;
   MagiPairRecords records;    // what the pair sums read and accumulate
   int comm_stage;    // what pack/unpack (forward/reverse) moves
-  enum { COMM_STATE, COMM_RHO, COMM_COUNT, COMM_GRAD, COMM_MATRIX, COMM_TL_REF, COMM_TL_SUM, COMM_TL_QF, COMM_TL_VH };
+  enum { COMM_STATE, COMM_RHO, COMM_COUNT, COMM_GRAD, COMM_MATRIX, COMM_TL_REF, COMM_TL_SUM, COMM_TL_QF, COMM_TL_VH, COMM_TL_T };
   // viscosity riemann: the gradients of v and P of every atom (grec::),
   // summed before the force loop (pair_magi_eval_riemann.cpp)
   double **rgrad = nullptr;
@@ -154,10 +155,19 @@ class PairMagi : public Pair {
   int nmax_mgrad = 0;
 
   // formulation total (pair_magi_tl.cpp): per atom the sums of pass 1 (M,
-  // the raw F and Fdot, the reference-pair count) and the records of pass
-  // 2 (Q = P L0, F, rho, c); periodic_ref: X0 differences by the minimum
-  // image; tlpow: the elastic power V0 P : Fdot / m of the last force
-  static constexpr int TL_SUM = 37, TL_QF = 20;
+  // the raw F and Fdot, the reference-pair count; with fit quadratic its
+  // moments and raw sums after them) and the records of pass 2 (Q = P L0,
+  // or R = P C of the fit, F, rho, c); periodic_ref: X0 differences by the
+  // minimum image; tlpow: the elastic power V0 P : Fdot / m of the last force
+  static constexpr int TS_M = 0, TS_A = 9, TS_B = 18, TS_C = 27, TS_N = 36;
+  static constexpr int TS_QM = 37, TS_QA = TS_QM + 45, TS_QB = TS_QA + 27, TS_QC = TS_QB + 27;
+  static constexpr int TL_SUM_LINEAR = 37, TL_SUM_QUADRATIC = TS_QC + 27;
+  static constexpr int TQ_Q = 0, TQ_F = 27, TQ_RHO = 36, TQ_C = 37, TL_QF = 38;
+  bool tl_quadratic() const { return set.tl_fit == MagiPairSettings::FIT_QUADRATIC; }
+  int tl_nsum() const { return tl_quadratic() ? TL_SUM_QUADRATIC : TL_SUM_LINEAR; }
+  // the columns of Q (or R) that travel: 9, or 3 x nb of the fit
+  int tl_nq() const { return tl_quadratic() ? 3 * (dimension == 3 ? 9 : 5) : 9; }
+  int nsum_tl = 0;
   double **tlsum = nullptr, **tlqf = nullptr, *tlpow = nullptr;
   double tl_dt = 0.0;    // the step the next force advances over (0: none)
   int nmax_tl = 0;
@@ -168,11 +178,29 @@ class PairMagi : public Pair {
   void init_total();
   void setup_total();
   void compute_total();
-  void advance_total(int i, double dt, const double *si, const double *L0, const double *F);
+  void advance_total(int i, double dt, const double *Fdoth, const double *F);
   void grow_total();
   bool reference_pair(int i, int j, double *D, double &R, double &hij) const;
   template <int NEWTON> void total_sums();
   template <int NEWTON> void total_forces();
+  // the images in fix magi/mirror's planes (pair_magi_tl_image.cpp)
+  bool image_pair(int o, int s, int P, double *Xs, double *xs, double *D, double &R, double &hij) const;
+  void for_each_image(const std::function<void(int, int, int)> &fn);
+  // hgform potential (pair_magi_tl_hourglass.cpp): per owned atom P,
+  // Fdot, the correction (L0, or C of the fit) and T of TLH between the
+  // passes; M of TLH.1 per type
+  static constexpr int TX_P = 0, TX_FDOT = 9, TX_CORR = 18, TX_T = 45, TL_AUX = 54;
+  double **tlaux = nullptr;
+  std::vector<double> tl_hgmod;
+  bool hg_potential() const
+  {
+    return set.hgform == MagiPairSettings::HG_POTENTIAL && set.hourglass > 0.0;
+  }
+  void hourglass_potential(bool newton);
+  void total_image_hourglass_potential(bool newton);
+  void total_image_sums(bool newton, bool step);
+  void total_image_hourglass_tensor(bool newton);
+  void total_image_forces(bool newton);
 
   // scheme staggered: the announced step, its group, the state of step n
   // of the owned atoms and the midpoint positions (pair_magi_stagger.cpp)

@@ -33,8 +33,11 @@ int PairMagi::pack_forward_comm(int n, int *list, double *buf, int /*pbc_flag*/,
   if (comm_stage == COMM_TL_REF || comm_stage == COMM_TL_QF) {
     for (int k = 0; k < n; k++) {
       const int j = list[k];
-      if (comm_stage == COMM_TL_QF)
-        for (int c = 0; c < TL_QF; c++) buf[m++] = tlqf[j][c];
+      if (comm_stage == COMM_TL_QF) {
+        const int nq = tl_nq();
+        for (int c = 0; c < nq; c++) buf[m++] = tlqf[j][TQ_Q + c];
+        for (int c = TQ_F; c < TL_QF; c++) buf[m++] = tlqf[j][c];
+      }
       else
         for (int c = 0; c < 4; c++) buf[m++] = c < 3 ? avec->x0[j][c] : avec->v0[j];
     }
@@ -79,8 +82,11 @@ void PairMagi::unpack_forward_comm(int n, int first, double *buf)
   }
   if (comm_stage == COMM_TL_REF || comm_stage == COMM_TL_QF) {
     for (int i = first; i < first + n; i++) {
-      if (comm_stage == COMM_TL_QF)
-        for (int c = 0; c < TL_QF; c++) tlqf[i][c] = buf[m++];
+      if (comm_stage == COMM_TL_QF) {
+        const int nq = tl_nq();
+        for (int c = 0; c < nq; c++) tlqf[i][TQ_Q + c] = buf[m++];
+        for (int c = TQ_F; c < TL_QF; c++) tlqf[i][c] = buf[m++];
+      }
       else {
         for (int c = 0; c < 3; c++) avec->x0[i][c] = buf[m++];
         avec->v0[i] = buf[m++];
@@ -118,7 +124,9 @@ int PairMagi::pack_reverse_comm(int n, int first, double *buf)
     else if (comm_stage == COMM_MATRIX)
       for (int c = 0; c < 6; c++) buf[m++] = mgrad[i][c];
     else if (comm_stage == COMM_TL_SUM)
-      for (int c = 0; c < TL_SUM; c++) buf[m++] = tlsum[i][c];
+      for (int c = 0; c < nsum_tl; c++) buf[m++] = tlsum[i][c];
+    else if (comm_stage == COMM_TL_T)
+      for (int c = 0; c < 9; c++) buf[m++] = tlaux[i][TX_T + c];
     else
       for (int c = 0; c < 9; c++) buf[m++] = avec->vgrad[i][c];
   }
@@ -140,7 +148,9 @@ void PairMagi::unpack_reverse_comm(int n, int *list, double *buf)
     else if (comm_stage == COMM_MATRIX)
       for (int c = 0; c < 6; c++) mgrad[j][c] += buf[m++];
     else if (comm_stage == COMM_TL_SUM)
-      for (int c = 0; c < TL_SUM; c++) tlsum[j][c] += buf[m++];
+      for (int c = 0; c < nsum_tl; c++) tlsum[j][c] += buf[m++];
+    else if (comm_stage == COMM_TL_T)
+      for (int c = 0; c < 9; c++) tlaux[j][TX_T + c] += buf[m++];
     else
       for (int c = 0; c < 9; c++) avec->vgrad[j][c] += buf[m++];
   }

@@ -46,6 +46,7 @@
 #include "neigh_list.h"
 #include "update.h"
 
+#include "physics/tl_quadratic.h"
 #include "physics/total_lagrangian.h"
 #include "physics/viscosity.h"
 
@@ -56,13 +57,11 @@
 using namespace LAMMPS_NS;
 using namespace magi;
 
-namespace {
-// the columns of the pass-1 sums: M, A = sum V0 dx (x) g, B = sum V0 dv (x) g,
-// C = sum V0 dvh (x) g of the half-step velocities, count
-constexpr int TS_M = 0, TS_A = 9, TS_B = 18, TS_C = 27, TS_N = 36;
-// the columns of the pass-2 records: Q = P L0, F, rho, c
-constexpr int TQ_Q = 0, TQ_F = 9, TQ_RHO = 18, TQ_C = 19;
-}    // namespace
+// the columns of the pass-1 sums (pair_magi.h): M, A = sum V0 dx (x) g, B =
+// sum V0 dv (x) g, C = sum V0 dvh (x) g of the half-step velocities, count;
+// with fit quadratic the moments sum V0 W P P^T and the raw sums V0 W dx (x)
+// P, dv (x) P, dvh (x) P in their place. The pass-2 records: Q = P L0 (R =
+// P C of the fit), F, rho, c
 
 /* ----------------------------------------------------------------------
    the restrictions that need the other styles (the keyword conflicts are
@@ -88,9 +87,10 @@ void PairMagi::init_total()
 
 void PairMagi::setup_total()
 {
-  if (!mirror.empty())
-    error->all(FLERR, "pair_style magi formulation total with fix magi/mirror is not supported: "
-                      "its reference pairs have no images");
+  for (const auto &pl : mirror.planes)
+    if (pl.w != 0.0)
+      error->all(FLERR, "pair_style magi formulation total: a moving plane of fix magi/mirror (vel {}) is "
+                        "not supported; its planes must be at rest", pl.w);
   double **x = atom->x, **x0 = avec->x0;
   double *v0 = avec->v0;
   const int nlocal = atom->nlocal;
@@ -122,11 +122,21 @@ void PairMagi::hourglass_setup()
 {
   tl_hgk = 0.0;
   if (!(set.hourglass > 0.0)) return;
+  if (hg_potential()) {
+    // M of TLH.1 per type: the reference P-wave modulus
+    tl_hgmod.assign(atom->ntypes + 1, 0.0);
+    for (int t = 1; t <= atom->ntypes; t++) {
+      tl_hgmod[t] = material->reference_modulus(t);
+      if (!(tl_hgmod[t] > 0.0))
+        error->all(FLERR, "pair_style magi formulation total hgform potential: type {} has no reference density "
+                          "(its EOS {}); use hgform projected", t, material->words_of(t));
+    }
+  }
   const double *v0 = avec->v0, *h = avec->h;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   const bool newton = force->newton_pair;
   for (int i = 0; i < nall; i++)
-    for (int c = 0; c < TL_SUM; c++) tlsum[i][c] = 0.0;
+    for (int c = 0; c < nsum_tl; c++) tlsum[i][c] = 0.0;
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
@@ -139,13 +149,20 @@ void PairMagi::hourglass_setup()
       if (newton || j < nlocal) tl_add_hourglass_tensor(D, R, w, v0[i], tlsum[j]);
     }
   }
+  if (!mirror.empty()) total_image_hourglass_tensor(newton);
   if (newton) {
     comm_stage = COMM_TL_SUM;
     comm->reverse_comm(this);
     comm_stage = COMM_STATE;
   }
   double kmax = 0.0;
-  for (int i = 0; i < nlocal; i++) kmax = std::max(kmax, tl_hourglass_stiffness(tlsum[i], h[i]));
+  // TLH: the potential's spring acts in every direction (tr T), TL.7's
+  // along the pair (the largest eigenvalue of T)
+  const bool hgp = hg_potential();
+  for (int i = 0; i < nlocal; i++) {
+    const double *T = tlsum[i];
+    kmax = std::max(kmax, hgp ? 0.5 * h[i] * h[i] * (T[0] + T[1] + T[2]) : tl_hourglass_stiffness(T, h[i]));
+  }
   MPI_Allreduce(&kmax, &tl_hgk, 1, MPI_DOUBLE, MPI_MAX, world);
   // T's sums end in another order on another decomposition (the ghosts'
   // shares come last): k to single precision, so that the step, and the
@@ -158,12 +175,15 @@ void PairMagi::hourglass_setup()
 
 void PairMagi::grow_total()
 {
-  if (atom->nmax <= nmax_tl) return;
+  if (atom->nmax <= nmax_tl && nsum_tl == tl_nsum()) return;
   nmax_tl = atom->nmax;
+  nsum_tl = tl_nsum();
   memory->destroy(tlsum);
   memory->destroy(tlqf);
   memory->destroy(tlpow);
-  memory->create(tlsum, nmax_tl, TL_SUM, "pair:tlsum");
+  memory->destroy(tlaux);
+  memory->create(tlsum, nmax_tl, nsum_tl, "pair:tlsum");
+  memory->create(tlaux, nmax_tl, TL_AUX, "pair:tlaux");
   memory->create(tlqf, nmax_tl, TL_QF, "pair:tlqf");
   memory->create(tlpow, nmax_tl, "pair:tlpow");
   for (int i = 0; i < nmax_tl; i++) tlpow[i] = 0.0;
@@ -174,7 +194,7 @@ void PairMagi::grow_total()
    false where the reference distance is outside the kernel support
 ------------------------------------------------------------------------- */
 
-inline bool PairMagi::reference_pair(int i, int j, double *D, double &R, double &hij) const
+bool PairMagi::reference_pair(int i, int j, double *D, double &R, double &hij) const
 {
   double **x0 = avec->x0;
   const double *h = avec->h;
@@ -200,7 +220,9 @@ template <int NEWTON> void PairMagi::total_sums()
   const double *v0 = avec->v0;
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   for (int i = 0; i < (NEWTON ? nall : nlocal); i++)
-    for (int c = 0; c < TL_SUM; c++) tlsum[i][c] = 0.0;
+    for (int c = 0; c < nsum_tl; c++) tlsum[i][c] = 0.0;
+  const bool quad = tl_quadratic();
+  const int nb = tlq_size(dimension);
   const int inum = list->inum;
   for (int ii = 0; ii < inum; ii++) {
     const int i = list->ilist[ii];
@@ -210,22 +232,44 @@ template <int NEWTON> void PairMagi::total_sums()
       const int j = jlist[jj] & NEIGHMASK;
       double D[3], R, hij;
       if (!reference_pair(i, j, D, R, hij)) continue;
+      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+      const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
+      double dvh[3] = {0.0, 0.0, 0.0};
+      if (step)
+        for (int k = 0; k < 3; k++) dvh[k] = vh[j][k] - vh[i][k];
+      const bool upd_j = NEWTON || j < nlocal;
+      if (quad) {
+        // TLQ.1: b's share of a's fit with P(D), a's of b's with P(-D) and
+        // the differences reversed
+        double Pab[TLQ_NB], Pba[TLQ_NB];
+        tlq_basis(D, dimension, Pab);
+        tlq_reverse(Pab, dimension, nb, Pba);
+        const double w = kernel.w(R, hij);
+        tlq_add_moment(Pab, nb, w * v0[j], si + TS_QM);
+        tlq_add_outer(d, Pab, nb, w * v0[j], si + TS_QA);
+        tlq_add_outer(dv, Pab, nb, w * v0[j], si + TS_QB);
+        if (step) tlq_add_outer(dvh, Pab, nb, w * v0[j], si + TS_QC);
+        si[TS_N] += 1.0;
+        if (upd_j) {
+          double *sj = tlsum[j];
+          tlq_add_moment(Pba, nb, w * v0[i], sj + TS_QM);
+          tlq_add_outer(d, Pba, nb, -w * v0[i], sj + TS_QA);
+          tlq_add_outer(dv, Pba, nb, -w * v0[i], sj + TS_QB);
+          if (step) tlq_add_outer(dvh, Pba, nb, -w * v0[i], sj + TS_QC);
+          sj[TS_N] += 1.0;
+        }
+        continue;
+      }
       const double fw = kernel.grad_over_r(R, hij);
       // g_ab = grad_a W = (X_a - X_b) W'/R; for b the pair's sums are the
       // same products: (X_a - X_b) (x) g_ba = D (x) g_ab
       const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
-      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-      const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
       tl_add_outer(D, g, v0[j], si + TS_M);
       tl_add_outer(d, g, v0[j], si + TS_A);
       tl_add_outer(dv, g, v0[j], si + TS_B);
       si[TS_N] += 1.0;
-      double dvh[3] = {0.0, 0.0, 0.0};
-      if (step) {
-        for (int k = 0; k < 3; k++) dvh[k] = vh[j][k] - vh[i][k];
-        tl_add_outer(dvh, g, v0[j], si + TS_C);
-      }
-      if (NEWTON || j < nlocal) {
+      if (step) tl_add_outer(dvh, g, v0[j], si + TS_C);
+      if (upd_j) {
         double *sj = tlsum[j];
         tl_add_outer(D, g, v0[i], sj + TS_M);
         tl_add_outer(d, g, v0[i], sj + TS_A);
@@ -235,6 +279,7 @@ template <int NEWTON> void PairMagi::total_sums()
       }
     }
   }
+  if (!mirror.empty()) total_image_sums(NEWTON, step);
   if (NEWTON) {
     comm_stage = COMM_TL_SUM;
     comm->reverse_comm(this);
@@ -257,6 +302,7 @@ void PairMagi::compute_total()
   }
   newton ? total_sums<1>() : total_sums<0>();
   tl_dt = 0.0;    // one force per announced step
+  for (double &fn : image_fn) fn = 0.0;    // the images' forces of pass H and 2
 
   const int nlocal = atom->nlocal;
   const bool strength = material->count_strength() > 0;
@@ -265,6 +311,8 @@ void PairMagi::compute_total()
   const double *rho = avec->rho;
   const double *p = avec->p, *v0 = avec->v0, *n0 = avec->n0, *rmass = atom->rmass;
   const double zero[6] = {0, 0, 0, 0, 0, 0};
+  const bool quad = tl_quadratic(), hgp = hg_potential();
+  const int nb = tlq_size(dimension);
   for (int i = 0; i < nlocal; i++) {
     const double *si = tlsum[i];
     if (si[TS_N] < n0[i])
@@ -272,15 +320,27 @@ void PairMagi::compute_total()
                  "pair_style magi formulation total: atom {} lost {} of its {} reference neighbours "
                  "(stretched out of the neighbor list): raise the neighbor skin",
                  atom->tag[i], static_cast<int>(n0[i] - si[TS_N]), static_cast<int>(n0[i]));
-    double L0[9], F[9], Fdot[9], L[9], P[9];
-    if (!tl_correction(si + TS_M, dimension, L0))
-      error->one(FLERR,
-                 "pair_style magi formulation total: atom {} has too few reference neighbours off one "
-                 "line ({}) to invert its correction M",
-                 atom->tag[i], static_cast<int>(si[TS_N]));
-    tl_apply(si + TS_A, L0, dimension, true, F);
-    tl_apply(si + TS_B, L0, dimension, false, Fdot);
-    if (dt > 0.0) advance_total(i, dt, si, L0, F);
+    double L0[9], Cq[3 * TLQ_NB], F[9], Fdot[9], Fdoth[9], L[9], P[9];
+    if (quad) {
+      if (!tlq_fit_rows(si + TS_QM, nb, dimension, Cq))
+        error->one(FLERR,
+                   "pair_style magi formulation total fit quadratic: atom {} has reference neighbours ({}) "
+                   "that do not span the quadratic fields (a thin row or a corner): use fit linear or a larger h",
+                   atom->tag[i], static_cast<int>(si[TS_N]));
+      tlq_apply(si + TS_QA, Cq, nb, dimension, true, F);
+      tlq_apply(si + TS_QB, Cq, nb, dimension, false, Fdot);
+      if (dt > 0.0) tlq_apply(si + TS_QC, Cq, nb, dimension, false, Fdoth);
+    } else {
+      if (!tl_correction(si + TS_M, dimension, L0))
+        error->one(FLERR,
+                   "pair_style magi formulation total: atom {} has too few reference neighbours off one "
+                   "line ({}) to invert its correction M",
+                   atom->tag[i], static_cast<int>(si[TS_N]));
+      tl_apply(si + TS_A, L0, dimension, true, F);
+      tl_apply(si + TS_B, L0, dimension, false, Fdot);
+      if (dt > 0.0) tl_apply(si + TS_C, L0, dimension, false, Fdoth);
+    }
+    if (dt > 0.0) advance_total(i, dt, Fdoth, F);
     const double J = tl_first_piola(F, p[i], strength ? s[i] : zero, P);
     if (!(J > 0.0))
       error->one(FLERR, "pair_style magi formulation total: atom {} has det F = {} <= 0 (an inverted neighbourhood)",
@@ -299,33 +359,59 @@ void PairMagi::compute_total()
     // gained its own time-centred work in advance_total
     tlpow[i] = v0[i] * tl_power(P, Fdot) / rmass[i];
     de[i] += tlpow[i];
-    tl_apply(P, L0, 3, false, tlqf[i] + TQ_Q);
+    if (hgp) {
+      // Q waits for T of the hourglass potential (below)
+      double *xi = tlaux[i];
+      for (int c = 0; c < 9; c++) xi[TX_P + c] = P[c], xi[TX_FDOT + c] = Fdot[c];
+      for (int c = 0; c < (quad ? 3 * nb : 9); c++) xi[TX_CORR + c] = quad ? Cq[c] : L0[c];
+    } else if (quad)
+      tlq_response(P, Cq, nb, dimension, tlqf[i] + TQ_Q);
+    else
+      tl_apply(P, L0, 3, false, tlqf[i] + TQ_Q);
     for (int c = 0; c < 9; c++) tlqf[i][TQ_F + c] = F[c];
     tlqf[i][TQ_RHO] = rho[i];
     tlqf[i][TQ_C] = avec->cs[i];
+  }
+  if (hgp) {
+    // the ghosts' F, then T = dU_HG/dF (TLH) and the direct forces; Q from
+    // P + T / V0, the power T : Fdot into de
+    comm_stage = COMM_TL_QF;
+    comm->forward_comm(this);
+    comm_stage = COMM_STATE;
+    hourglass_potential(newton);
+    for (int i = 0; i < nlocal; i++) {
+      const double *xi = tlaux[i];
+      double Pt[9];
+      for (int c = 0; c < 9; c++) Pt[c] = xi[TX_P + c] + xi[TX_T + c] / v0[i];
+      de[i] += tl_power(xi + TX_T, xi + TX_FDOT) / rmass[i];
+      if (quad)
+        tlq_response(Pt, xi + TX_CORR, nb, dimension, tlqf[i] + TQ_Q);
+      else
+        tl_apply(Pt, xi + TX_CORR, 3, false, tlqf[i] + TQ_Q);
+    }
   }
   comm_stage = COMM_TL_QF;
   comm->forward_comm(this);
   comm_stage = COMM_STATE;
   newton ? total_forces<1>() : total_forces<0>();
+  if (!mirror.empty()) total_image_forces(newton);
   if (vflag_fdotr) virial_fdotr_compute();
 }
 
 /* ----------------------------------------------------------------------
    the step of atom i over dt (TL.10, top of the file): F = F^{n+1} from the
-   positions, the half-step velocities' sums in si give dF; S, rho, e, P
+   positions, Fdoth of the half-step velocities gives dF; S, rho, e, P
    and c of the atom advance to t^{n+1}, then failure and damage on them
 ------------------------------------------------------------------------- */
 
-void PairMagi::advance_total(int i, double dt, const double *si, const double *L0, const double *F)
+void PairMagi::advance_total(int i, double dt, const double *Fdoth, const double *F)
 {
   const bool strength = material->count_strength() > 0;
   double **s = avec->s;
   double *rho = avec->rho, *e = avec->e;
   const double *v0 = avec->v0, *rmass = atom->rmass;
   const double zero[6] = {0, 0, 0, 0, 0, 0};
-  double Fdoth[9], dF[9], Fn[9], Fm[9], Pn[9], Pp[9], Lh[9];
-  tl_apply(si + TS_C, L0, dimension, false, Fdoth);
+  double dF[9], Fn[9], Fm[9], Pn[9], Pp[9], Lh[9];
   for (int c = 0; c < 9; c++) {
     dF[c] = dt * Fdoth[c];
     Fn[c] = F[c] - dF[c];
@@ -377,8 +463,10 @@ template <int NEWTON> void PairMagi::total_forces()
   double *de = avec->de;
   const int nlocal = atom->nlocal;
   const PairTerms &pt = set.terms;
-  const bool visc = set.viscosity != 0, hg = set.hourglass > 0.0;
+  const bool visc = set.viscosity != 0, hg = set.hourglass > 0.0 && !hg_potential();
   const double s2 = kernel.support() * kernel.support();
+  const bool quad = tl_quadratic();
+  const int nb = tlq_size(dimension);
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
@@ -388,10 +476,17 @@ template <int NEWTON> void PairMagi::total_forces()
       if (!reference_pair(i, j, D, R, hij)) continue;
       const bool upd_j = NEWTON || j < nlocal;
       const double *qi = tlqf[i], *qj = tlqf[j];
-      const double fw = kernel.grad_over_r(R, hij);
-      const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
       double fp[3];
-      tl_pair_force(tlqf[i] + TQ_Q, tlqf[j] + TQ_Q, g, v0[i] * v0[j], fp);
+      if (quad) {
+        double Pab[TLQ_NB], Pba[TLQ_NB];
+        tlq_basis(D, dimension, Pab);
+        tlq_reverse(Pab, dimension, nb, Pba);
+        tlq_pair_force(qi + TQ_Q, qj + TQ_Q, Pab, Pba, nb, v0[i] * v0[j] * kernel.w(R, hij), fp);
+      } else {
+        const double fw = kernel.grad_over_r(R, hij);
+        const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
+        tl_pair_force(qi + TQ_Q, qj + TQ_Q, g, v0[i] * v0[j], fp);
+      }
       const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
       double heat = 0.0;    // m_i de_i + m_j de_j of the pair, half each

@@ -82,7 +82,7 @@ void MagiPairSettings::reset()
                    [conduction price [alpha A] [signal pressure|velocity|both] | conduction off]
                    [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
                    [smoothing fixed | smoothing density [eta E|initial] [bound error|clamp]]
-                   [formulation updated | formulation total [hourglass G]]
+                   [formulation updated | formulation total [hourglass G] [hgform F] [fit linear|quadratic]]
 ------------------------------------------------------------------------- */
 
 void MagiPairSettings::parse(int narg, char **arg)
@@ -456,7 +456,7 @@ void MagiPairSettings::write_restart(FILE *fp) const
   const int ival[NI] = {RESTART_TAG, static_cast<int>(density), viscosity, kcode,   terms.astress_n,
                         wallheat,    smoothing,                   hclamp,    conduction, cond_signal,
                         visc_switch, balsara,                     terms.beta_scaled != 0.0 ? 1 : 0,
-                        riemann | (gradient << 1), terms.riemann.limiter, formulation};
+                        riemann | (gradient << 1), terms.riemann.limiter, formulation | (tl_fit << 1) | (hgform << 2)};
   const double dval[ND] = {terms.alpha, terms.beta, terms.eps_visc, terms.astress_eps, terms.g1,
                            terms.g2,    terms.eps_heat, eta,        terms.cond_alpha,  vswitch.alpha_min,
                            vswitch.decay, terms.riemann.shock, hourglass};
@@ -542,7 +542,12 @@ void MagiPairSettings::read_restart(FILE *fp)
   gradient = (ival[13] >> 1) & 3;
   terms.riemann.limiter = ival[14];
   terms.riemann.shock = dval[11];
-  formulation = ival[15];
+  // ival[15]: the formulation, and the fit of formulation total in its
+  // second bit, the hourglass form in its third (files from before them
+  // hold 0 or 1 there: linear, projected)
+  formulation = ival[15] & 1;
+  tl_fit = (ival[15] >> 1) & 1;
+  hgform = (ival[15] >> 2) & 1;
   hourglass = dval[12];
 }
 
@@ -566,7 +571,9 @@ std::string MagiPairSettings::describe(int dimension) const
                        vswitch.alpha_min, vswitch.alpha_max, vswitch.decay, terms.beta_scaled != 0.0 ? "scaled" : "fixed");
   if (viscosity && balsara) out += "  viscosity limiter: balsara (Balsara 1995)\n";
   if (formulation == TOTAL)
-    out += fmt::format("  formulation: total Lagrangian (reference configuration), hourglass {}\n", hourglass);
+    out += fmt::format("  formulation: total Lagrangian (reference configuration), hourglass {} {}, fit {}\n",
+                       hourglass, hgform == HG_POTENTIAL ? "potential" : "projected",
+                       tl_fit == FIT_QUADRATIC ? "quadratic" : "linear");
   if (gradient == GRADIENT_CORRECTED) out += "  velocity gradient: corrected, L M^-1 (Randles & Libersky 1996)\n";
   if (gradient == GRADIENT_FORCES)
     out += "  kernel gradient: corrected, M^-1 grad W in every pair term (Bonet & Lok 1999)\n";

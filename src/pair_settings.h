@@ -69,6 +69,14 @@ class MagiPairSettings : protected Pointers {
   enum { UPDATED = 0, TOTAL = 1 };
   int formulation = UPDATED;
   double hourglass = 0.0;
+  // formulation total: the deformation gradient from the corrected kernel
+  // gradient (linear, TL.1-TL.2) or the quadratic fit (physics/tl_quadratic.h)
+  enum { FIT_LINEAR = 0, FIT_QUADRATIC = 1 };
+  int tl_fit = FIT_LINEAR;
+  // formulation total: the hourglass term TL.7 (projected on the pair, its
+  // work booked as heat) or the potential of physics/tl_hourglass.h
+  enum { HG_PROJECTED = 0, HG_POTENTIAL = 1 };
+  int hgform = HG_PROJECTED;
   bool restart_without_reference = false;
 
   // the options that follow viscosity alpha beta eps (from arg[iarg]);

@@ -15,7 +15,8 @@ using namespace LAMMPS_NS;
 using namespace magi;
 
 /* ----------------------------------------------------------------------
-   formulation updated | formulation total [hourglass G], G in [0, 1000]
+   formulation updated | formulation total [hourglass G] [hgform projected|potential]
+   [fit linear|quadratic], G in [0, 1000]
 ------------------------------------------------------------------------- */
 
 int MagiPairSettings::parse_formulation(int narg, char **arg, int iarg)
@@ -26,13 +27,40 @@ int MagiPairSettings::parse_formulation(int narg, char **arg, int iarg)
     error->all(FLERR, "pair_style magi: unknown formulation {}; use updated or total", form);
   formulation = form == "total" ? TOTAL : UPDATED;
   iarg += 2;
-  if (iarg < narg && strcmp(arg[iarg], "hourglass") == 0) {
-    if (iarg + 2 > narg) error->all(FLERR, "pair_style magi formulation total hourglass needs a value G");
-    if (formulation != TOTAL) error->all(FLERR, "pair_style magi: hourglass is an option of formulation total");
-    hourglass = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
-    if (!(hourglass >= 0.0) || !(hourglass <= 1000.0))
-      error->all(FLERR, "pair_style magi formulation total hourglass G = {} must be in [0, 1000]", arg[iarg + 1]);
-    iarg += 2;
+  // its options, in any order, each once
+  bool seen_hg = false, seen_fit = false, seen_form = false;
+  while (iarg < narg) {
+    if (strcmp(arg[iarg], "hourglass") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "pair_style magi formulation total hourglass needs a value G");
+      if (formulation != TOTAL) error->all(FLERR, "pair_style magi: hourglass is an option of formulation total");
+      if (seen_hg) error->all(FLERR, "pair_style magi formulation total: hourglass given twice");
+      hourglass = utils::numeric(FLERR, arg[iarg + 1], false, lmp);
+      if (!(hourglass >= 0.0) || !(hourglass <= 1000.0))
+        error->all(FLERR, "pair_style magi formulation total hourglass G = {} must be in [0, 1000]", arg[iarg + 1]);
+      seen_hg = true;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "hgform") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "pair_style magi formulation total hgform needs projected or potential");
+      if (formulation != TOTAL) error->all(FLERR, "pair_style magi: hgform is an option of formulation total");
+      if (seen_form) error->all(FLERR, "pair_style magi formulation total: hgform given twice");
+      const std::string form = arg[iarg + 1];
+      if (form != "projected" && form != "potential")
+        error->all(FLERR, "pair_style magi formulation total hgform {}: use projected or potential", form);
+      hgform = form == "potential" ? HG_POTENTIAL : HG_PROJECTED;
+      seen_form = true;
+      iarg += 2;
+    } else if (strcmp(arg[iarg], "fit") == 0) {
+      if (iarg + 2 > narg) error->all(FLERR, "pair_style magi formulation total fit needs linear or quadratic");
+      if (formulation != TOTAL) error->all(FLERR, "pair_style magi: fit is an option of formulation total");
+      if (seen_fit) error->all(FLERR, "pair_style magi formulation total: fit given twice");
+      const std::string fit = arg[iarg + 1];
+      if (fit != "linear" && fit != "quadratic")
+        error->all(FLERR, "pair_style magi formulation total fit {}: use linear or quadratic", fit);
+      tl_fit = fit == "quadratic" ? FIT_QUADRATIC : FIT_LINEAR;
+      seen_fit = true;
+      iarg += 2;
+    } else
+      break;
   }
   return iarg;
 }

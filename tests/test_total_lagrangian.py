@@ -261,8 +261,6 @@ def test_keyword_errors():
         base.replace("formulation total", "formulation updated hourglass 1"))
     act = base + "fix step all magi/leapfrog cfl 0.3 activity on account no\nrun 0\n"
     assert "formulation total with fix magi/leapfrog activity on" in lammps_error(act)
-    mir = base + "fix m all magi/mirror plane -0.5 0.0 0.0 1.0 0.0 0.0\nfix step all magi/leapfrog cfl 0.3 account no\nrun 0\n"
-    assert "formulation total with fix magi/mirror is not supported" in lammps_error(mir)
     rep = base + "fix step all magi/leapfrog cfl 0.3 scheme report account no\nrun 0\n"
     assert "scheme report with pair_style magi formulation total is not supported" in lammps_error(rep)
 

@@ -175,6 +175,30 @@ SERIES = {
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
         "panel": "beam", "label": "MAGI-SPH, total Lagrangian (hourglass 10), viscosity off",
     },
+    # the clamp as a mirror plane whose images carry the negated displacement
+    # (fix magi/mirror clamp) and the quadratic fit of F (formulation total
+    # fit quadratic): measured against the 2-D elastic solution (finite
+    # elements, magisph.analysis.beam_fe); drawn in the beam panel
+    "beam-tl-clamp": {
+        "runs": [("beam", {"N": n, "root": "mirror", "formulation": "total hourglass 10 hgform potential fit quadratic"}, 1)
+                 for n in ("5", "10", "20")],
+        "metric": "period_error_elastic", "reference": "2-D plane-strain elastic first-mode period (finite elements)",
+        "panel": "beam", "label": "MAGI-SPH, total Lagrangian, quadratic fit, clamp plane",
+    },
+    "beam-tl-clamp-inviscid": {
+        "runs": [("beam", {"N": n, "root": "mirror", "formulation": "total hourglass 10 hgform potential fit quadratic", "visc": "off"}, 1)
+                 for n in ("5", "10")],
+        "metric": "period_error_elastic", "reference": "2-D plane-strain elastic first-mode period (finite elements)",
+        "panel": "beam", "label": "MAGI-SPH, total Lagrangian, quadratic fit, clamp plane, viscosity off",
+    },
+    # the 3-D cantilever (examples/beam/in.beam3d, 1 period) with the same
+    # options, against the 3-D elastic solution
+    "beam3d-tl-clamp": {
+        "runs": [("beam3d", {"N": n, "root": "mirror", "formulation": "total hourglass 10 hgform potential fit quadratic"}, 1)
+                 for n in ("3", "5", "7")],
+        "metric": "period_error_elastic", "reference": "3-D elastic first-mode period (finite elements)",
+        "plot": False,
+    },
     # every current solver option on the same beam at N 10 (run by
     # examples/beam/measure.py, which records the runs the energy guard
     # stops and reruns them with guard off); not drawn
@@ -197,7 +221,7 @@ KEEP = ("natoms", "steps", "wall_s", "cpu_s", "nprocs", "plateau_mean", "plateau
         "magi_L1_rho", "magi_L1_u", "magi_L1_p", "stock_L1_rho", "stock_L1_u", "stock_L1_p", "stock_steps",
         "stock_wall_s", "stock_cpu_s", "hole_diameter", "cloud_front", "v_front_fit", "cloud_vz_mean",
         "u_free_surface", "u_free_surface_error", "u_free_surface_eos_error", "cloud_vz_error", "cu_front",
-        "momentum_drift", "period", "period_error", "period_error_timoshenko", "period_fit",
+        "momentum_drift", "period", "period_error", "period_error_timoshenko", "period_error_elastic", "period_fit",
         "amplitude_loss_per_period", "peak_loss_per_period", "closest_pair_min", "closest_pair_final",
         "t_first_pair_periods", "pair_fraction_max", "pair_fraction_final", "energy_error_max",
         "energy_error_final", "ie_min", "periods_reached", "amplitude_ratio", "momentum_balance",

@@ -11,7 +11,8 @@
    mutually orthogonal planes (their reflections commute); a set of planes
    is a bitmask P, and the image in P is the reflection in every plane of
    P. An axis-aligned plane (n = +-e_axis) takes exact sign changes instead
-   of the products with n. */
+   of the products with n. A clamp plane (formulation total only,
+   physics/tl_image.h) images the displacement oddly instead: u' = -u. */
 #ifndef MAGI_PHYSICS_MIRROR_H
 #define MAGI_PHYSICS_MIRROR_H
 
@@ -32,6 +33,9 @@ struct Plane {
   double n[3] = {0.0, 0.0, 0.0};
   double d = 0.0;
   double w = 0.0;
+  // a clamp: the images carry the negated displacement (physics/tl_image.h);
+  // set by fix magi/mirror from its arguments, not kept in restart files
+  bool clamp = false;
 
   static Plane axis_aligned(int axis, int side, double coord, double w = 0.0)
   {

@@ -28,12 +28,13 @@ from pathlib import Path
 import numpy as np
 
 from .. import io
+from . import beam_fe
 
 BETA1 = 1.8751040687119611      # first root of cos(b) cosh(b) = -1
 PAIR_LIMIT = 0.7                # a particle with a neighbour closer than this (in dx) is paired
 KAPPA = 5.0 / 6.0               # shear coefficient of a rectangular section
 
-SUMMARY = ("period_error", "period_error_timoshenko", "amplitude_loss_per_period", "closest_pair_min",
+SUMMARY = ("period_error", "period_error_timoshenko", "period_error_elastic", "amplitude_loss_per_period", "closest_pair_min",
            "pair_fraction_max", "energy_error_max", "periods_reached")
 
 
@@ -115,8 +116,10 @@ def theory(K: float, G: float, rho: float, T: float, L: float, dim: int = 2) -> 
     I, A = section(T, dim)
     w_eb = euler_bernoulli_omega(Eb, I, rho, A, L)
     w_t = timoshenko_omega(Eb, G, rho, T, L, dim)
+    w_el, el_err = beam_fe.elastic_omega(float(L), float(T), float(K), float(G), float(rho), dim)
     return dict(c, E_bending=Eb, I=I, A=A, omega_eb=w_eb, period_eb=2 * np.pi / w_eb, omega_timoshenko=w_t,
-                period_timoshenko=2 * np.pi / w_t, timoshenko_correction=w_t / w_eb - 1.0)
+                period_timoshenko=2 * np.pi / w_t, timoshenko_correction=w_t / w_eb - 1.0, omega_elastic=w_el,
+                period_elastic=2 * np.pi / w_el, elastic_correction=w_el / w_eb - 1.0, elastic_uncertainty=el_err)
 
 
 # ------------------------------------------------------------------ metrics
@@ -210,12 +213,14 @@ def metrics(thermo: dict, frames: list, v: dict, dim: int = 2) -> dict:
     th = theory(1.0, G, 1.0, T, L, dim)
     t, y = thermo["Time"], thermo["tipy"]
     p_eb = th["period_eb"]
-    m = {k: th[k] for k in ("E", "nu", "E_bending", "period_eb", "period_timoshenko", "timoshenko_correction")}
+    m = {k: th[k] for k in ("E", "nu", "E_bending", "period_eb", "period_timoshenko", "timoshenko_correction",
+                            "period_elastic", "elastic_correction", "elastic_uncertainty")}
     m.update({"N": N, "dx": dx, "L": L, "t_end": float(t[-1]), "periods_reached": float(t[-1] / p_eb)})
     period = crossing_period(t, y)
     m["period"] = period
     m["period_error"] = period / p_eb - 1.0
     m["period_error_timoshenko"] = period / th["period_timoshenko"] - 1.0
+    m["period_error_elastic"] = period / th["period_elastic"] - 1.0
     if np.isfinite(period) and t[-1] > 0.75 * period:
         fit = fit_damped_sine(t, y, period)
         m.update({"period_fit": fit["period"], "amplitude": fit["amplitude"],
