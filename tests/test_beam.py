@@ -116,7 +116,9 @@ def test_momentum_balance_exact_for_trapezoid():
     assert beam.momentum_balance(t, p + 1e-3 * t, F) == pytest.approx(1e-3 * t[-1], rel=1e-9)
 
 
-SHORT = {"N": "5", "periods": "0.05", "thevery": "1", "nframes": "400"}
+# the held clamp (root held) and the linear TL form: what these tests measure
+SHORT = {"N": "5", "periods": "0.05", "thevery": "1", "nframes": "400", "root": "held",
+         "formulation": "total hourglass 10"}
 
 
 def tmp_path_factory_run(out, extra=None):
@@ -196,8 +198,8 @@ def test_cantilever_3d_starts_right(tmp_path):
     """in.beam3d, 4 x 4 particles through the square section, a
     hundredth of a period: the mode's velocity field, the clamp at rest,
     the clamp's reaction balancing the momentum, the energy kept."""
-    info = cli.run("beam3d", tmp_path, 1, {"N": "4", "periods": "0.01", "thevery": "1", "nframes": "2000"},
-                   quiet=True)
+    info = cli.run("beam3d", tmp_path, 1, {"N": "4", "periods": "0.01", "thevery": "1", "nframes": "2000",
+                                           "root": "held", "formulation": "total hourglass 10"}, quiet=True)
     assert info["natoms"] == 16 * 40 + 16 * 5
     first = io.read_dump(tmp_path / "dump.beam3d", frame=0)
     last = io.read_dump(tmp_path / "dump.beam3d", frame=-1)

@@ -145,7 +145,7 @@ def test_reduced_beam_runs(tmp_path):
     long (docs/validation.md: the missing stiffness is not the surface
     gradient)."""
     out = tmp_path / "cf"
-    over = dict(BEAM_SHORT, formulation="updated", gradient="corrected/forces")
+    over = dict(BEAM_SHORT, formulation="updated", gradient="corrected/forces", root="held")
     cli.run("beam", out, 1, over, quiet=True)
     v = cli.default_vars(env.examples_dir() / "beam" / "in.beam")
     v.update(over)

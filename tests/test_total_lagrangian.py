@@ -280,7 +280,7 @@ run 1
 
 
 # the reduced beam: N = 5 through the thickness, 1.2 theory periods
-BEAM_SHORT = {"N": "5", "periods": "1.2", "nframes": "4"}
+BEAM_SHORT = {"N": "5", "periods": "1.2", "nframes": "4", "root": "held"}
 
 
 def beam_period_error(tmp_path, formulation):

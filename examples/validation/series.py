@@ -150,7 +150,7 @@ SERIES = {
     # updated-Lagrangian solver at 5, 10, 20 particles through the
     # thickness, 2 periods
     "beam": {
-        "runs": [({"N": n, "formulation": "updated"}, 1) for n in ("5", "10", "20")],
+        "runs": [({"N": n, "formulation": "updated", "root": "held"}, 1) for n in ("5", "10", "20")],
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
         "label": "MAGI-SPH, updated Lagrangian",
     },
@@ -158,7 +158,7 @@ SERIES = {
     # the solver's convergence without the tensile instability; drawn in
     # the beam panel
     "beam-linear": {
-        "runs": [("beam", {"N": n, "vtip": "0.005", "formulation": "updated"}, 1) for n in ("5", "10", "20")],
+        "runs": [("beam", {"N": n, "vtip": "0.005", "formulation": "updated", "root": "held"}, 1) for n in ("5", "10", "20")],
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
         "panel": "beam", "label": "MAGI-SPH, updated Lagrangian, tip speed 0.005",
     },
@@ -166,12 +166,12 @@ SERIES = {
     # default hourglass 10, viscosity on), and without viscosity (the
     # time-centred TL step keeps it bounded); drawn in the beam panel
     "beam-tl": {
-        "runs": [("beam", {"N": n, "formulation": "total hourglass 10"}, 1) for n in ("5", "10", "20")],
+        "runs": [("beam", {"N": n, "formulation": "total hourglass 10", "root": "held"}, 1) for n in ("5", "10", "20")],
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
         "panel": "beam", "label": "MAGI-SPH, total Lagrangian (hourglass 10)",
     },
     "beam-tl-inviscid": {
-        "runs": [("beam", {"N": n, "formulation": "total hourglass 10", "visc": "off"}, 1) for n in ("5", "10")],
+        "runs": [("beam", {"N": n, "formulation": "total hourglass 10", "visc": "off", "root": "held"}, 1) for n in ("5", "10")],
         "metric": "period_error", "reference": "Euler-Bernoulli first-mode period (plane strain)",
         "panel": "beam", "label": "MAGI-SPH, total Lagrangian (hourglass 10), viscosity off",
     },
@@ -203,7 +203,7 @@ SERIES = {
     # examples/beam/measure.py, which records the runs the energy guard
     # stops and reruns them with guard off); not drawn
     "beam-options": {
-        "runs": [("beam", dict(o, N="10", formulation="updated"), 1) for o in (
+        "runs": [("beam", dict(o, N="10", formulation="updated", root="held"), 1) for o in (
             {}, {"visc": "off"}, {"astress": "0.3 4"}, {"astress": "1.0 4"}, {"hfac": "2.0"},
             {"kernel": "wendland/c4"}, {"kernel": "wendland/c4", "hfac": "2.0"}, {"kernel": "quintic", "hfac": "1.2"},
             {"density": "continuity/volume"}, {"density": "summation"},

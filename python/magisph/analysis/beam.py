@@ -164,9 +164,15 @@ def fit_damped_sine(t, y, period_guess: float) -> dict:
 
 def peak_amplitudes(t, y) -> tuple[np.ndarray, np.ndarray]:
     """The largest |y| between successive zero crossings (half-cycle peaks);
-    the last, unfinished half cycle is left out."""
+    the last, unfinished half cycle is left out, and so is a "half cycle"
+    shorter than a quarter of the median one (the straight start's round-off
+    crossing zero at t ~ 0, whose peak of 1e-13 made the loss meaningless)."""
     t, y = np.asarray(t, float), np.asarray(y, float)
     edges = np.concatenate([[t[0]], zero_crossings(t, y)])
+    if edges.size > 2:
+        dur = np.diff(edges)
+        keep = np.concatenate([[True], dur > 0.25 * np.median(dur)])
+        edges = edges[keep]
     tp, ap = [], []
     for lo, hi in zip(edges[:-1], edges[1:]):
         sel = (t >= lo) & (t <= hi)
