@@ -143,7 +143,18 @@ class PairMagi : public Pair {
   class AtomVecMagi *avec;
   MagiPairRecords records;    // what the pair sums read and accumulate
   int comm_stage;    // what pack/unpack (forward/reverse) moves
-  enum { COMM_STATE, COMM_RHO, COMM_COUNT, COMM_GRAD, COMM_MATRIX, COMM_TL_REF, COMM_TL_SUM, COMM_TL_QF, COMM_TL_VH, COMM_TL_T };
+  enum {
+    COMM_STATE,
+    COMM_RHO,
+    COMM_COUNT,
+    COMM_GRAD,
+    COMM_MATRIX,
+    COMM_TL_REF,
+    COMM_TL_SUM,
+    COMM_TL_QF,
+    COMM_TL_VH,
+    COMM_TL_T
+  };
   // viscosity riemann: the gradients of v and P of every atom (grec::),
   // summed before the force loop (pair_magi_eval_riemann.cpp)
   double **rgrad = nullptr;

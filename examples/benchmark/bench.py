@@ -162,6 +162,12 @@ TERMS = [
     ("strength, formulation total hourglass 0", dict(strength=True, viscosity=True,
                                                      extra="formulation total hourglass 0")),
     ("strength, formulation total hourglass 10", dict(strength=True, viscosity=True, extra="formulation total")),
+    ("strength, total hourglass 10 hgform potential", dict(strength=True, viscosity=True,
+                                                           extra="formulation total hourglass 10 hgform potential")),
+    ("strength, total hourglass 10 fit quadratic", dict(strength=True, viscosity=True,
+                                                        extra="formulation total hourglass 10 fit quadratic")),
+    ("strength, total hourglass 10 hgform potential fit quadratic",
+     dict(strength=True, viscosity=True, extra="formulation total hourglass 10 hgform potential fit quadratic")),
 ]
 
 

@@ -225,6 +225,11 @@ SCENES = {
     "tension_tl": dict(TENSION, hfac=1.2, pair="formulation total"),
     "tension_tl_hg0": dict(TENSION, hfac=1.2, pair="formulation total hourglass 0"),
     "tension_tl_visc0": dict(TENSION, hfac=1.2, pair="viscosity off formulation total"),
+    # the TL options the beam chose (the quadratic fit, the hourglass
+    # potential), with and without viscosity
+    "tension_tlq": dict(TENSION, hfac=1.2, pair="formulation total hourglass 10 hgform potential fit quadratic"),
+    "tension_tlq_visc0": dict(TENSION, hfac=1.2,
+                              pair="viscosity off formulation total hourglass 10 hgform potential fit quadratic"),
     # 1-D spall (examples/spall/in.spall at dx 0.02 mm, 150 particles, the
     # failure floor pmin -1.2 GPa): the target fails at the spall plane;
     # px conserved, and no failed atom carries tension (p >= 0, S = 0)

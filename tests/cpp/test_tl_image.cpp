@@ -77,7 +77,8 @@ TEST(TLImage, GradientAndVectorMapsMatchThePointMap)
     for (int i = 0; i < 3; i++)
       EXPECT_NEAR(xb[i] - xa[i], Fp[3 * i] * D[0] + Fp[3 * i + 1] * D[1] + Fp[3 * i + 2] * D[2], 1e-14) << P;
     // J: a displacement dx of the real point moves its image by J dx
-    double X0[3] = {0.1, 0.2, 0.3}, x0[3] = {0.2, 0.1, 0.3}, X1[3] = {0.1, 0.2, 0.3}, x1[3] = {0.2 + 1e-3, 0.1 - 2e-3, 0.3 + 3e-3};
+    double X0[3] = {0.1, 0.2, 0.3}, x0[3] = {0.2, 0.1, 0.3};
+    double X1[3] = {0.1, 0.2, 0.3}, x1[3] = {0.2 + 1e-3, 0.1 - 2e-3, 0.3 + 3e-3};
     tl_image_point(mp, P, X0, x0);
     tl_image_point(mp, P, X1, x1);
     double dx[3] = {1e-3, -2e-3, 3e-3};
