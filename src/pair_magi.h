@@ -212,6 +212,8 @@ class PairMagi : public Pair {
   void total_image_sums(bool newton, bool step);
   void total_image_hourglass_tensor(bool newton);
   void total_image_forces(bool newton);
+  double tl_pair_dissipation(int a, int b, const double *Fb, const double *D, double R, double hij, const double *dx,
+                             const double *vij, double w, double *fp) const;
 
   // scheme staggered: the announced step, its group, the state of step n
   // of the owned atoms and the midpoint positions (pair_magi_stagger.cpp)

@@ -462,9 +462,7 @@ template <int NEWTON> void PairMagi::total_forces()
   const double *v0 = avec->v0, *rmass = atom->rmass;
   double *de = avec->de;
   const int nlocal = atom->nlocal;
-  const PairTerms &pt = set.terms;
   const bool visc = set.viscosity != 0, hg = set.hourglass > 0.0 && !hg_potential();
-  const double s2 = kernel.support() * kernel.support();
   const bool quad = tl_quadratic();
   const int nb = tlq_size(dimension);
   for (int ii = 0; ii < list->inum; ii++) {
@@ -489,30 +487,8 @@ template <int NEWTON> void PairMagi::total_forces()
       }
       const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
       const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      double heat = 0.0;    // m_i de_i + m_j de_j of the pair, half each
-      if (visc) {
-        // today's Pi term on the current geometry: f_i = -m_i m_j Pi grad_i W
-        const double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-        const double vdotr = vij[0] * dx[0] + vij[1] * dx[1] + vij[2] * dx[2];
-        if (r2 < s2 * hij * hij && vdotr < 0.0) {
-          const double pi = monaghan_pi(vdotr, r2, hij, 0.5 * (qi[TQ_C] + qj[TQ_C]), 0.5 * (qi[TQ_RHO] + qj[TQ_RHO]),
-                                        pt.alpha, pt.beta, pt.eps_visc);
-          const double c = -rmass[i] * rmass[j] * pi * kernel.grad_over_r(std::sqrt(r2), hij);
-          for (int k = 0; k < 3; k++) fp[k] += c * dx[k];
-          heat -= c * vdotr;    // = -f_visc . v_ij >= 0
-        }
-      }
-      if (hg) {
-        // TL.7: the modulus rho c^2 (bulk and shear) in place of Young's
-        const double ebar =
-            0.5 * (qi[TQ_RHO] * qi[TQ_C] * qi[TQ_C] + qj[TQ_RHO] * qj[TQ_C] * qj[TQ_C]);
-        const double coef = set.hourglass * v0[i] * v0[j] * kernel.w(R, hij) * ebar;
-        const double xab[3] = {-dx[0], -dx[1], -dx[2]};
-        double fh[3];
-        tl_hourglass_force(tlqf[i] + TQ_F, tlqf[j] + TQ_F, D, xab, coef, fh);
-        for (int k = 0; k < 3; k++) fp[k] += fh[k];
-        heat -= fh[0] * vij[0] + fh[1] * vij[1] + fh[2] * vij[2];    // TL.8
-      }
+      // m_i de_i + m_j de_j of the pair, half each
+      const double heat = (visc || hg) ? tl_pair_dissipation(i, j, qj + TQ_F, D, R, hij, dx, vij, 1.0, fp) : 0.0;
       for (int k = 0; k < 3; k++) f[i][k] += fp[k];
       de[i] += 0.5 * heat / rmass[i];
       if (upd_j) {
@@ -521,4 +497,43 @@ template <int NEWTON> void PairMagi::total_forces()
       }
     }
   }
+}
+
+/* ----------------------------------------------------------------------
+   the dissipative terms of a reference pair a-b at weight w (1 for a
+   pair, 1/2 for an image's view, b then the image's real atom and Fb the
+   image's F; dx = x_a - x_b', vij = v_a - v_b'): the Monaghan viscosity on
+   the current geometry, f_a = -w m_a m_b Pi grad_a W, and the projected
+   hourglass term TL.7, added to fp; returns their heat -f_a . vij >= 0
+   for the viscosity (TL.8 for the hourglass term)
+------------------------------------------------------------------------- */
+
+double PairMagi::tl_pair_dissipation(int a, int b, const double *Fb, const double *D, double R, double hij,
+                                     const double *dx, const double *vij, double w, double *fp) const
+{
+  const double *qa = tlqf[a], *qb = tlqf[b], *v0 = avec->v0, *rmass = atom->rmass;
+  const PairTerms &pt = set.terms;
+  double fd[3] = {0.0, 0.0, 0.0};
+  if (set.viscosity != 0) {
+    const double s = kernel.support() * hij;
+    const double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
+    const double vdotr = vij[0] * dx[0] + vij[1] * dx[1] + vij[2] * dx[2];
+    if (r2 < s * s && vdotr < 0.0) {
+      const double pi = monaghan_pi(vdotr, r2, hij, 0.5 * (qa[TQ_C] + qb[TQ_C]), 0.5 * (qa[TQ_RHO] + qb[TQ_RHO]),
+                                    pt.alpha, pt.beta, pt.eps_visc);
+      const double c = -w * rmass[a] * rmass[b] * pi * kernel.grad_over_r(std::sqrt(r2), hij);
+      for (int k = 0; k < 3; k++) fd[k] += c * dx[k];
+    }
+  }
+  if (set.hourglass > 0.0 && !hg_potential()) {
+    // TL.7: the modulus rho c^2 (bulk and shear) in place of Young's
+    const double ebar = 0.5 * (qa[TQ_RHO] * qa[TQ_C] * qa[TQ_C] + qb[TQ_RHO] * qb[TQ_C] * qb[TQ_C]);
+    const double coef = w * set.hourglass * v0[a] * v0[b] * kernel.w(R, hij) * ebar;
+    const double xab[3] = {-dx[0], -dx[1], -dx[2]};
+    double fh[3];
+    tl_hourglass_force(qa + TQ_F, Fb, D, xab, coef, fh);
+    for (int k = 0; k < 3; k++) fd[k] += fh[k];
+  }
+  for (int k = 0; k < 3; k++) fp[k] += fd[k];
+  return -(fd[0] * vij[0] + fd[1] * vij[1] + fd[2] * vij[2]);
 }

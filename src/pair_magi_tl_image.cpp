@@ -158,9 +158,7 @@ void PairMagi::total_image_forces(bool newton)
   const double *v0 = avec->v0, *rmass = atom->rmass;
   double *de = avec->de;
   const int nlocal = atom->nlocal;
-  const PairTerms &pt = set.terms;
   const bool visc = set.viscosity != 0, hg = set.hourglass > 0.0 && !hg_potential();
-  const double s2 = kernel.support() * kernel.support();
   const bool quad = tl_quadratic();
   const int nb = tlq_size(dimension);
   for_each_image([&](int o, int s, int P) {
@@ -171,17 +169,13 @@ void PairMagi::total_image_forces(bool newton)
     double Xs[3], xs[3], D[3], R, hij;
     if (!image_pair(o, s, P, Xs, xs, D, R, hij)) return;
     const double *qo = tlqf[o], *qs = tlqf[s];
-    double fp[3], fpair[3] = {0.0, 0.0, 0.0};
+    double fp[3];
     if (quad) {
       // o's share of TLQ.2: V_o V_s W R_o P(D_os')
       double Pb[TLQ_NB];
       tlq_basis(D, dimension, Pb);
-      const double vvw = v0[o] * v0[s] * kernel.w(R, hij);
-      for (int i = 0; i < 3; i++) {
-        double sum = 0.0;
-        for (int k = 0; k < nb; k++) sum += qo[TQ_Q + i * nb + k] * Pb[k];
-        fp[i] = vvw * sum;
-      }
+      const double zero[3 * TLQ_NB] = {};
+      tlq_pair_force(qo + TQ_Q, zero, Pb, Pb, nb, v0[o] * v0[s] * kernel.w(R, hij), fp);
     } else {
       // o's share of TL.5: V_o V_s Q_o g_os'
       const double fw = kernel.grad_over_r(R, hij);
@@ -193,30 +187,15 @@ void PairMagi::total_image_forces(bool newton)
     tl_image_vector(mirror, P, vs);
     const double dx[3] = {x[o][0] - xs[0], x[o][1] - xs[1], x[o][2] - xs[2]};
     const double vij[3] = {v[o][0] - vs[0], v[o][1] - vs[1], v[o][2] - vs[2]};
+    // the dissipative terms of the view at half weight, their heat half to
+    // each real atom
     double heat = 0.0;
-    if (visc) {
-      const double r2 = dx[0] * dx[0] + dx[1] * dx[1] + dx[2] * dx[2];
-      const double vdotr = vij[0] * dx[0] + vij[1] * dx[1] + vij[2] * dx[2];
-      if (r2 < s2 * hij * hij && vdotr < 0.0) {
-        const double pi = monaghan_pi(vdotr, r2, hij, 0.5 * (qo[TQ_C] + qs[TQ_C]), 0.5 * (qo[TQ_RHO] + qs[TQ_RHO]),
-                                      pt.alpha, pt.beta, pt.eps_visc);
-        const double c = -0.5 * rmass[o] * rmass[s] * pi * kernel.grad_over_r(std::sqrt(r2), hij);
-        for (int k = 0; k < 3; k++) fpair[k] += c * dx[k];
-      }
-    }
-    if (hg) {
-      const double ebar = 0.5 * (qo[TQ_RHO] * qo[TQ_C] * qo[TQ_C] + qs[TQ_RHO] * qs[TQ_C] * qs[TQ_C]);
-      const double coef = 0.5 * set.hourglass * v0[o] * v0[s] * kernel.w(R, hij) * ebar;
-      double Fs[9], fh[3];
+    if (visc || hg) {
+      double Fs[9];
       for (int k = 0; k < 9; k++) Fs[k] = qs[TQ_F + k];
       tl_image_gradient(mirror, P, Fs);
-      const double xab[3] = {-dx[0], -dx[1], -dx[2]};
-      tl_hourglass_force(qo + TQ_F, Fs, D, xab, coef, fh);
-      for (int k = 0; k < 3; k++) fpair[k] += fh[k];
+      heat = tl_pair_dissipation(o, s, Fs, D, R, hij, dx, vij, 0.5, fp);
     }
-    // the pair terms' heat: -f . (v_o - v_s'), half to each real atom
-    heat -= fpair[0] * vij[0] + fpair[1] * vij[1] + fpair[2] * vij[2];
-    for (int k = 0; k < 3; k++) fp[k] += fpair[k];
     // the force on the image, -fp, reaches s as J (-fp)
     double fs[3] = {-fp[0], -fp[1], -fp[2]};
     tl_image_vector(mirror, P, fs);

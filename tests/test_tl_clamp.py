@@ -23,7 +23,7 @@ import pytest
 from conftest import continuation_runs, lammps_error, serial_and_two_ranks
 from magisph import cli, env, io
 from magisph.analysis import beam, tl_modal
-from test_total_lagrangian import BLOCK, VIBRATE, block, owned
+from test_total_lagrangian import BLOCK, VIBRATE, assert_one_evaluation_balance, block, owned
 
 
 def test_quadratic_fit_velocity_gradient_exact_for_a_quadratic_motion(lmp):
@@ -67,22 +67,7 @@ def test_energy_identity_with_clamp_and_slip_images(lmp, hgform):
     potential's rate are booked); the images push (sum f is the walls'
     force, not zero)."""
     block(lmp, visc="0.5 1.0 0.1", hg=f"hourglass 10 hgform {hgform} fit quadratic")
-    lmp.commands_string("""
-fix walls all magi/mirror xlo 0.0 clamp ylo 0.0
-fix step all magi/leapfrog cfl 0.3 account no
-run 0
-displace_atoms all random 0.12 0.12 0.0 4821 units box
-velocity all create 0.01 881 dist gaussian
-velocity all set NULL NULL 0.0
-magi/set group all rho 1.02 sxx 0.003 sxy -0.002 syy 0.001
-run 0
-""")
-    f, v, m, de = owned(lmp, "f"), owned(lmp, "v"), owned(lmp, "rmass"), owned(lmp, "de")
-    fv = np.sum(f * v, axis=1)
-    scale = np.abs(fv).sum()
-    assert scale > 1e-6
-    assert abs(fv.sum() + np.sum(m * de)) < 1e-13 * scale
-    assert np.abs(f.sum(axis=0)).max() > 1e-3 * np.abs(f).sum()
+    assert_one_evaluation_balance(lmp, walls="fix walls all magi/mirror xlo 0.0 clamp ylo 0.0")
 
 
 @pytest.mark.parametrize("fit,hgform", [("linear", "projected"), ("quadratic", "potential")])

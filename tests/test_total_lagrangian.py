@@ -160,11 +160,12 @@ def test_inviscid_block_energy_stays_bounded_over_many_periods():
     assert c.max() < 2e-2 and d.max() < 0.2 * c.max(), (c, d)      # measured 1.0e-2, ratio 0.13
 
 
-def assert_one_evaluation_balance(lmp):
+def assert_one_evaluation_balance(lmp, walls=""):
     """On the block already set up in lmp: displace it at random, stress and
-    move it, evaluate once; sum f.v + sum m de = 0 and sum f = 0 to
-    round-off."""
-    lmp.commands_string("""
+    move it, evaluate once; sum f.v + sum m de = 0 to round-off, and sum f
+    = 0 to round-off, or, with walls (fix magi/mirror planes), the walls'
+    force (not zero)."""
+    lmp.commands_string(walls + """
 fix step all magi/leapfrog cfl 0.3 account no
 run 0
 displace_atoms all random 0.12 0.12 0.0 4821 units box
@@ -178,7 +179,10 @@ run 0
     scale = np.abs(fv).sum()
     assert scale > 1e-6
     assert abs(fv.sum() + np.sum(m * de)) < 1e-13 * scale
-    assert np.abs(f.sum(axis=0)).max() < 1e-14 * np.abs(f).sum()
+    if walls:
+        assert np.abs(f.sum(axis=0)).max() > 1e-3 * np.abs(f).sum()
+    else:
+        assert np.abs(f.sum(axis=0)).max() < 1e-14 * np.abs(f).sum()
 
 
 def test_energy_identity_in_one_evaluation(lmp):

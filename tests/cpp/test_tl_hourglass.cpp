@@ -4,6 +4,8 @@
 #include "physics/tl_hourglass.h"
 #include "physics/tl_quadratic.h"
 
+#include "jittered_lattice.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -27,13 +29,9 @@ struct Cloud {
 
 Cloud make_cloud(int dim, int n, unsigned seed)
 {
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> u(-0.2, 0.2);
   Cloud c;
   c.dim = dim;
-  for (int i = 0; i < n; i++)
-    for (int j = 0; j < n; j++)
-      for (int k = 0; k < (dim == 3 ? n : 1); k++) c.X.push_back({i + u(gen), j + u(gen), dim == 3 ? k + u(gen) : 0.0});
+  c.X = magi_test::jittered_lattice(dim, n, seed);
   const Kernel kern(KernelType::CUBIC, dim);
   const int na = static_cast<int>(c.X.size()), nb = tlq_size(dim);
   std::vector<std::array<double, TLQ_MSYM>> M(na);

@@ -3,6 +3,8 @@
 #include "physics/tl_quadratic.h"
 #include "physics/total_lagrangian.h"
 
+#include "jittered_lattice.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -16,18 +18,7 @@ namespace {
 
 using Vec = std::array<double, 3>;
 
-// a disordered square (dim 2) or cube (dim 3) lattice of spacing 1, jittered
-// by up to 0.2; point 0 is a corner
-std::vector<Vec> cloud(int dim, int n, unsigned seed)
-{
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> u(-0.2, 0.2);
-  std::vector<Vec> X;
-  for (int i = 0; i < n; i++)
-    for (int j = 0; j < n; j++)
-      for (int k = 0; k < (dim == 3 ? n : 1); k++) X.push_back({i + u(gen), j + u(gen), dim == 3 ? k + u(gen) : 0.0});
-  return X;
-}
+using magi_test::jittered_lattice;
 
 // x = c + A X + (1/2) H_i : X X, H_i symmetric per component i
 struct Quadratic {
@@ -97,7 +88,7 @@ TEST(TLQuadratic, GradientOfAQuadraticFieldIsExactAtFreeSurfaces)
 {
   for (int dim : {2, 3}) {
     const Kernel kern(KernelType::CUBIC, dim);
-    const auto X = cloud(dim, dim == 2 ? 7 : 5, 11);
+    const auto X = jittered_lattice(dim, dim == 2 ? 7 : 5, 11);
     const Quadratic q = random_quadratic(5);
     std::vector<Vec> x;
     for (const auto &Xa : X) x.push_back(q.at(Xa, dim));
@@ -140,7 +131,7 @@ TEST(TLQuadratic, ForcesAreTheFitEnergysDerivative)
   for (int dim : {2, 3}) {
     const Kernel kern(KernelType::CUBIC, dim);
     const double h = 1.5;
-    const auto X = cloud(dim, dim == 2 ? 6 : 4, 3);
+    const auto X = jittered_lattice(dim, dim == 2 ? 6 : 4, 3);
     const int n = static_cast<int>(X.size()), nb = tlq_size(dim);
     std::mt19937 gen(7);
     std::uniform_real_distribution<double> u(-1.0, 1.0);

@@ -2,6 +2,8 @@
 #include "physics/kernel.h"
 #include "physics/total_lagrangian.h"
 
+#include "jittered_lattice.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -15,19 +17,7 @@ namespace {
 
 using Vec = std::array<double, 3>;
 
-// a disordered square (dim 2) or cube (dim 3) lattice, spacing 1, each
-// point jittered by up to 0.2; point 0 sits at a corner (a free surface)
-std::vector<Vec> cloud(int dim, int n, unsigned seed)
-{
-  std::mt19937 gen(seed);
-  std::uniform_real_distribution<double> u(-0.2, 0.2);
-  std::vector<Vec> X;
-  for (int i = 0; i < n; i++)
-    for (int j = 0; j < n; j++)
-      for (int k = 0; k < (dim == 3 ? n : 1); k++)
-        X.push_back({i + u(gen), j + u(gen), dim == 3 ? k + u(gen) : 0.0});
-  return X;
-}
+using magi_test::jittered_lattice;
 
 Vec affine(const double *A, const Vec &c, const Vec &X)
 {
@@ -68,7 +58,7 @@ TEST(TotalLagrangian, AffineMapExactInDisorderedCloud)
 {
   for (int dim : {2, 3}) {
     const Kernel kern(KernelType::CUBIC, dim);
-    const auto X = cloud(dim, dim == 3 ? 5 : 8, 7);
+    const auto X = jittered_lattice(dim, dim == 3 ? 5 : 8, 7);
     const double Fm[9] = {1.2, 0.3, dim == 3 ? -0.1 : 0.0, -0.2, 0.9, dim == 3 ? 0.15 : 0.0,
                           dim == 3 ? 0.05 : 0.0, dim == 3 ? 0.1 : 0.0, dim == 3 ? 1.1 : 1.0};
     const double G[9] = {0.5, -1.0, dim == 3 ? 0.2 : 0.0, 0.7, 0.25, dim == 3 ? -0.3 : 0.0,

@@ -11,8 +11,10 @@ itself: triquadratic (biquadratic in 2-D) Lagrange elements on a uniform
 box mesh, consistent mass, the lowest eigenvalue of K phi = omega^2 M phi
 by shift-invert. All elements are equal boxes, so one element matrix
 serves the whole mesh. Its eigenvalue converges as the element size to
-the fourth power (checked in tests/test_beam_fe.py); `omega_extrapolated`
-takes two meshes and removes that term.
+the fourth power where the field is smooth (the free-free beam), here at
+about 1.4 (2-D) and 1.6 (3-D): the clamp's corners are singular
+(tests/test_beam_fe.py); `omega_extrapolated`
+measures the power on three meshes and removes the leading term.
 
 No LAMMPS dependency: numpy and scipy only.
 """
@@ -80,10 +82,11 @@ def element_matrices(size: tuple[float, ...], lam: float, mu: float, rho: float)
 
 
 def beam_omegas(L: float, T: float, K: float, G: float, rho: float, dim: int = 2, nx: int = 40, ny: int = 4,
-                modes: int = 1) -> np.ndarray:
+                modes: int = 1, clamped: bool = True) -> np.ndarray:
     """The lowest `modes` angular frequencies of the clamped-free block
     (clamp: all displacement components zero at x = 0), on nx elements
-    along the length and ny across each transverse side."""
+    along the length and ny across each transverse side; clamped False:
+    the free block, its rigid-body modes (3 in 2-D, 6 in 3-D) left out."""
     from scipy.sparse import coo_matrix, identity, kron
     from scipy.sparse.linalg import eigsh
 
@@ -109,6 +112,10 @@ def beam_omegas(L: float, T: float, K: float, G: float, rho: float, dim: int = 2
                         (np.repeat(conn, conn.shape[1], axis=1).ravel(), np.tile(conn, (1, conn.shape[1])).ravel())),
                        shape=(nnode, nnode)).tocsc()
     mg = kron(mscal, identity(dim), format="csc")
+    if not clamped:
+        rigid = 3 if dim == 2 else 6
+        vals = eigsh(kg, k=modes + rigid, M=mg, sigma=-1e-6, which="LM", return_eigenvectors=False)
+        return np.sqrt(np.sort(vals)[rigid:])
     ix = np.arange(nnode) % nodes_per[0]                       # node's index along x
     free = np.nonzero(np.repeat(ix > 0, dim))[0]
     kf, mf = kg[free][:, free], mg[free][:, free]

@@ -21,7 +21,9 @@ least-squares fit, the forces its energy's derivative, K = G^T (V C) G);
 `root` "held" (the clamp a block of particles at rest, as in.beam's root
 held) or "mirror" (fix magi/mirror clamp: the images of the particles near
 x = 0 carry the negated displacement; their forces reach the real
-particles as the solver's one-sided views do, src/pair_magi_tl_image.cpp).
+particles as the solver's one-sided views do, src/pair_magi_tl_image.cpp);
+`hgform` "projected" (TL.7) or "potential" (src/physics/tl_hourglass.h,
+the symmetric K of its energy).
 """
 
 from __future__ import annotations
@@ -62,7 +64,6 @@ def operators(X: np.ndarray, vol: float, h: float, dim: int):
     """The reference pairs and the corrected-gradient operator: returns
     (pairs a<b, D = X_b - X_a, W, L0 per atom, G: sparse (n d d, n d) with
     grad u_a (row major, i-th component along j) = G u)."""
-    from scipy.sparse import coo_matrix
     from scipy.spatial import cKDTree
 
     n = len(X)
@@ -81,17 +82,24 @@ def operators(X: np.ndarray, vol: float, h: float, dim: int):
     a = np.concatenate([pr[:, 0], pr[:, 1]])
     b = np.concatenate([pr[:, 1], pr[:, 0]])
     g = np.concatenate([-D * fw[:, None], D * fw[:, None]])
-    c = np.einsum("pjk,pk->pj", L0[a], g)             # L0_a g_ab (L0 symmetric)
+    c = vol * np.einsum("pjk,pk->pj", L0[a], g)       # V_b L0_a g_ab (L0 symmetric)
+    return pr, D, W, L0, (a, b, g), _gradient_operator(a, b, c, n, dim)
+
+
+def _gradient_operator(a: np.ndarray, b: np.ndarray, c: np.ndarray, n: int, dim: int):
+    """grad u_a = sum_b (u_b - u_a) (x) c_ab over the directed pairs a -> b,
+    as a sparse (n d d, n d) matrix (row major: component i along j)."""
+    from scipy.sparse import coo_matrix
+
     rows, cols, vals = [], [], []
     for i in range(dim):
         for j in range(dim):
             r = a * dim * dim + i * dim + j
             rows += [r, r]
             cols += [b * dim + i, a * dim + i]
-            vals += [vol * c[:, j], -vol * c[:, j]]
-    G = coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                   shape=(n * dim * dim, n * dim)).tocsr()
-    return pr, D, W, L0, (a, b, g), G
+            vals += [c[:, j], -c[:, j]]
+    return coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
+                      shape=(n * dim * dim, n * dim)).tocsr()
 
 
 def quadratic_gradient(X: np.ndarray, pr: np.ndarray, D: np.ndarray, W: np.ndarray, vol: float, dim: int):
@@ -99,8 +107,6 @@ def quadratic_gradient(X: np.ndarray, pr: np.ndarray, D: np.ndarray, W: np.ndarr
     weighted least squares fit of u_b - u_a = A (X_b - X_a) + B : (X_b -
     X_a)^2 / 2 over its reference pairs (weights V W); grad u_a = A. The
     operator's shape is that of `operators`' G."""
-    from scipy.sparse import coo_matrix
-
     n = len(X)
     quad = list(itertools.combinations_with_replacement(range(dim), 2))
 
@@ -117,15 +123,7 @@ def quadratic_gradient(X: np.ndarray, pr: np.ndarray, D: np.ndarray, W: np.ndarr
     np.add.at(Mq, a, w[:, None, None] * P[:, :, None] * P[:, None, :])
     Minv = np.linalg.inv(Mq)
     c = np.einsum("pjk,pk->pj", Minv[a][:, :dim, :], P) * w[:, None]   # (p, dim): weight of u_b - u_a
-    rows, cols, vals = [], [], []
-    for i in range(dim):
-        for j in range(dim):
-            r = a * dim * dim + i * dim + j
-            rows += [r, r]
-            cols += [b * dim + i, a * dim + i]
-            vals += [c[:, j], -c[:, j]]
-    return coo_matrix((np.concatenate(vals), (np.concatenate(rows), np.concatenate(cols))),
-                      shape=(n * dim * dim, n * dim)).tocsr()
+    return _gradient_operator(a, b, c, n, dim)
 
 
 def _elastic_matrix(dim: int, K: float, G: float) -> np.ndarray:
