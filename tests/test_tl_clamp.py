@@ -23,7 +23,7 @@ import pytest
 from conftest import continuation_runs, lammps_error, serial_and_two_ranks
 from magisph import cli, env, io
 from magisph.analysis import beam, tl_modal
-from test_total_lagrangian import BLOCK, VIBRATE, assert_one_evaluation_balance, block, owned
+from test_total_lagrangian import BLOCK, VIBRATE, assert_one_evaluation_balance, block, by_site, owned
 
 
 def test_quadratic_fit_velocity_gradient_exact_for_a_quadratic_motion(lmp):
@@ -121,10 +121,6 @@ compute r all property/atom x0x x0y
 run 300
 write_dump all custom final.dump c_r[1] c_r[2] x y vx vy modify format float %.17g
 """
-
-    def by_site(path):
-        a = np.loadtxt(path, skiprows=9)
-        return a[np.lexsort((a[:, 1], a[:, 0]))]
 
     one, two, _ = serial_and_two_ranks(script, tmp_path, "final.dump", by_site)
     assert np.array_equal(one[:, :2], two[:, :2])

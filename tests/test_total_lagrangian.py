@@ -216,6 +216,13 @@ def test_continuation_exact(lmp, tmp_path):
     assert (np.abs(restarted - ref) / scale).max() < 1e-12
 
 
+def by_site(path):
+    """A dump's rows by reference site (its first two columns X0x, X0y):
+    the atom IDs of create_atoms depend on the ranks."""
+    a = np.loadtxt(path, skiprows=9)
+    return a[np.lexsort((a[:, 1], a[:, 0]))]
+
+
 def test_two_ranks_agree_with_one(tmp_path):
     """Serial and 2 MPI ranks (the reference pairs across the cut, their
     ghosts' X0, V0, Q and F by communication) agree to round-off."""
@@ -225,11 +232,6 @@ compute r all property/atom x0x x0y
 run 400
 write_dump all custom final.dump c_r[1] c_r[2] x y vx vy modify format float %.17g
 """
-    def by_site(path):
-        # by reference site (the atom IDs of create_atoms depend on the ranks)
-        a = np.loadtxt(path, skiprows=9)
-        return a[np.lexsort((a[:, 1], a[:, 0]))]
-
     one, two, _ = serial_and_two_ranks(script.replace("boundary s s p", "boundary s s p\nprocessors * 1 1"),
                                        tmp_path, "final.dump", by_site)
     out = {1: one, 2: two}
