@@ -183,13 +183,13 @@ SERIES = {
         "runs": [("beam", {"N": n, "root": "mirror", "formulation": "total hourglass 10 hgform potential fit quadratic"}, 1)
                  for n in ("5", "10", "20")],
         "metric": "period_error_elastic", "reference": "2-D plane-strain elastic first-mode period (finite elements)",
-        "panel": "beam", "label": "MAGI-SPH, TL quadratic fit, clamp plane, hourglass potential (vs 2-D elasticity)",
+        "panel": "beam", "label": "TL, quadratic fit, clamp plane, hg potential (vs elasticity)",
     },
     "beam-tl-clamp-inviscid": {
         "runs": [("beam", {"N": n, "root": "mirror", "formulation": "total hourglass 10 hgform potential fit quadratic", "visc": "off"}, 1)
                  for n in ("5", "10")],
         "metric": "period_error_elastic", "reference": "2-D plane-strain elastic first-mode period (finite elements)",
-        "panel": "beam", "label": "the same, viscosity off (vs 2-D elasticity)",
+        "panel": "beam", "label": "the same, viscosity off (vs elasticity)",
     },
     # the 3-D cantilever (examples/beam/in.beam3d, 1 period) with the same
     # options, against the 3-D elastic solution

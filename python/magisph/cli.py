@@ -72,7 +72,7 @@ CASES = {
     "spall": {"folder": "spall", "analysis": "spall", "resolution": "dx",
               "about": "1-D spall, Al on Al at 0.4 km/s: the pull-back and the spall strength"},
     "beam": {"folder": "beam", "analysis": "beam", "resolution": "N",
-             "about": "clamped elastic beam in bending (2-D): period vs Euler-Bernoulli, pairing"},
+             "about": "clamped elastic beam in bending (2-D): period vs elasticity and Euler-Bernoulli, pairing"},
     "beam3d": {"folder": "beam", "analysis": "beam", "options": {"dim": 3}, "resolution": "N",
                "about": "clamped elastic cantilever in bending (3-D, square section)"},
 }

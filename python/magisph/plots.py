@@ -410,7 +410,7 @@ ACCURACY_PANELS = {
     "taylor": "Taylor: L/L0 and D/D0 vs experiment",
     "hvi": "HVI: free surface vs isentrope",
     "hvi-steinberg": "HVI, Steinberg gammas: free surface",
-    "beam": "Beam in bending: period vs Euler-Bernoulli",
+    "beam": "Beam in bending: period vs EB (or elasticity)",
     "spall": "1-D spall: strength from pull-back vs input",
 }
 
@@ -478,7 +478,9 @@ def accuracy_cost_figure(series: list[dict], spec: dict, png, machine: str = "2-
             axis.set_major_formatter(ticker.FuncFormatter(lambda v, _: f"{v:g}"))
             axis.set_minor_formatter(ticker.NullFormatter())
         ax.tick_params(labelsize=7)
-        ax.legend(fontsize=6.5, loc="best")
+        # a panel with many variants: a smaller legend that stays inside
+        many = len(ax.get_legend_handles_labels()[0]) > 4
+        ax.legend(fontsize=5.0 if many else 6.5, loc="upper right" if many else "best", framealpha=0.85)
     for ax in axes[:, 0]:
         ax.set_ylabel("relative error (-)", fontsize=8)
     for ax in axes.flat[max(0, len(series) - ncol):len(series)]:
