@@ -46,6 +46,13 @@ bool PairMagi::image_pair(int o, int s, int P, double *Xs, double *xs, double *D
   double **x0 = avec->x0, **x = atom->x;
   const double *h = avec->h;
   for (int k = 0; k < 3; k++) Xs[k] = x0[s][k], xs[k] = x[s][k];
+  if (periodic_ref) {
+    // a ghost's x is its periodic copy's, its X0 the atom's: the clamp's
+    // map needs both of one copy (X = x - u, u by the minimum image)
+    double u[3] = {x[s][0] - x0[s][0], x[s][1] - x0[s][1], x[s][2] - x0[s][2]};
+    domain->minimum_image(u);
+    for (int k = 0; k < 3; k++) Xs[k] = x[s][k] - u[k];
+  }
   tl_image_point(mirror, P, Xs, xs);
   for (int k = 0; k < 3; k++) D[k] = Xs[k] - x0[o][k];
   if (periodic_ref) domain->minimum_image(D);

@@ -129,6 +129,34 @@ write_dump all custom final.dump c_r[1] c_r[2] x y vx vy modify format float %.1
     assert np.abs(one[:, 4:]).max() > 1e-3
 
 
+def test_clamped_strip_periodic_along_the_plane_stays_uniform(lmp):
+    """A strip periodic in y on a clamp plane at x = 0, moving in a mode
+    that does not depend on y: after 300 steps every row of atoms has the
+    same displacement to round-off. The images of periodic ghosts need the
+    reference of their own periodic copy (before, the strip inverted:
+    det F < 0)."""
+    lmp.commands_string(BLOCK.format(nx=10, ny=6, h=1.3, visc="0.5 1.0 0.1",
+                                     hg="hourglass 10 hgform potential fit quadratic", c0=1.0,
+                                     strength="strength elastic shear 0.5", skin=0.4)
+                        .replace("boundary s s p", "boundary s p p"))
+    lmp.commands_string("""
+fix walls all magi/mirror xlo 0.0 clamp
+variable vx atom 0.01*sin(PI*x/20.0)
+variable vy atom 0.02*sin(PI*x/20.0)
+velocity all set v_vx v_vy 0.0 units box
+fix step all magi/leapfrog cfl 0.3 account no
+run 300
+""")
+    x0, x = owned(lmp, "x0"), owned(lmp, "x")
+    u = x - x0
+    u[:, 1] -= np.round(u[:, 1] / 6.0) * 6.0          # the periodic wrap in y
+    cols = {}
+    for xi, ui in zip(x0[:, 0], u):
+        cols.setdefault(round(xi, 6), []).append(ui)
+    assert max(np.ptp(np.array(c), axis=0).max() for c in cols.values()) < 1e-12
+    assert np.abs(u).max() > 0.05
+
+
 def test_continuation_exact_on_a_clamp(lmp, tmp_path):
     """run N + run N = run 2N, and read_restart then run N (the fit and
     the hourglass form in the pair's settings, the plane from the input's

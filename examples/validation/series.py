@@ -199,6 +199,12 @@ SERIES = {
         "metric": "period_error_elastic", "reference": "3-D elastic first-mode period (finite elements)",
         "plot": False,
     },
+    "beam3d-tl-clamp-inviscid": {
+        "runs": [("beam3d", {"N": n, "root": "mirror", "formulation": "total hourglass 10 hgform potential fit quadratic",
+                             "visc": "off"}, 1) for n in ("3", "5")],
+        "metric": "period_error_elastic", "reference": "3-D elastic first-mode period (finite elements)",
+        "plot": False,
+    },
     # every current solver option on the same beam at N 10 (run by
     # examples/beam/measure.py, which records the runs the energy guard
     # stops and reruns them with guard off); not drawn
