@@ -1,12 +1,33 @@
 // A particle state drawn at random for the pair-term tests
 // (test_sph_pair.cpp, test_conduction.cpp, test_riemann_pair.cpp): one
-// generator, the draws each test asks for, in one fixed order.
+// generator, the draws each test asks for, in one fixed order; and the
+// pair constants those tests share.
 #ifndef MAGI_TESTS_RANDOM_PARTICLE_H
 #define MAGI_TESTS_RANDOM_PARTICLE_H
+
+#include "physics/sph_pair.h"
 
 #include <random>
 
 namespace magi_test {
+
+// the pair constants of the pair-term tests: viscosity alpha 0.75, beta
+// 1.5, eps 0.1, wall heating g1 0.5, g2 1, eps 0.1, artificial stress
+// astress_eps with n 4
+inline magi::PairTerms test_terms(const magi::Kernel &k, double astress_eps = 0.0)
+{
+  magi::PairTerms t;
+  t.kernel = &k;
+  t.alpha = 0.75;
+  t.beta = 1.5;
+  t.eps_visc = 0.1;
+  t.g1 = 0.5;
+  t.g2 = 1.0;
+  t.eps_heat = 0.1;
+  t.astress_eps = astress_eps;
+  t.astress_n = 4;
+  return t;
+}
 
 struct Particle {
   double x[3], v[3], m, rho, p, c, e, h, divv, s[6], d[6], gp[3];

@@ -30,16 +30,7 @@ Particle random_particle(std::mt19937 &gen, double h)
 
 PairTerms terms(const CubicSpline &k, double wp, double wv)
 {
-  PairTerms t;
-  t.kernel = &k;
-  t.alpha = 0.75;
-  t.beta = 1.5;
-  t.eps_visc = 0.1;
-  t.g1 = 0.5;
-  t.g2 = 1.0;
-  t.eps_heat = 0.1;
-  t.astress_eps = 0.0;
-  t.astress_n = 4;
+  PairTerms t = magi_test::test_terms(k);
   t.cond_alpha = 0.8;
   t.cond_wp = wp;
   t.cond_wv = wv;

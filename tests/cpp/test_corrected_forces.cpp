@@ -23,20 +23,7 @@ namespace {
 
 using magi_test::Particle;
 
-PairTerms terms(const CubicSpline &k)
-{
-  PairTerms t;
-  t.kernel = &k;
-  t.alpha = 0.75;
-  t.beta = 1.5;
-  t.eps_visc = 0.1;
-  t.g1 = 0.5;
-  t.g2 = 1.0;
-  t.eps_heat = 0.1;
-  t.astress_eps = 0.0;
-  t.astress_n = 4;
-  return t;
-}
+PairTerms terms(const CubicSpline &k) { return magi_test::test_terms(k); }
 
 // a random symmetric positive M^-1 near I (xx yy zz xy xz yz)
 void random_minv(std::mt19937 &gen, double *m)

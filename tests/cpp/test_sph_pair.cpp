@@ -39,20 +39,7 @@ Records records(const PairTerms &t, const Particle &q)
   return r;
 }
 
-PairTerms terms(const CubicSpline &k)
-{
-  PairTerms t;
-  t.kernel = &k;
-  t.alpha = 0.75;
-  t.beta = 1.5;
-  t.eps_visc = 0.1;
-  t.g1 = 0.5;
-  t.g2 = 1.0;
-  t.eps_heat = 0.1;
-  t.astress_eps = 0.3;
-  t.astress_n = 4;
-  return t;
-}
+PairTerms terms(const CubicSpline &k) { return magi_test::test_terms(k, 0.3); }
 
 // every term on: viscosity, heat, strength with the artificial stress
 template <int DENS> void interact(const PairTerms &t, const Records &a, const Records &b, double *ca, double *cb)
