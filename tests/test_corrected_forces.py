@@ -20,7 +20,7 @@ import pytest
 from conftest import lammps_error, serial_and_two_ranks
 from magisph import cli, env, io
 from magisph.analysis import beam
-from test_total_lagrangian import BEAM_SHORT, BLOCK, VIBRATE, assert_one_evaluation_balance, owned
+from test_total_lagrangian import BEAM_SHORT, BLOCK, VIBRATE, assert_one_evaluation_balance, energy_drift, owned
 
 
 def block(lmp, nx=8, ny=6, visc="off", extra="", strength="strength elastic shear 0.5"):
@@ -62,32 +62,13 @@ def test_velocity_gradient_exact_at_free_surfaces():
     assert velocity_gradient_error("plain") > 0.1
 
 
-def energy_drift(cfl):
-    inst = env.lammps_instance()
-    try:
-        block(inst)
-        inst.commands_string(VIBRATE.format(cfl=cfl))
-        inst.command("run 0")
-        e0 = inst.extract_compute("g", 0, 1)[2]
-        p0 = [inst.extract_compute("g", 0, 1)[k] for k in (3, 4)]
-        es, ps = [], []
-        for _ in range(3):
-            inst.command("magi/run $(time+2.0)")
-            es.append(inst.extract_compute("g", 0, 1)[2])
-            ps.append([inst.extract_compute("g", 0, 1)[k] for k in (3, 4)])
-        ke0 = 0.5 * 48 * 0.01**2
-        return np.abs(np.array(es) - e0).max() / ke0, np.abs(np.array(ps) - p0).max()
-    finally:
-        inst.close()
-
-
 def test_vibrating_block_energy_second_order_and_momentum():
     """Viscosity off, the free block of test_total_lagrangian.py in the
     updated-Lagrangian form: over 6 time units the energy error falls at
     least as dt^2 (cfl 0.3 -> 0.15: a quarter or less) and the momentum
     stays at round-off."""
-    d1, p1 = energy_drift(0.3)
-    d2, p2 = energy_drift(0.15)
+    d1, p1, _ = energy_drift(0.3, setup=block)
+    d2, p2, _ = energy_drift(0.15, setup=block)
     assert d1 < 2e-2, d1
     assert d1 / d2 > 3.5, (d1, d2)
     assert max(p1, p2) < 1e-15

@@ -92,10 +92,16 @@ fix step all magi/leapfrog cfl {cfl} account no
 """
 
 
-def energy_drift(cfl, hg=""):
+def energy_drift(cfl, hg="", setup=None):
+    """The vibrating free block (the TL block with hg, or setup(inst)) to t
+    = 2, 4, 6: the largest |E - E0| / KE0, the largest momentum change,
+    and E0."""
     inst = env.lammps_instance()
     try:
-        block(inst, hg=hg)
+        if setup:
+            setup(inst)
+        else:
+            block(inst, hg=hg)
         inst.commands_string(VIBRATE.format(cfl=cfl))
         inst.command("run 0")
         e0 = inst.extract_compute("g", 0, 1)[2]
