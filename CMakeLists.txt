@@ -45,8 +45,11 @@ target_include_directories(magiplugin PRIVATE ${PROJECT_SOURCE_DIR}/src)
 # nothing outside replaces the plugin's functions, so calls between them
 # need not go through the PLT and small ones inline (the pair loop's mirror
 # test; about 3 % of an HVI step)
+# No fused multiply-adds (-ffp-contract=off; GCC's C++ default is 'fast'
+# even with -std=c++17): the block loops' AVX2 and AVX-512 copies
+# (simd_level.h) and MAGISPH_NATIVE then give the plain x86-64 build's bits.
 target_compile_options(magiplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -fno-math-errno -funroll-loops
-  -fno-semantic-interposition)
+  -fno-semantic-interposition -ffp-contract=off)
 # The pair loop's block form (src/pair_magi_block.h, physics/sph_pair_block.h;
 # the summation density's, pair_magi_sum.cpp, with Kernel::w_block)
 # selects between values computed both ways; without -fno-trapping-math GCC

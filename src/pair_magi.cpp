@@ -11,6 +11,7 @@
 ------------------------------------------------------------------------- */
 
 #include "pair_magi.h"
+#include "simd_level.h"
 
 #include "atom.h"
 #include "atom_vec_magi.h"
@@ -188,6 +189,7 @@ void PairMagi::init_style()
   check_gradient();    // pair_magi_gradient.cpp
   set.check_riemann(material->count_strength(), selection != nullptr);
   if (total()) init_total();    // pair_magi_tl.cpp
+  simd_level = magi::simd_run_level(set.simd);
   comm_forward = forward_size();
   comm_reverse = reverse_size();
   // variable h: a size list, radius = half the support, radius_i + radius_j
@@ -400,6 +402,8 @@ std::string PairMagi::describe() const
   out += set.terms.astress_eps > 0.0 ? fmt::format("  artificial stress: eps {} n {}\n", set.terms.astress_eps, set.terms.astress_n)
                                  : std::string("  artificial stress: off\n");
   out += fmt::format("  mirror planes: {}\n", mirror.size());
+  out += fmt::format("  block loops: {} vectors (simd {}; this CPU: {})\n", magi::simd_name(simd_level),
+                     magi::simd_name(set.simd), magi::simd_name(magi::simd_cpu_level()));
   return out;
 }
 

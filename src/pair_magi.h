@@ -226,6 +226,8 @@ class PairMagi : public Pair {
   // pair_style magi/omp: the threads of the pair's loops (1: serial) and
   // their private accumulators
   int nthreads_run = 1;
+  // the block loops' instruction set (simd_level.h), set in init_style
+  int simd_level = 0;
   bool omp_clear = false;    // package omp clears the forces (not all rates)
   // the force loop's (acc::SIZE columns) and the summation pass's (one):
   // apart, so that neither reallocates when the other runs

@@ -17,6 +17,7 @@
 #include "neigh_list.h"
 
 #include "physics/sph_pair_block.h"
+#include "simd_level.h"
 
 namespace LAMMPS_NS {
 
@@ -98,6 +99,49 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
     for (int k = 0; k < ncols; k++) acci[k] += ci[k];
   }
 }
+
+// The block loop compiled for one instruction set: `flatten` inlines every
+// call below (sph_pair_block, the kernel's block loops), so the whole loop
+// is generated for the wrapper's target; the code outside stays plain x86-64.
+#define MAGI_BLOCK_PARAMS                                                                                     \
+  const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, double *const *accum, int nlocal, \
+      const double *upd, double s2, bigint &ncomp, bigint &nskip
+#define MAGI_BLOCK_ARGS pt, hl, work, accum, nlocal, upd, s2, ncomp, nskip
+
+template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
+__attribute__((flatten)) void magi_eval_block_base(MAGI_BLOCK_PARAMS)
+{
+  magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
+}
+
+#if MAGI_SIMD_X86
+template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
+__attribute__((target("avx2"), flatten)) void magi_eval_block_avx2(MAGI_BLOCK_PARAMS)
+{
+  magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
+}
+
+template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
+__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=512"), flatten)) void
+magi_eval_block_avx512(MAGI_BLOCK_PARAMS)
+{
+  magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
+}
+#endif
+
+// the block loop at the run's level (simd_run_level: what the CPU has)
+template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
+void magi_eval_block_simd(int level, MAGI_BLOCK_PARAMS)
+{
+#if MAGI_SIMD_X86
+  if (level == magi::SIMD_AVX512) return magi_eval_block_avx512<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
+  if (level == magi::SIMD_AVX2) return magi_eval_block_avx2<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
+#endif
+  magi_eval_block_base<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
+}
+
+#undef MAGI_BLOCK_PARAMS
+#undef MAGI_BLOCK_ARGS
 
 }    // namespace LAMMPS_NS
 

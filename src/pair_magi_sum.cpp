@@ -21,6 +21,7 @@
 #include "comm.h"
 #include "force.h"
 #include "neigh_list.h"
+#include "simd_level.h"
 #include "thread_accum.h"
 
 #include <cmath>
@@ -37,6 +38,96 @@ struct SumBlock {
   int j[B];
   double rsq[B], hij[B], r[B], w[B];
 };
+
+// what the block pass reads
+struct SumInput {
+  const int *ilist, *numneigh;
+  int *const *firstneigh;
+  const double *x;    // Memory::grow: one contiguous array
+  const double *h, *rmass;
+  const int *type;
+  double *const *cutsq;
+  const Kernel *kern;
+  double s2;    // the keep's squared support (below)
+  int nlocal;
+};
+
+// The block pass over ilist[lo..hi) into r; MAGI_SIMD_TARGET compiles it
+// for one instruction set (simd_level.h): flatten inlines Kernel::w_block.
+template <int NEWTON> MAGI_HOT_INLINE void sum_block(const SumInput &in, int lo, int hi, double *r)
+{
+  const Kernel &kern = *in.kern;
+  const double *xa = in.x, *h = in.h, *rmass = in.rmass;
+  const int *type = in.type;
+  const double s2 = in.s2;
+  const int nlocal = in.nlocal;
+  SumBlock blk;
+  for (int ii = lo; ii < hi; ii++) {
+    const int i = in.ilist[ii];
+    const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2], hi_ = h[i], mi = rmass[i];
+    const double *cuti = in.cutsq[type[i]];
+    // r[i] is added to in the scalar pass's order: what it holds (j's
+    // shares of earlier atoms), the self term, the neighbors in order
+    double ri = r[i] + mi * kern.w(0.0, hi_);
+    const int *jlist = in.firstneigh[i];
+    const int jnum = in.numneigh[i];
+    for (int j0 = 0; j0 < jnum; j0 += SumBlock::B) {
+      const int j1 = jnum - j0 < SumBlock::B ? jnum : j0 + SumBlock::B;
+      // every candidate written at slot n, n advanced for a kept one
+      int n = 0;
+      for (int jj = j0; jj < j1; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz;
+        const double hij = 0.5 * (hi_ + h[j]);
+        blk.j[n] = j;
+        blk.rsq[n] = rsq;
+        blk.hij[n] = hij;
+        n += (rsq < cuti[type[j]]) & (rsq < s2 * hij * hij);
+      }
+      if (n == 0) continue;
+      for (int k = 0; k < n; k++) blk.r[k] = std::sqrt(blk.rsq[k]);
+      kern.w_block(n, blk.r, blk.hij, blk.w);
+      // the scalar pass's products and additions, in neighbor order (one
+      // loop: each loop over n costs a mispredicted exit per block)
+      for (int k = 0; k < n; k++) {
+        const int j = blk.j[k];
+        const double w = blk.w[k];
+        ri += rmass[j] * w;
+        if (NEWTON || j < nlocal) r[j] += mi * w;
+      }
+    }
+    r[i] = ri;
+  }
+}
+
+template <int NEWTON> __attribute__((flatten)) void sum_block_base(const SumInput &in, int lo, int hi, double *r)
+{
+  sum_block<NEWTON>(in, lo, hi, r);
+}
+#if MAGI_SIMD_X86
+template <int NEWTON>
+__attribute__((target("avx2"), flatten)) void sum_block_avx2(const SumInput &in, int lo, int hi, double *r)
+{
+  sum_block<NEWTON>(in, lo, hi, r);
+}
+template <int NEWTON>
+__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=512"), flatten)) void
+sum_block_avx512(const SumInput &in, int lo, int hi, double *r)
+{
+  sum_block<NEWTON>(in, lo, hi, r);
+}
+#endif
+
+template <int NEWTON> void sum_block_simd(int level, const SumInput &in, int lo, int hi, double *r)
+{
+  if (lo >= hi) return;
+#if MAGI_SIMD_X86
+  if (level == SIMD_AVX512) return sum_block_avx512<NEWTON>(in, lo, hi, r);
+  if (level == SIMD_AVX2) return sum_block_avx2<NEWTON>(in, lo, hi, r);
+#endif
+  sum_block_base<NEWTON>(in, lo, hi, r);
+}
 
 }    // namespace
 
@@ -63,52 +154,6 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
     double sum = 0.0;
     for (int P = mask; P; P = (P - 1) & mask) sum += kern.w(std::sqrt(mirror.image_distsq(xa, xb, P)), hij);
     return sum;
-  };
-
-  // the block pass over ilist[lo..hi) into r
-  auto run_block = [&](int lo, int hi, double *r) {
-    const int *ilist = list->ilist, *numneigh = list->numneigh;
-    int **firstneigh = list->firstneigh;
-    if (lo >= hi) return;
-    const double *xa = x[0];    // Memory::grow: one contiguous array
-    SumBlock blk;
-    for (int ii = lo; ii < hi; ii++) {
-      const int i = ilist[ii];
-      const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2], hi_ = h[i], mi = rmass[i];
-      const double *cuti = cutsq[type[i]];
-      // r[i] is added to in the scalar pass's order: what it holds (j's
-      // shares of earlier atoms), the self term, the neighbors in order
-      double ri = r[i] + mi * kern.w(0.0, hi_);
-      const int *jlist = firstneigh[i];
-      const int jnum = numneigh[i];
-      for (int j0 = 0; j0 < jnum; j0 += SumBlock::B) {
-        const int j1 = jnum - j0 < SumBlock::B ? jnum : j0 + SumBlock::B;
-        // every candidate written at slot n, n advanced for a kept one
-        int n = 0;
-        for (int jj = j0; jj < j1; jj++) {
-          const int j = jlist[jj] & NEIGHMASK;
-          const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-          const double rsq = dx * dx + dy * dy + dz * dz;
-          const double hij = 0.5 * (hi_ + h[j]);
-          blk.j[n] = j;
-          blk.rsq[n] = rsq;
-          blk.hij[n] = hij;
-          n += (rsq < cuti[type[j]]) & (rsq < s2 * hij * hij);
-        }
-        if (n == 0) continue;
-        for (int k = 0; k < n; k++) blk.r[k] = std::sqrt(blk.rsq[k]);
-        kern.w_block(n, blk.r, blk.hij, blk.w);
-        // the scalar pass's products and additions, in neighbor order (one
-        // loop: each loop over n costs a mispredicted exit per block)
-        for (int k = 0; k < n; k++) {
-          const int j = blk.j[k];
-          const double w = blk.w[k];
-          ri += rmass[j] * w;
-          if (NEWTON || j < nlocal) r[j] += mi * w;
-        }
-      }
-      r[i] = ri;
-    }
   };
 
   // the scalar pass (mirror planes) over ilist[lo..hi) into r
@@ -139,13 +184,16 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
     }
   };
 
+  const SumInput blockin{list->ilist, list->numneigh, list->firstneigh, nall ? x[0] : nullptr, h, rmass, type, cutsq, &kern, s2,
+                         nlocal};
+
   // the sums of the owned atoms ilist[lo..hi) into r (rho, or a thread's
   // copy of it under magi/omp: thread_accum.h)
   auto run = [&](int lo, int hi, double *r) {
     if constexpr (MIRROR)
       run_scalar(lo, hi, r);
     else
-      run_block(lo, hi, r);
+      sum_block_simd<NEWTON>(simd_level, blockin, lo, hi, r);
   };
   const int inum = list->inum, nthr = threads_for(inum), nacc = NEWTON ? nall : nlocal;
   if (nthr == 1)

@@ -3,6 +3,7 @@
 ------------------------------------------------------------------------- */
 
 #include "pair_settings.h"
+#include "simd_level.h"
 
 #include "comm.h"
 #include "error.h"
@@ -70,6 +71,7 @@ void MagiPairSettings::reset()
   terms.riemann = magi::RiemannTerms();
   gradient = 0;
   formulation = UPDATED;
+  simd = magi::SIMD_AUTO;
   hourglass = HOURGLASS_DEFAULT;
 }
 
@@ -83,6 +85,7 @@ void MagiPairSettings::reset()
                    [artificial/stress eps n | artificial/stress off] [dimension 1|auto]
                    [smoothing fixed | smoothing density [eta E|initial] [bound error|clamp]]
                    [formulation updated | formulation total [hourglass G] [hgform F] [fit linear|quadratic]]
+                   [simd auto|sse2|avx2|avx512]
 ------------------------------------------------------------------------- */
 
 void MagiPairSettings::parse(int narg, char **arg)
@@ -281,6 +284,12 @@ void MagiPairSettings::parse(int narg, char **arg)
         }
         iarg += 2;
       }
+    } else if (key == "simd") {
+      if (iarg + 2 > narg) utils::missing_cmd_args(FLERR, "pair_style magi simd", error);
+      simd = magi::simd_parse(arg[iarg + 1]);
+      if (simd == magi::SIMD_UNKNOWN)
+        error->all(FLERR, "pair_style magi: unknown simd {}; use auto, sse2, avx2 or avx512", arg[iarg + 1]);
+      iarg += 2;
     } else if (key == "eta" || key == "bound") {
       error->all(FLERR, "pair_style magi: {} is an option of smoothing density: smoothing density {} ...", key, key);
     } else if (key == "artificial-stress") {
@@ -288,7 +297,7 @@ void MagiPairSettings::parse(int narg, char **arg)
     } else {
       error->all(FLERR,
                  "pair_style magi: unknown keyword {}; valid keywords are density, viscosity, "
-                 "wallheat, conduction, dimension, kernel, artificial/stress, smoothing, gradient, formulation",
+                 "wallheat, conduction, dimension, kernel, artificial/stress, smoothing, gradient, formulation, simd",
                  key);
     }
   }

@@ -77,6 +77,9 @@ class MagiPairSettings : protected Pointers {
   // work booked as heat) or the potential of physics/tl_hourglass.h
   enum { HG_PROJECTED = 0, HG_POTENTIAL = 1 };
   int hgform = HG_PROJECTED;
+  // the block loops' vectors (simd_level.h): auto (the CPU's widest) or
+  // at most sse2, avx2, avx512; a machine choice, not in restart files
+  int simd = -1;
   bool restart_without_reference = false;
 
   // the options that follow viscosity alpha beta eps (from arg[iarg]);

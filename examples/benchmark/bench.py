@@ -22,6 +22,12 @@ often. Prints katom-step/s of each and the ratio magi/stock.
     Each case also runs lj/cut on the same particles, cutoff and neighbor
     settings (--no-lj: not), and prints MAGI's throughput over its.
 
+    python bench.py --simd sse2,avx2,avx512 [--rounds 3]
+                                   MAGI at each vector level of the pair
+                                   loop's block form (pair_style magi simd),
+                                   rounds alternating, medians of per-round
+                                   ratios to stock and to lj/cut
+
     python bench.py --terms        the cost of each optional physics term:
                                    the solid4 rod with strength, viscosity
                                    wall heating and artificial stress switched on
@@ -43,6 +49,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import time
 
 # numpy's OpenBLAS threads spin on the cores LAMMPS runs on; the benchmark
@@ -297,6 +304,14 @@ MEMORY = [
 ]
 
 
+def with_simd(setup: str, level: str) -> str:
+    """setup with pair_style magi's vector level set (simd: auto, sse2, avx2, avx512)."""
+    out, n = re.subn(r"^(pair_style magi\S*)( .*)?$", lambda m: f"{m.group(1)}{m.group(2) or ''} simd {level}",
+                     setup, count=1, flags=re.M)
+    assert n == 1, "no pair_style magi line"
+    return out
+
+
 def omp(setup: str, nthreads: int) -> str:
     """setup with LAMMPS's OPENMP package on nthreads threads: every style
     with an /omp variant takes it (pair magi/omp, lj/cut/omp, sph/rhosum/omp,
@@ -369,7 +384,9 @@ def main():
     ap.add_argument("--memory", action="store_true", help="bytes per atom of each style (LAMMPS's count)")
     ap.add_argument("--no-lj", action="store_true", help="skip the lj/cut reference runs")
     ap.add_argument("--threads", type=int, default=0, help="package omp: 1 against this many threads")
-    ap.add_argument("--rounds", type=int, default=3, help="rounds of --threads (medians)")
+    ap.add_argument("--rounds", type=int, default=3, help="rounds of --threads or --simd (medians)")
+    ap.add_argument("--simd", help="MAGI at each of these pair_style magi simd levels (e.g. sse2,avx2,avx512), "
+                    "--rounds rounds, medians")
     args = ap.parse_args()
     comm = MPI.COMM_WORLD
     results = {}
@@ -410,22 +427,40 @@ def main():
             with open(args.json, "w") as fh:
                 json.dump(results, fh, indent=1)
         return
-    for name in CASES if args.case == "all" else [args.case]:
-        stock, magi, label = CASES[name]
-        a = measure(stock, args.steps, comm)
-        b = measure(magi, args.steps, comm)
-        ratio = b["katom_step_per_s"] / a["katom_step_per_s"]
-        results[name] = {"stock": a, "magi": b, "ratio": ratio, "ranks": comm.size}
-        lj = ""
-        if not args.no_lj:
-            c = measure(LJ[name], args.steps, comm)
-            results[name]["lj"] = c
-            results[name]["of_lj"] = b["katom_step_per_s"] / c["katom_step_per_s"]
-            lj = f"; lj/cut {c['katom_step_per_s']:9.1f}, magi/lj {results[name]['of_lj']:.2f}"
-        if comm.rank == 0:
-            print(f"{name:7s} {a['natoms']:6d} atoms, {comm.size} rank(s): {label}: "
-                  f"{a['katom_step_per_s']:9.1f} katom-step/s; magi: {b['katom_step_per_s']:9.1f} "
-                  f"katom-step/s; ratio {ratio:.2f}{lj}", flush=True)
+    levels = args.simd.split(",") if args.simd else [None]
+    rounds = args.rounds if args.simd else 1
+    table = {}    # (case, level) -> per-round ratios to stock and to lj/cut
+    for rnd in range(rounds):
+        for name in CASES if args.case == "all" else [args.case]:
+            stock, magi, label = CASES[name]
+            a = measure(stock, args.steps, comm)
+            c = None if args.no_lj else measure(LJ[name], args.steps, comm)
+            for level in levels:
+                setup = with_simd(magi, level) if level else magi
+                b = measure(setup, args.steps, comm)
+                ratio = b["katom_step_per_s"] / a["katom_step_per_s"]
+                key = name if level is None else f"{name} simd {level}"
+                results.setdefault(key, []).append({"stock": a, "magi": b, "ratio": ratio, "ranks": comm.size})
+                lj = ""
+                if c:
+                    results[key][-1]["lj"] = c
+                    results[key][-1]["of_lj"] = b["katom_step_per_s"] / c["katom_step_per_s"]
+                    lj = f"; lj/cut {c['katom_step_per_s']:9.1f}, magi/lj {results[key][-1]['of_lj']:.2f}"
+                table.setdefault(key, []).append((ratio, results[key][-1].get("of_lj", float("nan"))))
+                if comm.rank == 0:
+                    tag = f" simd {level}" if level else ""
+                    print(f"{name:7s} {a['natoms']:6d} atoms, {comm.size} rank(s): {label}: "
+                          f"{a['katom_step_per_s']:9.1f} katom-step/s; magi{tag}: {b['katom_step_per_s']:9.1f} "
+                          f"katom-step/s; ratio {ratio:.2f}{lj}", flush=True)
+        if comm.rank == 0 and args.simd:
+            print(f"round {rnd + 1}: load average {os.getloadavg()[0]:.2f}", flush=True)
+    if comm.rank == 0 and args.simd:
+        print(f"\nmedians of {rounds} round(s), per-round ratios:")
+        for key, rows in table.items():
+            print(f"  {key:22s} magi/stock {median([r[0] for r in rows]):.2f}  magi/lj "
+                  f"{median([r[1] for r in rows]):.2f}")
+    if not args.simd:
+        results = {k: v[0] for k, v in results.items()}
     if comm.rank == 0 and args.json:
         with open(args.json, "w") as fh:
             json.dump(results, fh, indent=1)

@@ -6,7 +6,8 @@ target_link_libraries(magi_physics_tests PRIVATE magiphysics GTest::gtest GTest:
 include(GoogleTest)
 gtest_discover_tests(magi_physics_tests)
 # the block form of the pair terms, compiled as the pair loop compiles it
+# (and at each vector level: no fused multiply-adds, as the plugin)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_sph_pair_block.cpp PROPERTIES COMPILE_OPTIONS
-  "-fno-trapping-math")
+  "-fno-trapping-math;-ffp-contract=off")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_kernel_block.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-trapping-math")

@@ -3,8 +3,11 @@
 // options it covers, random pairs, equal and unequal h, every kernel and
 // dimension, each stored term must be the scalar one to the bit; and the
 // kernel's block gradient equals grad_over_r_inv to the bit, inside and
-// outside the support.
+// outside the support. Each check runs at every vector level this CPU has
+// (simd_level.h: the loop compiled for SSE2, AVX2, AVX-512, as the pair
+// loop's are): each must give the scalar bits.
 #include "physics/sph_pair_block.h"
+#include "simd_level.h"
 
 #include "random_particle.h"
 
@@ -44,6 +47,36 @@ PairTerms terms(const Kernel &k)
   return t;
 }
 
+// sph_pair_block compiled for one instruction set, as pair_magi_block.h's wrappers compile the pair loop
+template <int DENS, int VISC, int HEAT, int STRENGTH>
+__attribute__((flatten)) void block_base(const PairTerms &t, const double *a, PairBlock &blk)
+{
+  sph_pair_block<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
+}
+#if MAGI_SIMD_X86
+template <int DENS, int VISC, int HEAT, int STRENGTH>
+__attribute__((target("avx2"), flatten)) void block_avx2(const PairTerms &t, const double *a, PairBlock &blk)
+{
+  sph_pair_block<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
+}
+template <int DENS, int VISC, int HEAT, int STRENGTH>
+__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=512"), flatten)) void
+block_avx512(const PairTerms &t, const double *a, PairBlock &blk)
+{
+  sph_pair_block<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
+}
+#endif
+
+template <int DENS, int VISC, int HEAT, int STRENGTH>
+void block_at(int level, const PairTerms &t, const double *a, PairBlock &blk)
+{
+#if MAGI_SIMD_X86
+  if (level == SIMD_AVX512) return block_avx512<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
+  if (level == SIMD_AVX2) return block_avx2<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
+#endif
+  block_base<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
+}
+
 template <int DENS, int VISC, int HEAT, int STRENGTH> void check(const Kernel &kern, unsigned seed, bool vary_h)
 {
   const PairTerms t = terms(kern);
@@ -77,7 +110,11 @@ template <int DENS, int VISC, int HEAT, int STRENGTH> void check(const Kernel &k
       gather_record<DENS, VISC, HEAT, STRENGTH>(blk, k, b[k]);
     }
     blk.n = n;
-    sph_pair_block<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
+    static PairBlock in;
+    in = blk;
+    for (int level = SIMD_BASE; level <= simd_cpu_level(); level++) {
+    blk = in;
+    block_at<DENS, VISC, HEAT, STRENGTH>(level, t, a, blk);
     for (int k = 0; k < n; k++) {
       // the scalar form, each addition into zeroed accumulators
       double ca[acc::SIZE] = {0.0}, cb[acc::SIZE] = {0.0};
@@ -108,13 +145,14 @@ template <int DENS, int VISC, int HEAT, int STRENGTH> void check(const Kernel &k
         }
       const int ncols = GRAD ? acc::L + 9 : acc::L;
       for (int c = 0; c < ncols; c++) {
-        EXPECT_TRUE(same_bits(xa[c], ca[c])) << "a column " << c << " pair " << k;
-        EXPECT_TRUE(same_bits(xb[c], cb[c])) << "b column " << c << " pair " << k;
+        EXPECT_TRUE(same_bits(xa[c], ca[c])) << "a column " << c << " pair " << k << " simd " << simd_name(level);
+        EXPECT_TRUE(same_bits(xb[c], cb[c])) << "b column " << c << " pair " << k << " simd " << simd_name(level);
       }
       checked += ca[acc::DRHO] != 0.0;
     }
+    }
   }
-  EXPECT_GT(checked, 100);    // most pairs were inside the support
+  EXPECT_GT(checked, 100 * (simd_cpu_level() + 1));    // most pairs were inside the support
 }
 
 template <int DENS, int VISC, int HEAT> void check_strength(const Kernel &k, unsigned seed)
