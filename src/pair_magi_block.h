@@ -122,7 +122,7 @@ __attribute__((target("avx2"), flatten)) void magi_eval_block_avx2(MAGI_BLOCK_PA
 }
 
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
-__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=512"), flatten)) void
+__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=256"), flatten)) void
 magi_eval_block_avx512(MAGI_BLOCK_PARAMS)
 {
   magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);

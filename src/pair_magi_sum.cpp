@@ -112,7 +112,7 @@ __attribute__((target("avx2"), flatten)) void sum_block_avx2(const SumInput &in,
   sum_block<NEWTON>(in, lo, hi, r);
 }
 template <int NEWTON>
-__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=512"), flatten)) void
+__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=256"), flatten)) void
 sum_block_avx512(const SumInput &in, int lo, int hi, double *r)
 {
   sum_block<NEWTON>(in, lo, hi, r);

@@ -60,7 +60,7 @@ __attribute__((target("avx2"), flatten)) void block_avx2(const PairTerms &t, con
   sph_pair_block<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
 }
 template <int DENS, int VISC, int HEAT, int STRENGTH>
-__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=512"), flatten)) void
+__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=256"), flatten)) void
 block_avx512(const PairTerms &t, const double *a, PairBlock &blk)
 {
   sph_pair_block<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
