@@ -33,7 +33,13 @@ void MagiEnergyGuard::force_evaluated()
   const double *rmass = atom->rmass, *de = avec->de;
   const int *mask = atom->mask;
   double p = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
+  const int n = atom->nlocal;
+  // (on threads the partial sums add in another order: the guard's
+  // energies move at round-off, the run's state does not)
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) reduction(+ : p) if (nthreads > 1)
+#endif
+  for (int i = 0; i < n; i++)
     if (mask[i] & groupbit) p += f[i][0] * v[i][0] + f[i][1] * v[i][1] + f[i][2] * v[i][2] + rmass[i] * de[i];
   ploc = p;
 }
@@ -46,12 +52,18 @@ void MagiEnergyGuard::local_energies(double *ke_ie) const
   double **v = atom->v;
   const double *rmass = atom->rmass, *e = avec->e;
   const int *mask = atom->mask;
-  ke_ie[0] = ke_ie[1] = 0.0;
-  for (int i = 0; i < atom->nlocal; i++)
+  double ke = 0.0, ie = 0.0;
+  const int n = atom->nlocal;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthreads) schedule(static) reduction(+ : ke, ie) if (nthreads > 1)
+#endif
+  for (int i = 0; i < n; i++)
     if (mask[i] & groupbit) {
-      ke_ie[0] += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-      ke_ie[1] += rmass[i] * e[i];
+      ke += 0.5 * rmass[i] * (v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+      ie += rmass[i] * e[i];
     }
+  ke_ie[0] = ke;
+  ke_ie[1] = ie;
 }
 
 bigint MagiEnergyGuard::remove_atoms_outside_box()

@@ -36,6 +36,8 @@ class MagiEnergyGuard : protected Pointers {
   // at a force evaluation, before the velocities change: the local power
   // sum f . v + m de of the group's atoms
   void force_evaluated();
+  // the threads of its sums over atoms (pair_style magi/omp; 1: serial)
+  int nthreads = 1;
   // at a run's setup: after force_evaluated() on the setup force, with the
   // state the run starts from
   void setup();

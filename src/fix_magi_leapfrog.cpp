@@ -221,7 +221,10 @@ void FixMagiLeapfrog::post_neighbor() { if (smoothing) smoothing->record_build()
 
 void FixMagiLeapfrog::setup(int /*vflag*/)
 {
-  if (guard) guard->force_evaluated();    // at the velocities the setup force saw
+  if (guard) {
+    guard->nthreads = pair->threads();    // its sums on the pair's threads
+    guard->force_evaluated();             // at the velocities the setup force saw
+  }
   continuation.apply(-1.0, groupbit, pair->materials(), smoothing.get());
   if (guard) guard->setup();
   const bool fresh = !rates_valid;
@@ -485,7 +488,7 @@ void FixMagiLeapfrog::final_integrate()
 
 void FixMagiLeapfrog::check_state()
 {
-  magi_check_particle_states(lmp, pair->materials());
+  magi_check_particle_states(lmp, pair->materials(), pair->threads());
 }
 
 void FixMagiLeapfrog::update_divergence()

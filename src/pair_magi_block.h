@@ -100,30 +100,29 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
   }
 }
 
-// The block loop compiled for one instruction set: `flatten` inlines every
-// call below (sph_pair_block, the kernel's block loops), so the whole loop
-// is generated for the wrapper's target; the code outside stays plain x86-64.
+// The block loop compiled for one instruction set (simd_level.h's
+// MAGI_TARGET_*: `flatten` inlines sph_pair_block and the kernel's block
+// loops into it); the code outside stays plain x86-64.
 #define MAGI_BLOCK_PARAMS                                                                                     \
   const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, double *const *accum, int nlocal, \
       const double *upd, double s2, bigint &ncomp, bigint &nskip
 #define MAGI_BLOCK_ARGS pt, hl, work, accum, nlocal, upd, s2, ncomp, nskip
 
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
-__attribute__((flatten)) void magi_eval_block_base(MAGI_BLOCK_PARAMS)
+MAGI_TARGET_BASE void magi_eval_block_base(MAGI_BLOCK_PARAMS)
 {
   magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
 }
 
 #if MAGI_SIMD_X86
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
-__attribute__((target("avx2"), flatten)) void magi_eval_block_avx2(MAGI_BLOCK_PARAMS)
+MAGI_TARGET_AVX2 void magi_eval_block_avx2(MAGI_BLOCK_PARAMS)
 {
   magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
 }
 
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
-__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=256"), flatten)) void
-magi_eval_block_avx512(MAGI_BLOCK_PARAMS)
+MAGI_TARGET_AVX512 void magi_eval_block_avx512(MAGI_BLOCK_PARAMS)
 {
   magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
 }

@@ -52,8 +52,8 @@ struct SumInput {
   int nlocal;
 };
 
-// The block pass over ilist[lo..hi) into r; MAGI_SIMD_TARGET compiles it
-// for one instruction set (simd_level.h): flatten inlines Kernel::w_block.
+// The block pass over ilist[lo..hi) into r; the wrappers below compile it
+// for one instruction set each (simd_level.h's MAGI_TARGET_*).
 template <int NEWTON> MAGI_HOT_INLINE void sum_block(const SumInput &in, int lo, int hi, double *r)
 {
   const Kernel &kern = *in.kern;
@@ -101,19 +101,18 @@ template <int NEWTON> MAGI_HOT_INLINE void sum_block(const SumInput &in, int lo,
   }
 }
 
-template <int NEWTON> __attribute__((flatten)) void sum_block_base(const SumInput &in, int lo, int hi, double *r)
+template <int NEWTON> MAGI_TARGET_BASE void sum_block_base(const SumInput &in, int lo, int hi, double *r)
 {
   sum_block<NEWTON>(in, lo, hi, r);
 }
 #if MAGI_SIMD_X86
 template <int NEWTON>
-__attribute__((target("avx2"), flatten)) void sum_block_avx2(const SumInput &in, int lo, int hi, double *r)
+MAGI_TARGET_AVX2 void sum_block_avx2(const SumInput &in, int lo, int hi, double *r)
 {
   sum_block<NEWTON>(in, lo, hi, r);
 }
 template <int NEWTON>
-__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=256"), flatten)) void
-sum_block_avx512(const SumInput &in, int lo, int hi, double *r)
+MAGI_TARGET_AVX512 void sum_block_avx512(const SumInput &in, int lo, int hi, double *r)
 {
   sum_block<NEWTON>(in, lo, hi, r);
 }
@@ -184,8 +183,8 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
     }
   };
 
-  const SumInput blockin{list->ilist, list->numneigh, list->firstneigh, nall ? x[0] : nullptr, h, rmass, type, cutsq, &kern, s2,
-                         nlocal};
+  const SumInput blockin{list->ilist, list->numneigh, list->firstneigh, nall ? x[0] : nullptr, h, rmass, type,
+                         cutsq, &kern, s2, nlocal};
 
   // the sums of the owned atoms ilist[lo..hi) into r (rho, or a thread's
   // copy of it under magi/omp: thread_accum.h)

@@ -14,6 +14,7 @@
 #include "material.h"
 #include "modify.h"
 #include "pair_settings.h"
+#include "thread_accum.h"
 #include "update.h"
 
 #include "physics/smoothing.h"
@@ -22,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace LAMMPS_NS;
 
@@ -197,7 +199,7 @@ void LAMMPS_NS::magi_check_states(LAMMPS *lmp, const MagiMaterials &mat)
 
 /* ---------------------------------------------------------------------- */
 
-void LAMMPS_NS::magi_check_particle_states(LAMMPS *lmp, const MagiMaterials &mat)
+void LAMMPS_NS::magi_check_particle_states(LAMMPS *lmp, const MagiMaterials &mat, int nthreads)
 {
   Atom *atom = lmp->atom;
   auto avec = static_cast<AtomVecMagi *>(atom->avec);
@@ -207,12 +209,25 @@ void LAMMPS_NS::magi_check_particle_states(LAMMPS *lmp, const MagiMaterials &mat
   auto state_of = [&](int i) {
     return magi::ParticleState{rho[i], e[i], p[i], cs[i], x[i], v[i], mat.admissible(i)};
   };
-  // the particle to name: the root of the trouble first
+  // the particle to name: the root of the trouble first (the first atom
+  // of the highest severity; on threads, per range, the ranges in order)
   int bad = -1, worst = 0;
-  for (int i = 0; i < nlocal && worst < 3; i++) {
-    const int sev = magi::state_severity(state_of(i));
-    if (sev > worst) worst = sev, bad = i;
+  const int nthr = nlocal >= 4 * nthreads ? nthreads : 1;
+  std::vector<int> tworst(nthr, 0), tbad(nthr, -1);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthr) if (nthr > 1)
+#endif
+  {
+    const int tid = magi_thread_id();
+    int lo, hi;
+    MagiThreadAccum::range(tid, nthr, nlocal, lo, hi);
+    for (int i = lo; i < hi && tworst[tid] < 3; i++) {
+      const int sev = magi::state_severity(state_of(i));
+      if (sev > tworst[tid]) tworst[tid] = sev, tbad[tid] = i;
+    }
   }
+  for (int t = 0; t < nthr; t++)
+    if (tworst[t] > worst) worst = tworst[t], bad = tbad[t];
   struct {
     int sev, rank;
   } local = {worst, lmp->comm->me}, global;

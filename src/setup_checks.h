@@ -59,7 +59,7 @@ void magi_check_states(LAMMPS *lmp, const MagiMaterials &mat);
 // After every step of fix magi/leapfrog: a particle whose state is
 // unphysical (physics/state_check.h) stops the run with an error that names
 // it, the quantity and the likely cause, the root of the trouble first.
-void magi_check_particle_states(LAMMPS *lmp, const MagiMaterials &mat);
+void magi_check_particle_states(LAMMPS *lmp, const MagiMaterials &mat, int nthreads = 1);
 }    // namespace LAMMPS_NS
 
 #endif

@@ -18,6 +18,21 @@
 #define MAGI_SIMD_X86 0
 #endif
 
+// The attributes of a loop's copies: `flatten` inlines every call below
+// it, so the whole loop is generated for the target. AVX-512 with 256-bit
+// vectors (its masks and 32 registers): the loops' blocks hold 15-130
+// pairs, and 8-wide vectors left the short ones in their remainders
+// (docs/performance.md). Clang has no prefer-vector-width in the attribute.
+#define MAGI_TARGET_BASE __attribute__((flatten))
+#if MAGI_SIMD_X86
+#define MAGI_TARGET_AVX2 __attribute__((target("avx2"), flatten))
+#if defined(__clang__)
+#define MAGI_TARGET_AVX512 __attribute__((target("avx512f,avx512vl,avx512dq"), flatten))
+#else
+#define MAGI_TARGET_AVX512 __attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=256"), flatten))
+#endif
+#endif
+
 #include <cstring>
 
 namespace magi {

@@ -170,3 +170,52 @@ def test_magi_omp_needs_package_omp(suffix, tmp_path):
     proc = run_lmp(script, tmp_path, check=False)
     assert proc.returncode != 0
     assert "pair_style magi/omp requires the 'package omp' command" in proc.stdout + proc.stderr
+
+
+def test_step_and_energy_guard_on_threads(tmp_path):
+    """fix magi/leapfrog's CFL minimum and the energy guard's sums run on
+    the pair's threads (each its range of atoms, the ranges combined): on
+    2 and 4 threads the step sequence and the guard's drift are the serial
+    ones to round-off (the states differ at round-off; a minimum taken
+    from the wrong range would give a longer step, by far more)."""
+    thermo = "thermo_style custom step f_step[1] f_step[5]\nthermo_modify format float %.17g\nthermo 1\n"
+    script = gas(n=30).replace("compute q all", thermo + "compute q all")
+    rows = {}
+    for nt in (0, 2, 4):
+        d = tmp_path / f"t{nt}"
+        d.mkdir()
+        out = run_lmp(threaded(script, nt) if nt else script, d).stdout
+        rows[nt] = np.array([[float(w) for w in line.split()] for line in out.splitlines()
+                             if re.fullmatch(r"\s*\d+\s+\S+\s+\S+\s*", line)])
+    a = rows[0]
+    assert len(a) == 31 and np.ptp(a[:, 1]) > 0.1 * a[0, 1]    # the step changes during the run
+    assert np.abs(a[:, 2]).max() > 0.0
+    for nt in (2, 4):
+        b = rows[nt]
+        assert a.shape == b.shape
+        assert np.abs(b[:, 1] / a[:, 1] - 1.0).max() < ROUNDOFF, f"{nt} threads: the step sequence differs"
+        assert np.abs(a[:, 2] - b[:, 2]).max() < ROUNDOFF
+
+
+HVI = Path(__file__).resolve().parents[1] / "examples" / "hvi" / "in.hvi"
+
+
+def test_state_check_on_threads_names_the_same_atom(tmp_path):
+    """The state check on the pair's threads takes, as the serial loop, the
+    first atom of the highest severity: the HVI quarter with eq. 24's
+    density and damage floorjc (the stability suite's hvi_damage_eq24)
+    stops when an aluminium particle's density overshoots; on 2 threads
+    the error names the same atom at the same step."""
+    pre = "variable dx index 0.5\nvariable T index 3.0\nvariable damage index floorjc\n"
+    found = {}
+    for nt in (0, 2):
+        d = tmp_path / f"t{nt}"
+        d.mkdir()
+        script = pre + HVI.read_text()
+        proc = run_lmp(f"package omp {nt}\nsuffix omp\n" + script if nt else script, d, check=False)
+        assert proc.returncode != 0
+        m = re.search(r"fix magi/leapfrog: atom (\d+) \(type (\d)\) at step (\d+) has (\w+)", proc.stdout)
+        assert m, proc.stdout[-2000:]
+        found[nt] = m.groups()
+    assert found[0] == found[2], found
+    assert found[0][3] == "density"

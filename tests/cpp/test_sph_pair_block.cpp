@@ -49,19 +49,18 @@ PairTerms terms(const Kernel &k)
 
 // sph_pair_block compiled for one instruction set, as pair_magi_block.h's wrappers compile the pair loop
 template <int DENS, int VISC, int HEAT, int STRENGTH>
-__attribute__((flatten)) void block_base(const PairTerms &t, const double *a, PairBlock &blk)
+MAGI_TARGET_BASE void block_base(const PairTerms &t, const double *a, PairBlock &blk)
 {
   sph_pair_block<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
 }
 #if MAGI_SIMD_X86
 template <int DENS, int VISC, int HEAT, int STRENGTH>
-__attribute__((target("avx2"), flatten)) void block_avx2(const PairTerms &t, const double *a, PairBlock &blk)
+MAGI_TARGET_AVX2 void block_avx2(const PairTerms &t, const double *a, PairBlock &blk)
 {
   sph_pair_block<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
 }
 template <int DENS, int VISC, int HEAT, int STRENGTH>
-__attribute__((target("avx512f,avx512vl,avx512dq,prefer-vector-width=256"), flatten)) void
-block_avx512(const PairTerms &t, const double *a, PairBlock &blk)
+MAGI_TARGET_AVX512 void block_avx512(const PairTerms &t, const double *a, PairBlock &blk)
 {
   sph_pair_block<DENS, VISC, HEAT, STRENGTH>(t, a, blk);
 }
