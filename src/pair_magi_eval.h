@@ -178,7 +178,7 @@ void PairMagi::eval()
     {
       const int tid = magi_thread_id();
       int lo, hi;
-      MagiThreadAccum::range(tid, nthr, hl.inum, lo, hi);
+      MagiThreadAccum::pair_range(tid, nthr, hl.inum, hl.ilist, hl.numneigh, lo, hi);
       thr_accum->zero(tid, nacc_cols, ntouch, touch, nacc);
       const MagiHalfList sub{hi - lo, hl.ilist + lo, hl.numneigh, hl.firstneigh};
       run(sub, tid ? thr_accum->copy(tid) : accum, &ifn[3 * tid], ncomp, nskip);

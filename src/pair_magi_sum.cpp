@@ -205,7 +205,7 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
     {
       const int tid = magi_thread_id();
       int lo, hi;
-      MagiThreadAccum::range(tid, nthr, inum, lo, hi);
+      MagiThreadAccum::pair_range(tid, nthr, inum, list->ilist, list->numneigh, lo, hi);
       thr_rho->zero(tid, 1, 0, nullptr, nacc);
       run(lo, hi, tid ? thr_rho->copy(tid)[0] : rho);
 #if defined(_OPENMP)

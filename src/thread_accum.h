@@ -49,6 +49,33 @@ class MagiThreadAccum : protected Pointers {
     to = from + chunk + (tid < rest ? 1 : 0);
   }
 
+  // the contiguous range [from, to) of a half list's atoms ilist[0..inum)
+  // that thread tid of nthr works on: equal shares of neighbor pairs, not
+  // of atoms (a half list holds unequal shares: in a rod the atoms at the
+  // end the bin stencil points to hold fewer; equal atom counts left one
+  // thread 16 % more pairs). numneigh null: equal shares of atoms.
+  static void pair_range(int tid, int nthr, int inum, const int *ilist, const int *numneigh, int &from, int &to)
+  {
+    if (!numneigh || nthr == 1) return range(tid, nthr, inum, from, to);
+    bigint total = 0;
+    for (int ii = 0; ii < inum; ii++) total += numneigh[ilist[ii]];
+    // thread t starts at the first atom whose preceding pairs reach t/nthr of them
+    const bigint lo = total * tid / nthr, hi = total * (tid + 1) / nthr;
+    bigint before = 0;
+    from = tid == 0 ? 0 : -1;
+    to = inum;
+    for (int ii = 0; ii < inum; ii++) {
+      if (from < 0 && before >= lo) from = ii;
+      if (tid + 1 < nthr && before >= hi) {
+        to = ii;
+        break;
+      }
+      before += numneigh[ilist[ii]];
+    }
+    if (from < 0) from = inum;
+    if (to < from) to = from;
+  }
+
   // private arrays of width columns for threads 1..nthr-1, each with
   // atom->nmax rows (row i at copy(t)[0] + i * width); thread 0's is the
   // caller's shared array
