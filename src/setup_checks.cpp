@@ -210,24 +210,16 @@ void LAMMPS_NS::magi_check_particle_states(LAMMPS *lmp, const MagiMaterials &mat
     return magi::ParticleState{rho[i], e[i], p[i], cs[i], x[i], v[i], mat.admissible(i)};
   };
   // the particle to name: the root of the trouble first (the first atom
-  // of the highest severity; on threads, per range, the ranges in order)
-  int bad = -1, worst = 0;
+  // of the highest severity; on the pair's threads, per range)
+  int worst = 0;
   const int nthr = nlocal >= 4 * nthreads ? nthreads : 1;
-  std::vector<int> tworst(nthr, 0), tbad(nthr, -1);
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(nthr) if (nthr > 1)
-#endif
-  {
-    const int tid = magi_thread_id();
-    int lo, hi;
-    MagiThreadAccum::range(tid, nthr, nlocal, lo, hi);
-    for (int i = lo; i < hi && tworst[tid] < 3; i++) {
-      const int sev = magi::state_severity(state_of(i));
-      if (sev > tworst[tid]) tworst[tid] = sev, tbad[tid] = i;
-    }
-  }
-  for (int t = 0; t < nthr; t++)
-    if (tworst[t] > worst) worst = tworst[t], bad = tbad[t];
+  const int bad = magi_first_best(
+      nlocal, nthr, worst,
+      [&](int i, int &sev) {
+        sev = magi::state_severity(state_of(i));
+        return true;
+      },
+      [](int a, int b) { return a > b; }, [](int sev) { return sev >= 3; });
   struct {
     int sev, rank;
   } local = {worst, lmp->comm->me}, global;

@@ -72,36 +72,20 @@ double MagiStepControl::cfl(int groupbit, const AtomVecMagi *avec) const
     double value;
     int rank;
   } local = {BIG, comm->me}, global;
-  int imin = -1;
-  // pair_style magi/omp: per thread the first smallest step of its range
-  // of atoms; the ranges taken in order name the serial loop's atom
+  // pair_style magi/omp: on the pair's threads, each its range of atoms
+  // (the atom found is the serial loop's: the first with the smallest step)
   const int nthr = pm && nlocal >= 4 * pm->threads() ? pm->threads() : 1;
-  std::vector<double> tval(nthr, BIG);
-  std::vector<int> tidx(nthr, -1);
-#if defined(_OPENMP)
-#pragma omp parallel num_threads(nthr) if (nthr > 1)
-#endif
-  {
-    const int tid = magi_thread_id();
-    int lo, hi;
-    MagiThreadAccum::range(tid, nthr, nlocal, lo, hi);
-    for (int i = lo; i < hi; i++) {
-      if (!(mask[i] & groupbit)) continue;
-      const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
-      double dt = set.law.step(avec->h[i], cfac * avec->cs[i], speed, -avec->drho[i] / avec->rho[i], avec->divv[i]);
-      // a NaN step would lose every comparison: count it as 0, the worst
-      if (!(dt > 0.0 && dt <= BIG)) dt = 0.0;
-      if (dt < tval[tid]) {
-        tval[tid] = dt;
-        tidx[tid] = i;
-      }
-    }
-  }
-  for (int t = 0; t < nthr; t++)
-    if (tval[t] < local.value) {
-      local.value = tval[t];
-      imin = tidx[t];
-    }
+  const int imin = magi_first_best(
+      nlocal, nthr, local.value,
+      [&](int i, double &dt) {
+        if (!(mask[i] & groupbit)) return false;
+        const double speed = std::sqrt(v[i][0] * v[i][0] + v[i][1] * v[i][1] + v[i][2] * v[i][2]);
+        dt = set.law.step(avec->h[i], cfac * avec->cs[i], speed, -avec->drho[i] / avec->rho[i], avec->divv[i]);
+        // a NaN step would lose every comparison: count it as 0, the worst
+        if (!(dt > 0.0 && dt <= BIG)) dt = 0.0;
+        return true;
+      },
+      [](double a, double b) { return a < b; }, [](double) { return false; });
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
   double dt = global.value;
   if (dt <= 0.0) {

@@ -99,6 +99,34 @@ class MagiThreadAccum : protected Pointers {
   int nmax = 0, width = 0;
 };
 
+// The first of the atoms 0..n-1 with the best value, on nthr threads: each
+// searches its range, the ranges are taken in order, so the atom found is
+// the serial loop's. value(i, v): atom i's value v, false if it does not
+// count; better(a, b): a beats b (strictly); a range stops early at a value
+// for which enough(v) holds. best: the starting value in, the best out;
+// returns the atom (-1: none beat the start).
+template <class T, class Value, class Better, class Enough>
+int magi_first_best(int n, int nthr, T &best, Value value, Better better, Enough enough)
+{
+  std::vector<T> tbest(nthr, best);
+  std::vector<int> tidx(nthr, -1);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthr) if (nthr > 1)
+#endif
+  {
+    const int tid = magi_thread_id();
+    int lo, hi;
+    MagiThreadAccum::range(tid, nthr, n, lo, hi);
+    T v;
+    for (int i = lo; i < hi && !enough(tbest[tid]); i++)
+      if (value(i, v) && better(v, tbest[tid])) tbest[tid] = v, tidx[tid] = i;
+  }
+  int idx = -1;
+  for (int t = 0; t < nthr; t++)
+    if (better(tbest[t], best)) best = tbest[t], idx = tidx[t];
+  return idx;
+}
+
 }    // namespace LAMMPS_NS
 
 #endif
