@@ -8,7 +8,8 @@
    64 candidates at a time, those inside the support kept without a
    branch, W of the kept pairs computed in one loop the compiler
    vectorises (Kernel::w_block), and m_j W, m_i W added to i and j in
-   neighbor order: the sums of the scalar pass, bit for bit. With mirror
+   neighbor order: the sums of the scalar pass, bit for bit, at each
+   vector level of pair_style magi simd (simd_level.h). With mirror
    planes the scalar pass (the image masks branch per pair on data).
    Compiled with -fno-trapping-math (CMakeLists.txt): the values are the
    same, only the vectorisation needs it.
