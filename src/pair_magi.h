@@ -10,6 +10,7 @@
 #define LMP_PAIR_MAGI_H
 
 #include "material.h"
+#include "neigh_list.h"
 #include "pair.h"
 #include "pair_records.h"
 #include "pair_settings.h"
@@ -192,6 +193,20 @@ class PairMagi : public Pair {
   void advance_total(int i, double dt, const double *Fdoth, const double *F);
   void grow_total();
   bool reference_pair(int i, int j, double *D, double &R, double &hij) const;
+  // fn(i, j, D, R, hij) for every pair of the half list inside the
+  // reference support (reference_pair): the walk of the TL passes
+  template <class F> void for_each_reference_pair(F &&fn) const
+  {
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        double D[3], R, hij;
+        if (reference_pair(i, j, D, R, hij)) fn(i, j, D, R, hij);
+      }
+    }
+  }
   template <int NEWTON> void total_sums();
   template <int NEWTON> void total_forces();
   // the images in fix magi/mirror's planes (pair_magi_tl_image.cpp)

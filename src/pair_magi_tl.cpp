@@ -137,18 +137,12 @@ void PairMagi::hourglass_setup()
   const bool newton = force->newton_pair;
   for (int i = 0; i < nall; i++)
     for (int c = 0; c < nsum_tl; c++) tlsum[i][c] = 0.0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double D[3], R, hij;
-      if (!reference_pair(i, j, D, R, hij) || !(R > 0.0)) continue;
-      const double w = kernel.w(R, hij);
-      tl_add_hourglass_tensor(D, R, w, v0[j], tlsum[i]);
-      if (newton || j < nlocal) tl_add_hourglass_tensor(D, R, w, v0[i], tlsum[j]);
-    }
-  }
+  for_each_reference_pair([&](int i, int j, const double *D, double R, double hij) {
+    if (!(R > 0.0)) return;
+    const double w = kernel.w(R, hij);
+    tl_add_hourglass_tensor(D, R, w, v0[j], tlsum[i]);
+    if (newton || j < nlocal) tl_add_hourglass_tensor(D, R, w, v0[i], tlsum[j]);
+  });
   if (!mirror.empty()) total_image_hourglass_tensor(newton);
   if (newton) {
     comm_stage = COMM_TL_SUM;
@@ -223,62 +217,54 @@ template <int NEWTON> void PairMagi::total_sums()
     for (int c = 0; c < nsum_tl; c++) tlsum[i][c] = 0.0;
   const bool quad = tl_quadratic();
   const int nb = tlq_size(dimension);
-  const int inum = list->inum;
-  for (int ii = 0; ii < inum; ii++) {
-    const int i = list->ilist[ii];
+  for_each_reference_pair([&](int i, int j, const double *D, double R, double hij) {
     double *si = tlsum[i];
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double D[3], R, hij;
-      if (!reference_pair(i, j, D, R, hij)) continue;
-      const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
-      const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
-      double dvh[3] = {0.0, 0.0, 0.0};
-      if (step)
-        for (int k = 0; k < 3; k++) dvh[k] = vh[j][k] - vh[i][k];
-      const bool upd_j = NEWTON || j < nlocal;
-      if (quad) {
-        // TLQ.1: b's share of a's fit with P(D), a's of b's with P(-D) and
-        // the differences reversed
-        double Pab[TLQ_NB], Pba[TLQ_NB];
-        tlq_basis(D, dimension, Pab);
-        tlq_reverse(Pab, dimension, nb, Pba);
-        const double w = kernel.w(R, hij);
-        tlq_add_moment(Pab, nb, w * v0[j], si + TS_QM);
-        tlq_add_outer(d, Pab, nb, w * v0[j], si + TS_QA);
-        tlq_add_outer(dv, Pab, nb, w * v0[j], si + TS_QB);
-        if (step) tlq_add_outer(dvh, Pab, nb, w * v0[j], si + TS_QC);
-        si[TS_N] += 1.0;
-        if (upd_j) {
-          double *sj = tlsum[j];
-          tlq_add_moment(Pba, nb, w * v0[i], sj + TS_QM);
-          tlq_add_outer(d, Pba, nb, -w * v0[i], sj + TS_QA);
-          tlq_add_outer(dv, Pba, nb, -w * v0[i], sj + TS_QB);
-          if (step) tlq_add_outer(dvh, Pba, nb, -w * v0[i], sj + TS_QC);
-          sj[TS_N] += 1.0;
-        }
-        continue;
-      }
-      const double fw = kernel.grad_over_r(R, hij);
-      // g_ab = grad_a W = (X_a - X_b) W'/R; for b the pair's sums are the
-      // same products: (X_a - X_b) (x) g_ba = D (x) g_ab
-      const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
-      tl_add_outer(D, g, v0[j], si + TS_M);
-      tl_add_outer(d, g, v0[j], si + TS_A);
-      tl_add_outer(dv, g, v0[j], si + TS_B);
+    const double d[3] = {x[j][0] - x[i][0], x[j][1] - x[i][1], x[j][2] - x[i][2]};
+    const double dv[3] = {v[j][0] - v[i][0], v[j][1] - v[i][1], v[j][2] - v[i][2]};
+    double dvh[3] = {0.0, 0.0, 0.0};
+    if (step)
+      for (int k = 0; k < 3; k++) dvh[k] = vh[j][k] - vh[i][k];
+    const bool upd_j = NEWTON || j < nlocal;
+    if (quad) {
+      // TLQ.1: b's share of a's fit with P(D), a's of b's with P(-D) and
+      // the differences reversed
+      double Pab[TLQ_NB], Pba[TLQ_NB];
+      tlq_basis(D, dimension, Pab);
+      tlq_reverse(Pab, dimension, nb, Pba);
+      const double w = kernel.w(R, hij);
+      tlq_add_moment(Pab, nb, w * v0[j], si + TS_QM);
+      tlq_add_outer(d, Pab, nb, w * v0[j], si + TS_QA);
+      tlq_add_outer(dv, Pab, nb, w * v0[j], si + TS_QB);
+      if (step) tlq_add_outer(dvh, Pab, nb, w * v0[j], si + TS_QC);
       si[TS_N] += 1.0;
-      if (step) tl_add_outer(dvh, g, v0[j], si + TS_C);
       if (upd_j) {
         double *sj = tlsum[j];
-        tl_add_outer(D, g, v0[i], sj + TS_M);
-        tl_add_outer(d, g, v0[i], sj + TS_A);
-        tl_add_outer(dv, g, v0[i], sj + TS_B);
-        if (step) tl_add_outer(dvh, g, v0[i], sj + TS_C);
+        tlq_add_moment(Pba, nb, w * v0[i], sj + TS_QM);
+        tlq_add_outer(d, Pba, nb, -w * v0[i], sj + TS_QA);
+        tlq_add_outer(dv, Pba, nb, -w * v0[i], sj + TS_QB);
+        if (step) tlq_add_outer(dvh, Pba, nb, -w * v0[i], sj + TS_QC);
         sj[TS_N] += 1.0;
       }
+      return;
     }
-  }
+    const double fw = kernel.grad_over_r(R, hij);
+    // g_ab = grad_a W = (X_a - X_b) W'/R; for b the pair's sums are the
+    // same products: (X_a - X_b) (x) g_ba = D (x) g_ab
+    const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
+    tl_add_outer(D, g, v0[j], si + TS_M);
+    tl_add_outer(d, g, v0[j], si + TS_A);
+    tl_add_outer(dv, g, v0[j], si + TS_B);
+    si[TS_N] += 1.0;
+    if (step) tl_add_outer(dvh, g, v0[j], si + TS_C);
+    if (upd_j) {
+      double *sj = tlsum[j];
+      tl_add_outer(D, g, v0[i], sj + TS_M);
+      tl_add_outer(d, g, v0[i], sj + TS_A);
+      tl_add_outer(dv, g, v0[i], sj + TS_B);
+      if (step) tl_add_outer(dvh, g, v0[i], sj + TS_C);
+      sj[TS_N] += 1.0;
+    }
+  });
   if (!mirror.empty()) total_image_sums(NEWTON, step);
   if (NEWTON) {
     comm_stage = COMM_TL_SUM;
@@ -465,38 +451,31 @@ template <int NEWTON> void PairMagi::total_forces()
   const bool visc = set.viscosity != 0, hg = set.hourglass > 0.0 && !hg_potential();
   const bool quad = tl_quadratic();
   const int nb = tlq_size(dimension);
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      double D[3], R, hij;
-      if (!reference_pair(i, j, D, R, hij)) continue;
-      const bool upd_j = NEWTON || j < nlocal;
-      const double *qi = tlqf[i], *qj = tlqf[j];
-      double fp[3];
-      if (quad) {
-        double Pab[TLQ_NB], Pba[TLQ_NB];
-        tlq_basis(D, dimension, Pab);
-        tlq_reverse(Pab, dimension, nb, Pba);
-        tlq_pair_force(qi + TQ_Q, qj + TQ_Q, Pab, Pba, nb, v0[i] * v0[j] * kernel.w(R, hij), fp);
-      } else {
-        const double fw = kernel.grad_over_r(R, hij);
-        const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
-        tl_pair_force(qi + TQ_Q, qj + TQ_Q, g, v0[i] * v0[j], fp);
-      }
-      const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-      const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
-      // m_i de_i + m_j de_j of the pair, half each
-      const double heat = (visc || hg) ? tl_pair_dissipation(i, j, qj + TQ_F, D, R, hij, dx, vij, 1.0, fp) : 0.0;
-      for (int k = 0; k < 3; k++) f[i][k] += fp[k];
-      de[i] += 0.5 * heat / rmass[i];
-      if (upd_j) {
-        for (int k = 0; k < 3; k++) f[j][k] -= fp[k];
-        de[j] += 0.5 * heat / rmass[j];
-      }
+  for_each_reference_pair([&](int i, int j, const double *D, double R, double hij) {
+    const bool upd_j = NEWTON || j < nlocal;
+    const double *qi = tlqf[i], *qj = tlqf[j];
+    double fp[3];
+    if (quad) {
+      double Pab[TLQ_NB], Pba[TLQ_NB];
+      tlq_basis(D, dimension, Pab);
+      tlq_reverse(Pab, dimension, nb, Pba);
+      tlq_pair_force(qi + TQ_Q, qj + TQ_Q, Pab, Pba, nb, v0[i] * v0[j] * kernel.w(R, hij), fp);
+    } else {
+      const double fw = kernel.grad_over_r(R, hij);
+      const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
+      tl_pair_force(qi + TQ_Q, qj + TQ_Q, g, v0[i] * v0[j], fp);
     }
-  }
+    const double dx[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+    const double vij[3] = {v[i][0] - v[j][0], v[i][1] - v[j][1], v[i][2] - v[j][2]};
+    // m_i de_i + m_j de_j of the pair, half each
+    const double heat = (visc || hg) ? tl_pair_dissipation(i, j, qj + TQ_F, D, R, hij, dx, vij, 1.0, fp) : 0.0;
+    for (int k = 0; k < 3; k++) f[i][k] += fp[k];
+    de[i] += 0.5 * heat / rmass[i];
+    if (upd_j) {
+      for (int k = 0; k < 3; k++) f[j][k] -= fp[k];
+      de[j] += 0.5 * heat / rmass[j];
+    }
+  });
 }
 
 /* ----------------------------------------------------------------------

@@ -28,22 +28,14 @@ namespace {
   return ::testing::AssertionFailure() << a << " != " << b << " (difference " << a - b << ")";
 }
 
+// the pair-term tests' constants, with conduction's alpha 0.8 and both
+// parts of its signal (pressure weight 1, velocity weight 0.5)
 PairTerms terms(const Kernel &k)
 {
-  PairTerms t;
-  t.kernel = &k;
-  t.alpha = 0.75;
-  t.beta = 1.5;
-  t.eps_visc = 0.1;
-  t.beta_scaled = 1.0;
-  t.g1 = 0.5;
-  t.g2 = 1.0;
-  t.eps_heat = 0.1;
+  PairTerms t = magi_test::test_terms(k);
   t.cond_alpha = 0.8;
   t.cond_wp = 1.0;
   t.cond_wv = 0.5;
-  t.astress_eps = 0.0;
-  t.astress_n = 4;
   return t;
 }
 
