@@ -3,7 +3,8 @@
    used by PairMagi::eval (pair_magi_eval.h) for the standard terms
    without mirror images: per atom i, its neighbors are taken a block at a
    time; those inside the kernel support (and not skipped by activity) are
-   gathered without branches, sph_pair_block (physics/sph_pair_block.h)
+   gathered without branches (at simd avx512 with its gathers and
+   compresses, pair_block_select.h), sph_pair_block (physics/sph_pair_block.h)
    computes their terms in a loop the compiler vectorises, and the terms
    are added to i and to each j in neighbor order, as the scalar loop adds
    them: the results are the scalar loop's, bit for bit.
@@ -16,6 +17,7 @@
 #include "magi_selection.h"
 #include "neigh_list.h"
 
+#include "pair_block_select.h"
 #include "physics/sph_pair_block.h"
 #include "simd_level.h"
 
@@ -25,7 +27,9 @@ namespace LAMMPS_NS {
 // accum (added to; with NEWTON off only the locals, below nlocal), the
 // updated set upd (null: every atom), s2 the squared kernel support in
 // units of h. ncomp, nskip: the neighbor pairs visited and skipped.
-template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
+// LEVEL: the vector level it is compiled for (SIMD_AVX512: the distance
+// test and the gather in AVX-512 instructions, pair_block_select.h).
+template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int LEVEL>
 void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, double *const *accum,
                      int nlocal, const double *upd, double s2, bigint &ncomp, bigint &nskip)
 {
@@ -47,31 +51,46 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
     const bool ui = !upd || upd[i] != 0.0;
     for (int j0 = 0; j0 < jnum; j0 += PairBlock::B) {
       const int j1 = jnum - j0 < PairBlock::B ? jnum : j0 + PairBlock::B;
-      // gather the pairs inside the support: every candidate is written at
-      // slot n, which advances only for a kept one (no branch per pair)
       int n = 0, skipped = 0;
-      for (int jj = j0; jj < j1; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double *wj = base + j * RS;
-        const double dx = xi - wj[rec::X], dy = yi - wj[rec::X + 1], dz = zi - wj[rec::X + 2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        const double hij = 0.5 * (hi + wj[rec::H]);
-        const int skip = ui ? 0 : upd[j] == 0.0;
-        blk.j[n] = j;
-        blk.dx[0][n] = dx;
-        blk.dx[1][n] = dy;
-        blk.dx[2][n] = dz;
-        blk.rsq[n] = rsq;
-        blk.hij[n] = hij;
-        skipped += skip;
-        n += !skip & !(rsq >= s2 * hij * hij);
+#if MAGI_SIMD_X86
+      if constexpr (LEVEL == SIMD_AVX512) {
+        const double xhi[4] = {xi, yi, zi, hi};
+        const double *skip_upd = ui ? nullptr : upd;
+        if (j1 - j0 >= SELECT_WIDE) {
+          n = blk.n = select_pairs<8, RS>(jlist, j0, j1, NEIGHMASK, base, xhi, s2, skip_upd, skipped, blk);
+          gather_fields<8, DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
+        } else {
+          n = blk.n = select_pairs<4, RS>(jlist, j0, j1, NEIGHMASK, base, xhi, s2, skip_upd, skipped, blk);
+          gather_fields<4, DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
+        }
+      } else
+#endif
+      {
+        // the pairs inside the support: every candidate is written at slot
+        // n, which advances only for a kept one (no branch per pair)
+        for (int jj = j0; jj < j1; jj++) {
+          const int j = jlist[jj] & NEIGHMASK;
+          const double *wj = base + j * RS;
+          const double dx = xi - wj[rec::X], dy = yi - wj[rec::X + 1], dz = zi - wj[rec::X + 2];
+          const double rsq = dx * dx + dy * dy + dz * dz;
+          const double hij = 0.5 * (hi + wj[rec::H]);
+          const int skip = ui ? 0 : upd[j] == 0.0;
+          blk.j[n] = j;
+          blk.dx[0][n] = dx;
+          blk.dx[1][n] = dy;
+          blk.dx[2][n] = dz;
+          blk.rsq[n] = rsq;
+          blk.hij[n] = hij;
+          skipped += skip;
+          n += !skip & !(rsq >= s2 * hij * hij);
+        }
+        blk.n = n;
+        // the fields of the kept neighbors' records, by field
+        for (int k = 0; k < n; k++) gather_record<DENS, VISC, HEAT, STRENGTH>(blk, k, base + blk.j[k] * RS);
       }
       nskip += skipped;
       ncomp += (j1 - j0) - skipped;
       if (n == 0) continue;
-      blk.n = n;
-      // the fields of the kept neighbors' records, by field
-      for (int k = 0; k < n; k++) gather_record<DENS, VISC, HEAT, STRENGTH>(blk, k, base + blk.j[k] * RS);
       sph_pair_block<DENS, VISC, HEAT, STRENGTH>(pt, wi, blk);
       // add the terms in neighbor order (sph_pair's order of additions)
       for (int k = 0; k < n; k++) {
@@ -111,20 +130,20 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
 MAGI_TARGET_BASE void magi_eval_block_base(MAGI_BLOCK_PARAMS)
 {
-  magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
+  magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON, magi::SIMD_BASE>(MAGI_BLOCK_ARGS);
 }
 
 #if MAGI_SIMD_X86
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
 MAGI_TARGET_AVX2 void magi_eval_block_avx2(MAGI_BLOCK_PARAMS)
 {
-  magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
+  magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON, magi::SIMD_AVX2>(MAGI_BLOCK_ARGS);
 }
 
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
 MAGI_TARGET_AVX512 void magi_eval_block_avx512(MAGI_BLOCK_PARAMS)
 {
-  magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON>(MAGI_BLOCK_ARGS);
+  magi_eval_block<DENS, VISC, HEAT, STRENGTH, NEWTON, magi::SIMD_AVX512>(MAGI_BLOCK_ARGS);
 }
 #endif
 

@@ -22,6 +22,7 @@
 #include "comm.h"
 #include "force.h"
 #include "neigh_list.h"
+#include "pair_block_select.h"
 #include "simd_level.h"
 #include "thread_accum.h"
 
@@ -54,8 +55,10 @@ struct SumInput {
 };
 
 // The block pass over ilist[lo..hi) into r; the wrappers below compile it
-// for one instruction set each (simd_level.h's MAGI_TARGET_*).
-template <int NEWTON> MAGI_HOT_INLINE void sum_block(const SumInput &in, int lo, int hi, double *r)
+// for one instruction set each (simd_level.h's MAGI_TARGET_*), LEVEL:
+// which (SIMD_AVX512: the distance test in its instructions,
+// pair_block_select.h).
+template <int NEWTON, int LEVEL> MAGI_HOT_INLINE void sum_block(const SumInput &in, int lo, int hi, double *r)
 {
   const Kernel &kern = *in.kern;
   const double *xa = in.x, *h = in.h, *rmass = in.rmass;
@@ -74,18 +77,26 @@ template <int NEWTON> MAGI_HOT_INLINE void sum_block(const SumInput &in, int lo,
     const int jnum = in.numneigh[i];
     for (int j0 = 0; j0 < jnum; j0 += SumBlock::B) {
       const int j1 = jnum - j0 < SumBlock::B ? jnum : j0 + SumBlock::B;
-      // every candidate written at slot n, n advanced for a kept one
       int n = 0;
-      for (int jj = j0; jj < j1; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-        const double rsq = dx * dx + dy * dy + dz * dz;
-        const double hij = 0.5 * (hi_ + h[j]);
-        blk.j[n] = j;
-        blk.rsq[n] = rsq;
-        blk.hij[n] = hij;
-        n += (rsq < cuti[type[j]]) & (rsq < s2 * hij * hij);
-      }
+#if MAGI_SIMD_X86
+      if constexpr (LEVEL == SIMD_AVX512) {
+        const double xhi[4] = {xi, yi, zi, hi_};
+        n = j1 - j0 >= SELECT_WIDE
+            ? select_sum_pairs<8>(jlist, j0, j1, NEIGHMASK, xa, h, type, cuti, xhi, s2, blk.j, blk.rsq, blk.hij)
+            : select_sum_pairs<4>(jlist, j0, j1, NEIGHMASK, xa, h, type, cuti, xhi, s2, blk.j, blk.rsq, blk.hij);
+      } else
+#endif
+        // every candidate written at slot n, n advanced for a kept one
+        for (int jj = j0; jj < j1; jj++) {
+          const int j = jlist[jj] & NEIGHMASK;
+          const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
+          const double rsq = dx * dx + dy * dy + dz * dz;
+          const double hij = 0.5 * (hi_ + h[j]);
+          blk.j[n] = j;
+          blk.rsq[n] = rsq;
+          blk.hij[n] = hij;
+          n += (rsq < cuti[type[j]]) & (rsq < s2 * hij * hij);
+        }
       if (n == 0) continue;
       for (int k = 0; k < n; k++) blk.r[k] = std::sqrt(blk.rsq[k]);
       kern.w_block(n, blk.r, blk.hij, blk.w);
@@ -104,18 +115,18 @@ template <int NEWTON> MAGI_HOT_INLINE void sum_block(const SumInput &in, int lo,
 
 template <int NEWTON> MAGI_TARGET_BASE void sum_block_base(const SumInput &in, int lo, int hi, double *r)
 {
-  sum_block<NEWTON>(in, lo, hi, r);
+  sum_block<NEWTON, SIMD_BASE>(in, lo, hi, r);
 }
 #if MAGI_SIMD_X86
 template <int NEWTON>
 MAGI_TARGET_AVX2 void sum_block_avx2(const SumInput &in, int lo, int hi, double *r)
 {
-  sum_block<NEWTON>(in, lo, hi, r);
+  sum_block<NEWTON, SIMD_AVX2>(in, lo, hi, r);
 }
 template <int NEWTON>
 MAGI_TARGET_AVX512 void sum_block_avx512(const SumInput &in, int lo, int hi, double *r)
 {
-  sum_block<NEWTON>(in, lo, hi, r);
+  sum_block<NEWTON, SIMD_AVX512>(in, lo, hi, r);
 }
 #endif
 

@@ -52,28 +52,39 @@ struct PairBlock {
   double r[B], inv_r[B], inv_h[B], fw[B];    // scratch: the kernel pass
 };
 
+// Call f(column, field) for each field of b's record that
+// sph_pair_block<DENS, VISC, HEAT, STRENGTH> reads: column is the block's
+// array for it (slot k: pair k), field its place in the record (rec::).
+// One list for the scalar copy below and the vector gathers of the pair
+// loop (src/pair_block_select.h).
+template <int DENS, int VISC, int HEAT, int STRENGTH, class F>
+MAGI_HOT_INLINE void for_each_gathered(PairBlock &blk, F &&f)
+{
+  f(blk.bh, rec::H);
+  for (int c = 0; c < 3; c++) f(blk.bv[c], rec::V + c);
+  f(blk.bm, rec::M);
+  f(blk.bpr2, rec::PR2);
+  f(blk.brho, rec::RHO);
+  if (DENS == CONTINUITY_VOLUME || STRENGTH || VISC == VISC_BALSARA) f(blk.bvol, rec::VOL);
+  if (DENS == CONTINUITY_VOLUME) f(blk.birho, rec::IRHO);
+  if (VISC != VISC_OFF) f(blk.bc, rec::C);
+  if (VISC >= VISC_PARTICLE) {
+    f(blk.balpha, rec::ALPHA);
+    f(blk.bbal, rec::BAL);
+  }
+  if (HEAT) f(blk.be, rec::E);
+  if (HEAT & HEAT_WALL) f(blk.bxi, rec::XI);
+  if (HEAT & HEAT_CONDUCTION) f(blk.bp, rec::P);
+  if (STRENGTH)
+    for (int c = 0; c < 6; c++) f(blk.bt[c], rec::T + c);
+}
+
 // Copy into slot k of the block the fields of b's record that
 // sph_pair_block<DENS, VISC, HEAT, STRENGTH> reads.
 template <int DENS, int VISC, int HEAT, int STRENGTH>
 MAGI_HOT_INLINE void gather_record(PairBlock &blk, int k, const double *b)
 {
-  blk.bh[k] = b[rec::H];
-  for (int c = 0; c < 3; c++) blk.bv[c][k] = b[rec::V + c];
-  blk.bm[k] = b[rec::M];
-  blk.bpr2[k] = b[rec::PR2];
-  blk.brho[k] = b[rec::RHO];
-  if (DENS == CONTINUITY_VOLUME || STRENGTH || VISC == VISC_BALSARA) blk.bvol[k] = b[rec::VOL];
-  if (DENS == CONTINUITY_VOLUME) blk.birho[k] = b[rec::IRHO];
-  if (VISC != VISC_OFF) blk.bc[k] = b[rec::C];
-  if (VISC >= VISC_PARTICLE) {
-    blk.balpha[k] = b[rec::ALPHA];
-    blk.bbal[k] = b[rec::BAL];
-  }
-  if (HEAT) blk.be[k] = b[rec::E];
-  if (HEAT & HEAT_WALL) blk.bxi[k] = b[rec::XI];
-  if (HEAT & HEAT_CONDUCTION) blk.bp[k] = b[rec::P];
-  if (STRENGTH)
-    for (int c = 0; c < 6; c++) blk.bt[c][k] = b[rec::T + c];
+  for_each_gathered<DENS, VISC, HEAT, STRENGTH>(blk, [&](double *col, int field) { col[k] = b[field]; });
 }
 
 // The terms of the pairs (a, b_k), k < blk.n, as sph_pair<DENS, VISC,

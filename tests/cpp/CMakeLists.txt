@@ -9,5 +9,7 @@ gtest_discover_tests(magi_physics_tests)
 # (and at each vector level: no fused multiply-adds, as the plugin)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_sph_pair_block.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-trapping-math;-ffp-contract=off")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_block_select.cpp PROPERTIES COMPILE_OPTIONS
+  "-ffp-contract=off")
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/test_kernel_block.cpp PROPERTIES COMPILE_OPTIONS
   "-fno-trapping-math")

@@ -1,0 +1,248 @@
+// The AVX-512 distance tests and gathers of the block loops
+// (src/pair_block_select.h) against the scalar stages they replace
+// (src/pair_magi_block.h, src/pair_magi_sum.cpp, written out here as the
+// reference): for every block length from 1 to PAIR_BLOCK, at both
+// widths, the same pairs are kept in the same order, with the same bits,
+// and every gathered column equals gather_record's. Candidates include
+// pairs outside the support, exactly on it, with a NaN distance, with the
+// neighbor list's special bits set, and (activity) neighbors that are
+// skipped. Skipped on a CPU without AVX-512.
+#include "pair_block_select.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+#include <utility>
+#include <vector>
+
+using namespace magi;
+
+#if MAGI_SIMD_X86
+
+namespace {
+
+constexpr int MASK = 0x1fffffff;    // LAMMPS's NEIGHMASK: bits 30 and 31 mark special pairs
+constexpr int RS = rec::SIZE;
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) == 0; }
+
+// atoms at random in a box of side 4 h, h from two values (equal-h pairs)
+// with some random; every record field random; a few atoms exactly on the
+// support of atom 0 and one with a NaN position
+struct Scene {
+  int nall;
+  std::vector<double> rec;    // nall records, RS doubles apart
+  std::vector<double> x, h;   // positions (3 per atom) and h, for the summation pass
+  std::vector<int> type;
+  std::vector<double> upd;
+  std::vector<int> jlist;
+
+  explicit Scene(unsigned seed, double s2) :
+      nall(200), rec(std::size_t(nall) * RS), x(3 * nall), h(nall), type(nall), upd(nall)
+  {
+    std::mt19937 gen(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int j = 0; j < nall; j++) {
+      double *r = rec.data() + std::size_t(j) * RS;
+      for (int f = 0; f < RS; f++) r[f] = u(gen) - 0.5;
+      r[rec::H] = j % 3 == 0 ? 1.0 : (j % 3 == 1 ? 1.25 : 0.8 + 0.5 * u(gen));
+      for (int c = 0; c < 3; c++) r[rec::X + c] = 4.0 * r[rec::H] * (u(gen) - 0.5);
+      type[j] = 1 + j % 2;
+      upd[j] = u(gen) < 0.3 ? 0.0 : 1.0;
+    }
+    // atom 5 exactly on atom 0's support along x (h_ij = 1): rsq = s2 h_ij^2
+    double *r0 = rec.data(), *r5 = rec.data() + 5 * RS;
+    r0[rec::H] = r5[rec::H] = 1.0;
+    r0[rec::X] = r0[rec::X + 1] = r0[rec::X + 2] = 0.0;
+    r5[rec::X] = std::sqrt(s2);
+    r5[rec::X + 1] = r5[rec::X + 2] = 0.0;
+    rec[7 * RS + rec::X + 1] = std::numeric_limits<double>::quiet_NaN();
+    for (int j = 0; j < nall; j++) {
+      for (int c = 0; c < 3; c++) x[3 * j + c] = rec[std::size_t(j) * RS + rec::X + c];
+      h[j] = rec[std::size_t(j) * RS + rec::H];
+    }
+    // atom 0's candidates: the others in a random order, some marked special
+    for (int j = 1; j < nall; j++) jlist.push_back(j | (u(gen) < 0.1 ? 1 << 30 : 0));
+    std::shuffle(jlist.begin(), jlist.end(), gen);
+  }
+  const double *at(int j) const { return rec.data() + std::size_t(j) * RS; }
+};
+
+// the force loop's scalar distance test (magi_eval_block)
+int select_scalar(const Scene &sc, int j0, int j1, double s2, const double *skip_upd, int &skipped, PairBlock &blk)
+{
+  const double *a = sc.at(0);
+  const double xi = a[rec::X], yi = a[rec::X + 1], zi = a[rec::X + 2], hi = a[rec::H];
+  int n = 0;
+  skipped = 0;
+  for (int jj = j0; jj < j1; jj++) {
+    const int j = sc.jlist[jj] & MASK;
+    const double *wj = sc.at(j);
+    const double dx = xi - wj[rec::X], dy = yi - wj[rec::X + 1], dz = zi - wj[rec::X + 2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const double hij = 0.5 * (hi + wj[rec::H]);
+    const int skip = skip_upd ? skip_upd[j] == 0.0 : 0;
+    blk.j[n] = j;
+    blk.dx[0][n] = dx;
+    blk.dx[1][n] = dy;
+    blk.dx[2][n] = dz;
+    blk.rsq[n] = rsq;
+    blk.hij[n] = hij;
+    skipped += skip;
+    n += !skip & !(rsq >= s2 * hij * hij);
+  }
+  return n;
+}
+
+template <int W>
+void check_pairs(const Scene &sc, int j0, int j1, double s2, const double *skip_upd)
+{
+  PairBlock ref, vec;
+  int sref = 0, svec = -1;
+  const int nref = select_scalar(sc, j0, j1, s2, skip_upd, sref, ref);
+  const double *a = sc.at(0);
+  const double xi[4] = {a[rec::X], a[rec::X + 1], a[rec::X + 2], a[rec::H]};
+  const int nvec = select_pairs<W, RS>(sc.jlist.data(), j0, j1, MASK, sc.rec.data(), xi, s2, skip_upd, svec, vec);
+  ASSERT_EQ(nvec, nref) << "W " << W << " block " << j0 << ".." << j1;
+  ASSERT_EQ(svec, sref);
+  for (int k = 0; k < nref; k++) {
+    ASSERT_EQ(vec.j[k], ref.j[k]) << "slot " << k;
+    for (int c = 0; c < 3; c++) EXPECT_TRUE(same_bits(vec.dx[c][k], ref.dx[c][k]));
+    EXPECT_TRUE(same_bits(vec.rsq[k], ref.rsq[k]));
+    EXPECT_TRUE(same_bits(vec.hij[k], ref.hij[k]));
+  }
+}
+
+// every column gather_fields fills equals gather_record's
+template <int W, int DENS, int VISC, int HEAT, int STRENGTH> void check_gather(const Scene &sc, int n)
+{
+  PairBlock ref, vec;
+  for (int k = 0; k < n; k++) ref.j[k] = vec.j[k] = (sc.jlist[k] & MASK);
+  ref.n = vec.n = n;
+  for (int k = 0; k < n; k++) gather_record<DENS, VISC, HEAT, STRENGTH>(ref, k, sc.at(ref.j[k]));
+  gather_fields<W, DENS, VISC, HEAT, STRENGTH, RS>(vec, sc.rec.data());
+  // the columns, in for_each_gathered's order, of each block
+  std::vector<std::pair<const double *, int>> cref, cvec;
+  for_each_gathered<DENS, VISC, HEAT, STRENGTH>(ref, [&](double *col, int field) { cref.emplace_back(col, field); });
+  for_each_gathered<DENS, VISC, HEAT, STRENGTH>(vec, [&](double *col, int field) { cvec.emplace_back(col, field); });
+  ASSERT_EQ(cref.size(), cvec.size());
+  const int columns = static_cast<int>(cref.size());
+  for (int c = 0; c < columns; c++)
+    for (int k = 0; k < n; k++)
+      EXPECT_TRUE(same_bits(cvec[c].first[k], cref[c].first[k]) &&
+                  same_bits(cref[c].first[k], sc.at(ref.j[k])[cref[c].second]))
+          << "field " << cref[c].second << " slot " << k << " W " << W;
+  EXPECT_GT(columns, 7);
+}
+
+// the summation pass's scalar distance test (sum_block)
+int sum_scalar(const Scene &sc, int j0, int j1, const double *cuti, double s2, int *jk, double *rsqk, double *hijk)
+{
+  const double xi = sc.x[0], yi = sc.x[1], zi = sc.x[2], hi = sc.h[0];
+  int n = 0;
+  for (int jj = j0; jj < j1; jj++) {
+    const int j = sc.jlist[jj] & MASK;
+    const double dx = xi - sc.x[3 * j], dy = yi - sc.x[3 * j + 1], dz = zi - sc.x[3 * j + 2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const double hij = 0.5 * (hi + sc.h[j]);
+    jk[n] = j;
+    rsqk[n] = rsq;
+    hijk[n] = hij;
+    n += (rsq < cuti[sc.type[j]]) & (rsq < s2 * hij * hij);
+  }
+  return n;
+}
+
+template <int W> void check_sum(const Scene &sc, int j0, int j1, const double *cuti, double s2)
+{
+  int jr[PAIR_BLOCK], jv[PAIR_BLOCK];
+  double rr[PAIR_BLOCK], rv[PAIR_BLOCK], hr[PAIR_BLOCK], hv[PAIR_BLOCK];
+  const int nref = sum_scalar(sc, j0, j1, cuti, s2, jr, rr, hr);
+  const double xi[4] = {sc.x[0], sc.x[1], sc.x[2], sc.h[0]};
+  const int nvec = select_sum_pairs<W>(sc.jlist.data(), j0, j1, MASK, sc.x.data(), sc.h.data(), sc.type.data(), cuti,
+                                       xi, s2, jv, rv, hv);
+  ASSERT_EQ(nvec, nref) << "W " << W << " block " << j0 << ".." << j1;
+  for (int k = 0; k < nref; k++) {
+    ASSERT_EQ(jv[k], jr[k]);
+    EXPECT_TRUE(same_bits(rv[k], rr[k]));
+    EXPECT_TRUE(same_bits(hv[k], hr[k]));
+  }
+}
+
+bool have_avx512() { return simd_cpu_level() >= SIMD_AVX512; }
+
+}    // namespace
+
+TEST(BlockSelect, ForceLoopDistanceTestKeepsTheScalarPairs)
+{
+  if (!have_avx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  const double s2 = 4.0;    // the cubic spline's support, 2 h
+  for (unsigned seed = 1; seed <= 3; seed++) {
+    const Scene sc(seed, s2);
+    int kept = 0;
+    for (int len = 1; len <= PAIR_BLOCK; len++)
+      for (int j0 : {0, 3, 64}) {
+        for (const double *skip : {static_cast<const double *>(nullptr), sc.upd.data()}) {
+          check_pairs<4>(sc, j0, j0 + len, s2, skip);
+          check_pairs<8>(sc, j0, j0 + len, s2, skip);
+        }
+        PairBlock b;
+        int s;
+        kept += select_scalar(sc, j0, j0 + len, s2, nullptr, s, b);
+      }
+    EXPECT_GT(kept, 0);    // some pairs inside the support, some not
+    EXPECT_LT(kept, 3 * PAIR_BLOCK * (PAIR_BLOCK + 1) / 2);
+  }
+}
+
+TEST(BlockSelect, SupportBoundaryAndNaNDecideAsScalar)
+{
+  if (!have_avx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  const double s2 = 4.0;
+  Scene sc(7, s2);
+  // atom 5 (on the support: dropped) and 7 (NaN: kept, as the scalar test) first
+  std::vector<int> front = {5, 7, 5 | (1 << 30)};
+  sc.jlist.insert(sc.jlist.begin(), front.begin(), front.end());
+  PairBlock b;
+  int s;
+  const int n = select_scalar(sc, 0, 3, s2, nullptr, s, b);
+  ASSERT_EQ(n, 1);
+  EXPECT_EQ(b.j[0], 7);
+  check_pairs<4>(sc, 0, 3, s2, nullptr);
+  check_pairs<8>(sc, 0, 3, s2, nullptr);
+}
+
+TEST(BlockSelect, GatherFillsEveryColumnAsGatherRecord)
+{
+  if (!have_avx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  const Scene sc(11, 4.0);
+  for (int n = 1; n <= PAIR_BLOCK; n++) {
+    check_gather<4, CONTINUITY, VISC_CONST, 0, 0>(sc, n);
+    check_gather<8, CONTINUITY, VISC_CONST, 0, 0>(sc, n);
+    check_gather<4, CONTINUITY_VOLUME, VISC_BALSARA, HEAT_WALL | HEAT_CONDUCTION, 1>(sc, n);
+    check_gather<8, CONTINUITY_VOLUME, VISC_BALSARA, HEAT_WALL | HEAT_CONDUCTION, 1>(sc, n);
+    check_gather<8, SUMMATION, VISC_OFF, HEAT_WALL, 1>(sc, n);
+  }
+}
+
+TEST(BlockSelect, SummationDistanceTestKeepsTheScalarPairs)
+{
+  if (!have_avx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
+  const double s2 = 4.0 * (1.0 + 1e-12);
+  // per type pair cutoffs: type 2 neighbors inside a smaller one
+  const double cuti[3] = {0.0, 5.0, 1.5};
+  for (unsigned seed = 1; seed <= 3; seed++) {
+    const Scene sc(seed, s2);
+    for (int len = 1; len <= PAIR_BLOCK; len++)
+      for (int j0 : {0, 5, 100}) {
+        check_sum<4>(sc, j0, j0 + len, cuti, s2);
+        check_sum<8>(sc, j0, j0 + len, cuti, s2);
+      }
+  }
+}
+
+#endif
