@@ -1,19 +1,21 @@
 /* -*- c++ -*- ----------------------------------------------------------
    MAGI-SPH: the first stages of the block loops (pair_magi_block.h, the
-   force loop; pair_magi_sum.cpp, the summation density) in AVX-512
-   instructions: which candidates of a block of i's neighbor list lie
-   inside the kernel support (the distance test), and for the force loop
-   the gather of the kept neighbors' record fields into PairBlock's
-   columns. The scalar forms load and store one value per instruction;
-   here a vector of candidates takes one gather per field, one compare and
-   one compress per column. The arithmetic is the scalar stages' in the
-   same order (no fused multiply-adds), and the compress keeps neighbor
-   order: the kept pairs, their order and their values are the scalar
-   stages' to the bit (tests/cpp/test_block_select.cpp, tests/test_simd.py).
+   force loop; pair_magi_sum.cpp, the summation density): which candidates
+   of a block of i's neighbor list lie inside the kernel support (the
+   distance test), and for the force loop the gather of the kept
+   neighbors' record fields into PairBlock's columns. No LAMMPS
+   dependency (the neighbor mask is an argument).
 
-   Two widths: eight doubles (zmm) for the long lists of a gas, four (ymm,
-   AVX-512VL) for short ones, where the eight-wide remainders cost more
-   than they save (docs/performance.md).
+   The scalar forms (*_scalar: sse2 and avx2) load and store one value per
+   instruction. The AVX-512 forms take a vector of candidates with one
+   gather per field, one compare into a mask and one compress per column.
+   The arithmetic is the scalar forms' in the same order (no fused
+   multiply-adds), and the compress keeps neighbor order: the kept pairs,
+   their order and their values are the scalar forms' to the bit
+   (tests/cpp/test_block_select.cpp, tests/test_simd.py). Two widths:
+   eight doubles (zmm) for the long lists of a gas, four (ymm, AVX-512VL)
+   for short ones, where the eight-wide remainders cost more than they
+   save (docs/performance.md).
 ------------------------------------------------------------------------- */
 
 #ifndef LMP_MAGI_PAIR_BLOCK_SELECT_H
@@ -24,8 +26,75 @@
 
 #if MAGI_SIMD_X86
 #include <immintrin.h>
+#endif
 
 namespace magi {
+
+// The force loop's distance test: of the candidates jlist[j0..j1) of atom
+// i (xi: its position and smoothing length; records at base, RS doubles
+// apart), each one with !(|x_i - x_j|^2 >= s2 h_ij^2) and not skipped goes
+// to the next slot of blk (its atom, x_i - x_j, |x_i - x_j|^2, h_ij).
+// skip_upd: when i is not updated, the updated set (a neighbor with 0 is
+// skipped; null: none is). Returns the count kept; skipped: the count
+// skipped. The scalar form: every candidate is written at slot n, which
+// advances only for a kept one (no branch per pair).
+template <int RS>
+MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int neighmask, const double *base,
+                                        const double xi[4], double s2, const double *skip_upd, int &skipped,
+                                        PairBlock &blk)
+{
+  int n = 0, nskip = 0;
+  for (int jj = j0; jj < j1; jj++) {
+    const int j = jlist[jj] & neighmask;
+    const double *wj = base + std::ptrdiff_t(j) * RS;
+    const double dx = xi[0] - wj[rec::X], dy = xi[1] - wj[rec::X + 1], dz = xi[2] - wj[rec::X + 2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const double hij = 0.5 * (xi[3] + wj[rec::H]);
+    const int skip = skip_upd ? skip_upd[j] == 0.0 : 0;
+    blk.j[n] = j;
+    blk.dx[0][n] = dx;
+    blk.dx[1][n] = dy;
+    blk.dx[2][n] = dz;
+    blk.rsq[n] = rsq;
+    blk.hij[n] = hij;
+    nskip += skip;
+    n += !skip & !(rsq >= s2 * hij * hij);
+  }
+  skipped = nskip;
+  return n;
+}
+
+// The fields of the kept neighbors' records, by field (scalar form)
+template <int DENS, int VISC, int HEAT, int STRENGTH, int RS>
+MAGI_HOT_INLINE void gather_fields_scalar(PairBlock &blk, const double *base)
+{
+  for (int k = 0; k < blk.n; k++)
+    gather_record<DENS, VISC, HEAT, STRENGTH>(blk, k, base + std::ptrdiff_t(blk.j[k]) * RS);
+}
+
+// The summation density's distance test (pair_magi_sum.cpp): of the
+// candidates jlist[j0..j1) of atom i (xi: position and h), each one with
+// |x_i - x_j|^2 < cuti[type_j] and < s2 h_ij^2 goes to the next slot
+// (jk, rsqk, hijk). x: positions, 3 doubles per atom. Returns the count.
+MAGI_HOT_INLINE int select_sum_pairs_scalar(const int *jlist, int j0, int j1, int neighmask, const double *x,
+                                            const double *h, const int *type, const double *cuti, const double xi[4],
+                                            double s2, int *jk, double *rsqk, double *hijk)
+{
+  int n = 0;
+  for (int jj = j0; jj < j1; jj++) {
+    const int j = jlist[jj] & neighmask;
+    const double dx = xi[0] - x[3 * j], dy = xi[1] - x[3 * j + 1], dz = xi[2] - x[3 * j + 2];
+    const double rsq = dx * dx + dy * dy + dz * dz;
+    const double hij = 0.5 * (xi[3] + h[j]);
+    jk[n] = j;
+    rsqk[n] = rsq;
+    hijk[n] = hij;
+    n += (rsq < cuti[type[j]]) & (rsq < s2 * hij * hij);
+  }
+  return n;
+}
+
+#if MAGI_SIMD_X86
 
 static_assert(PairBlock::B % 8 == 0, "blocks of whole vectors");
 
@@ -130,13 +199,7 @@ template <> struct Avx512Vec<4> {
 // Below this many candidates in a block the stages take four lanes
 constexpr int SELECT_WIDE = 32;
 
-// The force loop's distance test: of the candidates jlist[j0..j1) of atom
-// i (position xi, yi, zi, smoothing length hi; records at base, RS
-// doubles apart), each one with !(|x_i - x_j|^2 >= s2 h_ij^2) and not
-// skipped goes to the next slot of blk (its atom, x_i - x_j, |x_i - x_j|^2,
-// h_ij). skip_upd: when i is not updated, the updated set (a neighbor with
-// 0 is skipped; null: none is). Returns the count kept; skipped: the
-// count skipped. The scalar form is magi_eval_block's (pair_magi_block.h).
+// select_pairs_scalar in W lanes
 template <int W, int RS>
 MAGI_TARGET_AVX512 inline int select_pairs(const int *jlist, int j0, int j1, int neighmask, const double *base,
                                            const double xi[4], double s2, const double *skip_upd, int &skipped,
@@ -191,8 +254,7 @@ template <int W> struct GatherColumn {
   }
 };
 
-// The fields sph_pair_block reads of the blk.n kept neighbors' records
-// (gather_record's, physics/sph_pair_block.h), W at a time.
+// gather_fields_scalar in W lanes
 template <int W, int DENS, int VISC, int HEAT, int STRENGTH, int RS>
 MAGI_TARGET_AVX512 inline void gather_fields(PairBlock &blk, const double *base)
 {
@@ -206,10 +268,7 @@ MAGI_TARGET_AVX512 inline void gather_fields(PairBlock &blk, const double *base)
   }
 }
 
-// The summation density's distance test (pair_magi_sum.cpp): of the
-// candidates jlist[j0..j1) of atom i (xi: position and h), each one with
-// |x_i - x_j|^2 < cuti[type_j] and < s2 h_ij^2 goes to the next slot
-// (jk, rsqk, hijk). x: positions, 3 doubles per atom. Returns the count.
+// select_sum_pairs_scalar in W lanes
 template <int W>
 MAGI_TARGET_AVX512 inline int select_sum_pairs(const int *jlist, int j0, int j1, int neighmask, const double *x,
                                                const double *h, const int *type, const double *cuti,
@@ -239,7 +298,8 @@ MAGI_TARGET_AVX512 inline int select_sum_pairs(const int *jlist, int j0, int j1,
   return n;
 }
 
+#endif
+
 }    // namespace magi
 
-#endif
 #endif

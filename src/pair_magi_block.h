@@ -44,18 +44,17 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
   for (int ii = 0; ii < hl.inum; ii++) {
     const int i = hl.ilist[ii];
     const double *wi = base + i * RS;
-    const double xi = wi[rec::X], yi = wi[rec::X + 1], zi = wi[rec::X + 2], hi = wi[rec::H];
+    const double xhi[4] = {wi[rec::X], wi[rec::X + 1], wi[rec::X + 2], wi[rec::H]};
     double ci[acc::SIZE] = {0.0};
     const int *jlist = hl.firstneigh[i];
     const int jnum = hl.numneigh[i];
-    const bool ui = !upd || upd[i] != 0.0;
+    // activity: an atom outside the updated set skips its neighbors outside it
+    const double *skip_upd = !upd || upd[i] != 0.0 ? nullptr : upd;
     for (int j0 = 0; j0 < jnum; j0 += PairBlock::B) {
       const int j1 = jnum - j0 < PairBlock::B ? jnum : j0 + PairBlock::B;
       int n = 0, skipped = 0;
 #if MAGI_SIMD_X86
       if constexpr (LEVEL == SIMD_AVX512) {
-        const double xhi[4] = {xi, yi, zi, hi};
-        const double *skip_upd = ui ? nullptr : upd;
         if (j1 - j0 >= SELECT_WIDE) {
           n = blk.n = select_pairs<8, RS>(jlist, j0, j1, NEIGHMASK, base, xhi, s2, skip_upd, skipped, blk);
           gather_fields<8, DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
@@ -66,27 +65,8 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
       } else
 #endif
       {
-        // the pairs inside the support: every candidate is written at slot
-        // n, which advances only for a kept one (no branch per pair)
-        for (int jj = j0; jj < j1; jj++) {
-          const int j = jlist[jj] & NEIGHMASK;
-          const double *wj = base + j * RS;
-          const double dx = xi - wj[rec::X], dy = yi - wj[rec::X + 1], dz = zi - wj[rec::X + 2];
-          const double rsq = dx * dx + dy * dy + dz * dz;
-          const double hij = 0.5 * (hi + wj[rec::H]);
-          const int skip = ui ? 0 : upd[j] == 0.0;
-          blk.j[n] = j;
-          blk.dx[0][n] = dx;
-          blk.dx[1][n] = dy;
-          blk.dx[2][n] = dz;
-          blk.rsq[n] = rsq;
-          blk.hij[n] = hij;
-          skipped += skip;
-          n += !skip & !(rsq >= s2 * hij * hij);
-        }
-        blk.n = n;
-        // the fields of the kept neighbors' records, by field
-        for (int k = 0; k < n; k++) gather_record<DENS, VISC, HEAT, STRENGTH>(blk, k, base + blk.j[k] * RS);
+        n = blk.n = select_pairs_scalar<RS>(jlist, j0, j1, NEIGHMASK, base, xhi, s2, skip_upd, skipped, blk);
+        gather_fields_scalar<DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
       }
       nskip += skipped;
       ncomp += (j1 - j0) - skipped;

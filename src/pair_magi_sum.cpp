@@ -68,35 +68,25 @@ template <int NEWTON, int LEVEL> MAGI_HOT_INLINE void sum_block(const SumInput &
   SumBlock blk;
   for (int ii = lo; ii < hi; ii++) {
     const int i = in.ilist[ii];
-    const double xi = xa[3 * i], yi = xa[3 * i + 1], zi = xa[3 * i + 2], hi_ = h[i], mi = rmass[i];
+    const double xhi[4] = {xa[3 * i], xa[3 * i + 1], xa[3 * i + 2], h[i]};
+    const double mi = rmass[i];
     const double *cuti = in.cutsq[type[i]];
     // r[i] is added to in the scalar pass's order: what it holds (j's
     // shares of earlier atoms), the self term, the neighbors in order
-    double ri = r[i] + mi * kern.w(0.0, hi_);
+    double ri = r[i] + mi * kern.w(0.0, xhi[3]);
     const int *jlist = in.firstneigh[i];
     const int jnum = in.numneigh[i];
     for (int j0 = 0; j0 < jnum; j0 += SumBlock::B) {
       const int j1 = jnum - j0 < SumBlock::B ? jnum : j0 + SumBlock::B;
-      int n = 0;
+      int n;
 #if MAGI_SIMD_X86
-      if constexpr (LEVEL == SIMD_AVX512) {
-        const double xhi[4] = {xi, yi, zi, hi_};
+      if constexpr (LEVEL == SIMD_AVX512)
         n = j1 - j0 >= SELECT_WIDE
             ? select_sum_pairs<8>(jlist, j0, j1, NEIGHMASK, xa, h, type, cuti, xhi, s2, blk.j, blk.rsq, blk.hij)
             : select_sum_pairs<4>(jlist, j0, j1, NEIGHMASK, xa, h, type, cuti, xhi, s2, blk.j, blk.rsq, blk.hij);
-      } else
+      else
 #endif
-        // every candidate written at slot n, n advanced for a kept one
-        for (int jj = j0; jj < j1; jj++) {
-          const int j = jlist[jj] & NEIGHMASK;
-          const double dx = xi - xa[3 * j], dy = yi - xa[3 * j + 1], dz = zi - xa[3 * j + 2];
-          const double rsq = dx * dx + dy * dy + dz * dz;
-          const double hij = 0.5 * (hi_ + h[j]);
-          blk.j[n] = j;
-          blk.rsq[n] = rsq;
-          blk.hij[n] = hij;
-          n += (rsq < cuti[type[j]]) & (rsq < s2 * hij * hij);
-        }
+        n = select_sum_pairs_scalar(jlist, j0, j1, NEIGHMASK, xa, h, type, cuti, xhi, s2, blk.j, blk.rsq, blk.hij);
       if (n == 0) continue;
       for (int k = 0; k < n; k++) blk.r[k] = std::sqrt(blk.rsq[k]);
       kern.w_block(n, blk.r, blk.hij, blk.w);

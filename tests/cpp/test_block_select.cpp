@@ -1,9 +1,9 @@
 // The AVX-512 distance tests and gathers of the block loops
-// (src/pair_block_select.h) against the scalar stages they replace
-// (src/pair_magi_block.h, src/pair_magi_sum.cpp, written out here as the
-// reference): for every block length from 1 to PAIR_BLOCK, at both
-// widths, the same pairs are kept in the same order, with the same bits,
-// and every gathered column equals gather_record's. Candidates include
+// (src/pair_block_select.h) against the scalar stages they replace (the
+// same header's *_scalar forms, which the other levels run): for every
+// block length from 1 to PAIR_BLOCK, at both widths, the same pairs are
+// kept in the same order, with the same bits, and every gathered column
+// equals the record's field. Candidates include
 // pairs outside the support, exactly on it, with a NaN distance, with the
 // neighbor list's special bits set, and (activity) neighbors that are
 // skipped. Skipped on a CPU without AVX-512.
@@ -72,30 +72,12 @@ struct Scene {
   const double *at(int j) const { return rec.data() + std::size_t(j) * RS; }
 };
 
-// the force loop's scalar distance test (magi_eval_block)
+// the force loop's scalar distance test for atom 0 (select_pairs_scalar)
 int select_scalar(const Scene &sc, int j0, int j1, double s2, const double *skip_upd, int &skipped, PairBlock &blk)
 {
   const double *a = sc.at(0);
-  const double xi = a[rec::X], yi = a[rec::X + 1], zi = a[rec::X + 2], hi = a[rec::H];
-  int n = 0;
-  skipped = 0;
-  for (int jj = j0; jj < j1; jj++) {
-    const int j = sc.jlist[jj] & MASK;
-    const double *wj = sc.at(j);
-    const double dx = xi - wj[rec::X], dy = yi - wj[rec::X + 1], dz = zi - wj[rec::X + 2];
-    const double rsq = dx * dx + dy * dy + dz * dz;
-    const double hij = 0.5 * (hi + wj[rec::H]);
-    const int skip = skip_upd ? skip_upd[j] == 0.0 : 0;
-    blk.j[n] = j;
-    blk.dx[0][n] = dx;
-    blk.dx[1][n] = dy;
-    blk.dx[2][n] = dz;
-    blk.rsq[n] = rsq;
-    blk.hij[n] = hij;
-    skipped += skip;
-    n += !skip & !(rsq >= s2 * hij * hij);
-  }
-  return n;
+  const double xi[4] = {a[rec::X], a[rec::X + 1], a[rec::X + 2], a[rec::H]};
+  return select_pairs_scalar<RS>(sc.jlist.data(), j0, j1, MASK, sc.rec.data(), xi, s2, skip_upd, skipped, blk);
 }
 
 template <int W>
@@ -123,7 +105,7 @@ template <int W, int DENS, int VISC, int HEAT, int STRENGTH> void check_gather(c
   PairBlock ref, vec;
   for (int k = 0; k < n; k++) ref.j[k] = vec.j[k] = (sc.jlist[k] & MASK);
   ref.n = vec.n = n;
-  for (int k = 0; k < n; k++) gather_record<DENS, VISC, HEAT, STRENGTH>(ref, k, sc.at(ref.j[k]));
+  gather_fields_scalar<DENS, VISC, HEAT, STRENGTH, RS>(ref, sc.rec.data());
   gather_fields<W, DENS, VISC, HEAT, STRENGTH, RS>(vec, sc.rec.data());
   // the columns, in for_each_gathered's order, of each block
   std::vector<std::pair<const double *, int>> cref, cvec;
@@ -139,22 +121,12 @@ template <int W, int DENS, int VISC, int HEAT, int STRENGTH> void check_gather(c
   EXPECT_GT(columns, 7);
 }
 
-// the summation pass's scalar distance test (sum_block)
+// the summation pass's scalar distance test for atom 0 (select_sum_pairs_scalar)
 int sum_scalar(const Scene &sc, int j0, int j1, const double *cuti, double s2, int *jk, double *rsqk, double *hijk)
 {
-  const double xi = sc.x[0], yi = sc.x[1], zi = sc.x[2], hi = sc.h[0];
-  int n = 0;
-  for (int jj = j0; jj < j1; jj++) {
-    const int j = sc.jlist[jj] & MASK;
-    const double dx = xi - sc.x[3 * j], dy = yi - sc.x[3 * j + 1], dz = zi - sc.x[3 * j + 2];
-    const double rsq = dx * dx + dy * dy + dz * dz;
-    const double hij = 0.5 * (hi + sc.h[j]);
-    jk[n] = j;
-    rsqk[n] = rsq;
-    hijk[n] = hij;
-    n += (rsq < cuti[sc.type[j]]) & (rsq < s2 * hij * hij);
-  }
-  return n;
+  const double xi[4] = {sc.x[0], sc.x[1], sc.x[2], sc.h[0]};
+  return select_sum_pairs_scalar(sc.jlist.data(), j0, j1, MASK, sc.x.data(), sc.h.data(), sc.type.data(), cuti, xi,
+                                 s2, jk, rsqk, hijk);
 }
 
 template <int W> void check_sum(const Scene &sc, int j0, int j1, const double *cuti, double s2)
