@@ -349,7 +349,7 @@ def threads_bench(args, comm) -> dict:
         print(f"\nthreads 1 -> {nt}, {comm.size} rank(s), {args.steps} steps, median of {args.rounds} round(s)"
               " (per-round ratios); katom-step/s at 1 and {nt} threads".replace("{nt}", str(nt)))
         print(f"{'case':8s} {'load':>9s} {'magi 1t':>9s} {'magi Nt':>9s} {'x magi':>7s} {'x stock':>7s} "
-              f"{'x lj':>6s} {'m/s 1t':>7s} {'m/s Nt':>7s} {'m/lj 1t':>7s} {'m/lj Nt':>7s}")
+              f"{'x lj':>6s} {'x m/lj':>7s} {'m/s 1t':>7s} {'m/s Nt':>7s} {'m/lj 1t':>7s} {'m/lj Nt':>7s}")
     for name, rs in rows.items():
         med = lambda f: median([f(r) for r in rs])  # noqa: E731
         o = {
@@ -359,6 +359,8 @@ def threads_bench(args, comm) -> dict:
             "speedup_magi": med(lambda r: r[f"magi_{nt}"] / r["magi_1"]),
             "speedup_stock": med(lambda r: r[f"stock_{nt}"] / r["stock_1"]),
             "speedup_lj": med(lambda r: r[f"lj_{nt}"] / r["lj_1"]),
+            # the target's own quantity: MAGI's speed-up over lj/cut/omp's in the same round
+            "speedup_magi_lj": med(lambda r: (r[f"magi_{nt}"] / r["magi_1"]) / (r[f"lj_{nt}"] / r["lj_1"])),
             "magi_stock_1": med(lambda r: r["magi_1"] / r["stock_1"]),
             f"magi_stock_{nt}": med(lambda r: r[f"magi_{nt}"] / r[f"stock_{nt}"]),
             "magi_lj_1": med(lambda r: r["magi_1"] / r["lj_1"]),
@@ -368,10 +370,12 @@ def threads_bench(args, comm) -> dict:
         if comm.rank == 0:
             print(f"{name:8s} {o['load_min']:4.2f}-{o['load_max']:4.2f} {o['magi_1']:9.1f} {o[f'magi_{nt}']:9.1f} "
                   f"{o['speedup_magi']:7.2f} {o['speedup_stock']:7.2f} {o['speedup_lj']:6.2f} "
+                  f"{o['speedup_magi_lj']:7.2f} "
                   f"{o['magi_stock_1']:7.2f} {o[f'magi_stock_{nt}']:7.2f} {o['magi_lj_1']:7.2f} "
                   f"{o[f'magi_lj_{nt}']:7.2f}", flush=True)
     if comm.rank == 0:
-        print("x: speed-up 1 -> N threads; m/s: MAGI over stock (smd/ulsph: serial at N); m/lj: over lj/cut/omp")
+        print("x: speed-up 1 -> N threads; x m/lj: MAGI's over lj/cut/omp's (the same round); m/s: MAGI over stock "
+              "(smd/ulsph: serial at N); m/lj: over lj/cut/omp")
     return out
 
 
