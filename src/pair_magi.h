@@ -179,6 +179,15 @@ class PairMagi : public Pair {
   int tl_nsum() const { return tl_quadratic() ? TL_SUM_QUADRATIC : TL_SUM_LINEAR; }
   // the columns of Q (or R) that travel: 9, or 3 x nb of the fit
   int tl_nq() const { return tl_quadratic() ? 3 * (dimension == 3 ? 9 : 5) : 9; }
+  // one side's share of a pass-1 pair in its sums s (a real pair's two
+  // sides and an image's owner add the same products): M, A, B and, with
+  // step, C of the separations D, d, dv, dvh against the kernel gradient g,
+  // weighted by the other side's V0; with fit quadratic the moment (weight
+  // wm) and the fits (weight wf) of the basis P (nb terms)
+  static void tl_add_side(const double *D, const double *d, const double *dv, const double *dvh,
+                          const double *g, double v0, bool step, double *s);
+  static void tlq_add_side(const double *P, int nb, double wm, double wf, const double *d, const double *dv,
+                           const double *dvh, bool step, double *s);
   int nsum_tl = 0;
   double **tlsum = nullptr, **tlqf = nullptr, *tlpow = nullptr;
   double tl_dt = 0.0;    // the step the next force advances over (0: none)

@@ -232,18 +232,11 @@ template <int NEWTON> void PairMagi::total_sums()
       tlq_basis(D, dimension, Pab);
       tlq_reverse(Pab, dimension, nb, Pba);
       const double w = kernel.w(R, hij);
-      tlq_add_moment(Pab, nb, w * v0[j], si + TS_QM);
-      tlq_add_outer(d, Pab, nb, w * v0[j], si + TS_QA);
-      tlq_add_outer(dv, Pab, nb, w * v0[j], si + TS_QB);
-      if (step) tlq_add_outer(dvh, Pab, nb, w * v0[j], si + TS_QC);
+      tlq_add_side(Pab, nb, w * v0[j], w * v0[j], d, dv, dvh, step, si);
       si[TS_N] += 1.0;
       if (upd_j) {
-        double *sj = tlsum[j];
-        tlq_add_moment(Pba, nb, w * v0[i], sj + TS_QM);
-        tlq_add_outer(d, Pba, nb, -w * v0[i], sj + TS_QA);
-        tlq_add_outer(dv, Pba, nb, -w * v0[i], sj + TS_QB);
-        if (step) tlq_add_outer(dvh, Pba, nb, -w * v0[i], sj + TS_QC);
-        sj[TS_N] += 1.0;
+        tlq_add_side(Pba, nb, w * v0[i], -w * v0[i], d, dv, dvh, step, tlsum[j]);
+        tlsum[j][TS_N] += 1.0;
       }
       return;
     }
@@ -251,18 +244,11 @@ template <int NEWTON> void PairMagi::total_sums()
     // g_ab = grad_a W = (X_a - X_b) W'/R; for b the pair's sums are the
     // same products: (X_a - X_b) (x) g_ba = D (x) g_ab
     const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
-    tl_add_outer(D, g, v0[j], si + TS_M);
-    tl_add_outer(d, g, v0[j], si + TS_A);
-    tl_add_outer(dv, g, v0[j], si + TS_B);
+    tl_add_side(D, d, dv, dvh, g, v0[j], step, si);
     si[TS_N] += 1.0;
-    if (step) tl_add_outer(dvh, g, v0[j], si + TS_C);
     if (upd_j) {
-      double *sj = tlsum[j];
-      tl_add_outer(D, g, v0[i], sj + TS_M);
-      tl_add_outer(d, g, v0[i], sj + TS_A);
-      tl_add_outer(dv, g, v0[i], sj + TS_B);
-      if (step) tl_add_outer(dvh, g, v0[i], sj + TS_C);
-      sj[TS_N] += 1.0;
+      tl_add_side(D, d, dv, dvh, g, v0[i], step, tlsum[j]);
+      tlsum[j][TS_N] += 1.0;
     }
   });
   if (!mirror.empty()) total_image_sums(NEWTON, step);
@@ -515,4 +501,26 @@ double PairMagi::tl_pair_dissipation(int a, int b, const double *Fb, const doubl
   }
   for (int k = 0; k < 3; k++) fp[k] += fd[k];
   return -(fd[0] * vij[0] + fd[1] * vij[1] + fd[2] * vij[2]);
+}
+
+/* ----------------------------------------------------------------------
+   one side's share of a pass-1 pair (total_sums, total_image_sums)
+------------------------------------------------------------------------- */
+
+void PairMagi::tl_add_side(const double *D, const double *d, const double *dv, const double *dvh, const double *g,
+                           double v0, bool step, double *s)
+{
+  tl_add_outer(D, g, v0, s + TS_M);
+  tl_add_outer(d, g, v0, s + TS_A);
+  tl_add_outer(dv, g, v0, s + TS_B);
+  if (step) tl_add_outer(dvh, g, v0, s + TS_C);
+}
+
+void PairMagi::tlq_add_side(const double *P, int nb, double wm, double wf, const double *d, const double *dv,
+                            const double *dvh, bool step, double *s)
+{
+  tlq_add_moment(P, nb, wm, s + TS_QM);
+  tlq_add_outer(d, P, nb, wf, s + TS_QA);
+  tlq_add_outer(dv, P, nb, wf, s + TS_QB);
+  if (step) tlq_add_outer(dvh, P, nb, wf, s + TS_QC);
 }

@@ -123,18 +123,12 @@ void PairMagi::total_image_sums(bool newton, bool step)
       double Pb[TLQ_NB];
       tlq_basis(D, dimension, Pb);
       const double w = kernel.w(R, hij) * v0[s];
-      tlq_add_moment(Pb, nb, w, so + TS_QM);
-      tlq_add_outer(d, Pb, nb, w, so + TS_QA);
-      tlq_add_outer(dv, Pb, nb, w, so + TS_QB);
-      if (step) tlq_add_outer(dvh, Pb, nb, w, so + TS_QC);
+      tlq_add_side(Pb, nb, w, w, d, dv, dvh, step, so);
       return;
     }
     const double fw = kernel.grad_over_r(R, hij);
     const double g[3] = {-D[0] * fw, -D[1] * fw, -D[2] * fw};
-    tl_add_outer(D, g, v0[s], so + TS_M);
-    tl_add_outer(d, g, v0[s], so + TS_A);
-    tl_add_outer(dv, g, v0[s], so + TS_B);
-    if (step) tl_add_outer(dvh, g, v0[s], so + TS_C);
+    tl_add_side(D, d, dv, dvh, g, v0[s], step, so);
   });
 }
 
