@@ -281,6 +281,9 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   // activity on: its flags are shared); the mirror planes' reflections
   // after the loop, in atom order (they sum the moving planes' work)
   const int nthr = act || nlocal < 4 * pair->threads() ? 1 : pair->threads();
+  // the returns and the EOS in passes after the loop (same values, material.h)
+  // where nothing in the loop reads them and every atom of the group gets them
+  const bool material_pass = !act && !failure && !total && !set.staggered;
   bigint nup = 0, nskipped = 0;
 #if defined(_OPENMP)
 #pragma omp parallel for num_threads(nthr) schedule(static) reduction(+ : nup, nskipped) if (nthr > 1)
@@ -345,16 +348,22 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
         if (set.centred) sh[i][k] = s[i][k] + dth * ds[k];
         s[i][k] += dt * ds[k];
       }
-      // the predictor's plastic strain is not booked: the corrector's is
-      double scratch = epsp[i];
-      double &ep = set.centred ? scratch : epsp[i];
-      const double before = ep;
-      mat.plastic_return(i, s[i], ep, dt);
-      depsp = ep - before;
+      if (!material_pass) {
+        // the predictor's plastic strain is not booked: the corrector's is
+        double scratch = epsp[i];
+        double &ep = set.centred ? scratch : epsp[i];
+        const double before = ep;
+        mat.plastic_return(i, s[i], ep, dt);
+        depsp = ep - before;
+      }
     }
-    mat.update_eos(i);
+    if (!material_pass) mat.update_eos(i);
     // failure and damage on the predicted state only (material.h)
     if (failure) mat.check_failure(i, depsp, dt);
+  }
+  if (material_pass) {
+    if (strength) mat.plastic_return_group(nlocal, groupbit, nthr, dt, !set.centred);
+    mat.update_eos_group(nlocal, groupbit, nthr);
   }
   nupdate += nup;
   nupdate_skipped += nskipped;
@@ -407,6 +416,8 @@ void FixMagiLeapfrog::final_integrate()
 
   // pair_style magi/omp: per atom on its threads (not with activity on)
   const int nthr = act || nlocal < 4 * pair->threads() ? 1 : pair->threads();
+  // the material passes as in initial_integrate (not where offsets are kept)
+  const bool material_pass = !act && !total && !set.staggered && set.centred && !keep;
 #if defined(_OPENMP)
 #pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
 #endif
@@ -463,14 +474,18 @@ void FixMagiLeapfrog::final_integrate()
         pred[k] = s[i][k];
         s[i][k] = sh[i][k] + dth * ds[k];
       }
-      mat.plastic_return(i, s[i], epsp[i], update->dt);
+      if (!material_pass) mat.plastic_return(i, s[i], epsp[i], update->dt);
       if (keep)
         for (int k = 0; k < 6; k++) soff[i][k] = pred[k] - s[i][k];
     }
-    mat.update_eos(i);
+    if (!material_pass) mat.update_eos(i);
     // an updated atom below the rate threshold whose state has drifted
     // from rest by more than the threshold's scales is active too
     if (act && !active[i] && act->departed(i)) act->activate(i);
+  }
+  if (material_pass) {
+    if (strength) mat.plastic_return_group(nlocal, groupbit, nthr, update->dt, true);
+    mat.update_eos_group(nlocal, groupbit, nthr);
   }
   if (smoothing) smoothing->update(groupbit);
   // the switch reads the last force's divergence, before it is replaced;

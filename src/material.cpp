@@ -434,6 +434,95 @@ void MagiMaterials::init()
 // follow (an older table began with type 1's word count, >= -1)
 static constexpr int RESTART_TAG_DAMAGE = -2;
 
+/* ----------------------------------------------------------------------
+   update_eos in passes: per run of consecutive atoms of one type in the
+   group, the EOS over the run, the solids' sound speed, the damaged
+   tension (update_eos's steps, in its order for each atom)
+------------------------------------------------------------------------- */
+
+void MagiMaterials::update_eos_group(int n, int groupbit, int nthr) const
+{
+  const int *type = atom->type, *mask = atom->mask;
+  const double *rho = avec->rho, *e = avec->e, *damage = avec->damage;
+  double *p = avec->p, *c = avec->cs;
+  // chunks of atoms for the threads; a run ends at a chunk's end
+  constexpr int CHUNK = 1024;
+  const int nchunk = (n + CHUNK - 1) / CHUNK;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
+#endif
+  for (int ch = 0; ch < nchunk; ch++) {
+    const int hi = std::min(n, (ch + 1) * CHUNK);
+    for (int a = ch * CHUNK; a < hi;) {
+      if (!(mask[a] & groupbit)) {
+        a++;
+        continue;
+      }
+      const int t = type[a];
+      int b = a + 1;
+      while (b < hi && type[b] == t && (mask[b] & groupbit)) b++;
+      eos[t]->evaluate_n(b - a, rho + a, e + a, p + a, c + a);
+      if (strength[t]) {
+        const double sc2 = strength_c2[t];
+        for (int i = a; i < b; i++) c[i] = std::sqrt(c[i] * c[i] + sc2 / rho[i]);
+      }
+      // a failed atom carries no tension, a damaged grady/kipp one (1 - D) of it
+      for (int i = a; i < b; i++)
+        if (p[i] < 0.0 && damage[i] > 0.0)
+          p[i] = damage[i] >= 1.0 ? 0.0 : (gkdamage[t] ? p[i] * (1.0 - damage[i]) : p[i]);
+      a = b;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   plastic_return in passes: per run of consecutive undamaged atoms of one
+   type in the group, the model's return over the run, then the rates; a
+   damaged atom, or one without strength, takes plastic_return(i) alone
+------------------------------------------------------------------------- */
+
+void MagiMaterials::plastic_return_group(int n, int groupbit, int nthr, double dt, bool book) const
+{
+  const int *type = atom->type, *mask = atom->mask;
+  const double *e = avec->e, *damage = avec->damage;
+  double *epsp = avec->epsp, *rate = avec->epspdot;
+  double *s = n ? avec->s[0] : nullptr;
+  constexpr int CHUNK = 1024;
+  const int nchunk = (n + CHUNK - 1) / CHUNK;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
+#endif
+  for (int ch = 0; ch < nchunk; ch++) {
+    double before[CHUNK], after[CHUNK];
+    const int lo = ch * CHUNK, hi = std::min(n, lo + CHUNK);
+    for (int a = lo; a < hi;) {
+      if (!(mask[a] & groupbit)) {
+        a++;
+        continue;
+      }
+      const int t = type[a];
+      const magi::Strength *m = strength[t].get();
+      if (!m || damage[a] != 0.0) {
+        double scratch = epsp[a];
+        plastic_return(a, s + 6 * a, book ? epsp[a] : scratch, dt);
+        a++;
+        continue;
+      }
+      int b = a + 1;
+      while (b < hi && type[b] == t && (mask[b] & groupbit) && damage[b] == 0.0) b++;
+      const int nr = b - a;
+      for (int k = 0; k < nr; k++) before[k] = after[k] = epsp[a + k];
+      m->plastic_return_n(nr, s + 6 * a, after, e + a, dt);
+      if (book)
+        for (int k = 0; k < nr; k++) epsp[a + k] = after[k];
+      for (int k = 0; k < nr; k++) rate[a + k] = dt > 0.0 ? (after[k] - before[k]) / dt : 0.0;
+      a = b;
+    }
+  }
+}
+
+/* ---------------------------------------------------------------------- */
+
 void MagiMaterials::write_restart(FILE *fp) const
 {
   const int tag = RESTART_TAG_DAMAGE;

@@ -103,6 +103,10 @@ class MagiMaterials : protected Pointers {
   {
     for (int i = 0; i < n; i++) update_eos(i);
   }
+  // update_eos(i) for the atoms i < n whose mask has groupbit, in passes
+  // over runs of atoms of one type (Eos::evaluate_n: one virtual call per
+  // run), on nthr threads: the same operations per atom, the same values
+  void update_eos_group(int n, int groupbit, int nthr) const;
   // Jaumann rate dS/dt of atom i for deviatoric stress s (eqs. 35-38
   // corrected) from its velocity gradient; zero for types without strength.
   void stress_rate(int i, const double *s, double *ds) const
@@ -139,6 +143,11 @@ class MagiMaterials : protected Pointers {
       m->plastic_return(s, epsp, dt, avec->e[i]);
     avec->epspdot[i] = dt > 0.0 ? (epsp - before) / dt : 0.0;
   }
+  // plastic_return(i, s[i], epsp[i], dt) for the atoms i < n whose mask
+  // has groupbit, in passes over runs of one type (Strength::
+  // plastic_return_n), on nthr threads; book false: epsp stays, only the
+  // rate is set (the centred predictor's return). The same values.
+  void plastic_return_group(int n, int groupbit, int nthr, double dt, bool book) const;
   // Failure and damage of atom i (pair_coeff failure, damage): an atom
   // whose EOS pressure is below its type's pmin fails; Johnson-Cook damage
   // grows by the plastic strain increment depsp of the step (dt) over the

@@ -71,6 +71,11 @@ void MieGruneisenEos::evaluate(double rho, double e, double &p, double &c) const
   c = c2 > 0.0 ? std::sqrt(c2) : 0.0;
 }
 
+void MieGruneisenEos::evaluate_n(int n, const double *rho, const double *e, double *p, double *c) const
+{
+  for (int i = 0; i < n; i++) MieGruneisenEos::evaluate(rho[i], e[i], p[i], c[i]);
+}
+
 std::string MieGruneisenEos::describe() const
 {
   return fmt_params("mie/gruneisen", {{"rho0", rho0}, {"c0", c0}, {"s", s}, {"gamma", gamma0}});

@@ -12,6 +12,13 @@ class Eos {
  public:
   virtual ~Eos() = default;
   virtual void evaluate(double rho, double e, double &p, double &c) const = 0;
+  // evaluate() for n states at once (the integrator's pass over a run of
+  // atoms of one type): one virtual call per run, and a loop the compiler
+  // can vectorise where evaluate() is inline. Same values as n calls.
+  virtual void evaluate_n(int n, const double *rho, const double *e, double *p, double *c) const
+  {
+    for (int i = 0; i < n; i++) evaluate(rho[i], e[i], p[i], c[i]);
+  }
   // Reference density (where a solid is unstressed); 0 if the EOS has none.
   virtual double reference_density() const { return 0.0; }
   // Is (rho, e) a state the EOS describes? A gas needs e >= 0.
@@ -29,6 +36,10 @@ class IdealGasEos final : public Eos {
     // e < 0 has no meaning for a gas; c = 0 there rather than NaN, and the
     // integrator's state checks report the particle.
     c = p > 0.0 ? std::sqrt(gamma * p / rho) : 0.0;
+  }
+  void evaluate_n(int n, const double *rho, const double *e, double *p, double *c) const override
+  {
+    for (int i = 0; i < n; i++) IdealGasEos::evaluate(rho[i], e[i], p[i], c[i]);
   }
   bool admissible(double /*rho*/, double e) const override { return e >= 0.0; }
   std::string describe() const override;
@@ -52,6 +63,7 @@ class MieGruneisenEos final : public Eos {
  public:
   MieGruneisenEos(double rho0, double c0, double s, double gamma0);
   void evaluate(double rho, double e, double &p, double &c) const override;
+  void evaluate_n(int n, const double *rho, const double *e, double *p, double *c) const override;
   double reference_density() const override { return rho0; }
   std::string describe() const override;
   // Hugoniot reference curve P_H(eta) and dP_H/deta
@@ -70,6 +82,10 @@ class LinearEos final : public Eos {
   {
     p = c0 * c0 * (rho - rho0);
     c = c0;
+  }
+  void evaluate_n(int n, const double *rho, const double *e, double *p, double *c) const override
+  {
+    for (int i = 0; i < n; i++) LinearEos::evaluate(rho[i], e[i], p[i], c[i]);
   }
   double reference_density() const override { return rho0; }
   std::string describe() const override;

@@ -49,6 +49,13 @@ class Strength {
   // the trial stress was integrated over (for a rate-dependent yield), e
   // the specific internal energy (for a temperature-dependent one).
   virtual bool plastic_return(double *s, double &epsp, double dt, double e) const = 0;
+  // plastic_return() for n particles at once: s their deviators (6 values
+  // each, one after the other), epsp, e theirs. One virtual call for the
+  // n, and a loop where plastic_return() is inline. Same values as n calls.
+  virtual void plastic_return_n(int n, double *s, double *epsp, const double *e, double dt) const
+  {
+    for (int k = 0; k < n; k++) plastic_return(s + 6 * k, epsp[k], dt, e[k]);
+  }
   virtual std::string describe() const = 0;
 };
 
@@ -78,6 +85,10 @@ class ElasticPlasticStrength final : public ElasticStrength {
     for (int k = 0; k < 6; ++k) s[k] *= scale;
     epsp += (seq - y0) / (3.0 * g);
     return true;
+  }
+  void plastic_return_n(int n, double *s, double *epsp, const double *, double) const override
+  {
+    for (int k = 0; k < n; k++) ElasticPlasticStrength::plastic_return(s + 6 * k, epsp[k]);
   }
   std::string describe() const override;
   double y0;

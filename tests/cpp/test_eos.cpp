@@ -1,9 +1,11 @@
 // Equations of state: analytic values, thermodynamic sound speed, Hugoniot.
 #include "physics/eos.h"
+#include "physics/tillotson.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 using namespace magi;
 
@@ -152,4 +154,32 @@ TEST(LinearEos, Values)
   eos.evaluate(1.01, 123.0, p, c);
   EXPECT_NEAR(p, 100.0 * 0.01, 1e-12);
   EXPECT_EQ(c, 10.0);
+}
+
+// The integrator's pass (Eos::evaluate_n, one call per run of atoms of one
+// type) gives each state the bits of evaluate(): compressed and expanded
+// states, a gas at e < 0 (c = 0), the default loop (Tillotson) included.
+TEST(EosBatch, EvaluateNIsEvaluateBitForBit)
+{
+  const IdealGasEos gas(1.4);
+  const MieGruneisenEos mg(2785.0, 5328.0, 1.338, 2.0);
+  const LinearEos lin(7890.0, 4569.0);
+  const TillotsonEos til(2.7, 75.2, 65.0, 0.5, 1.63, 5.0, 5.0, 5.0, 3.0, 13.9);
+  const Eos *all[] = {&gas, &mg, &lin, &til};
+  for (const Eos *eos : all) {
+    const double r0 = eos->reference_density() > 0.0 ? eos->reference_density() : 1.0;
+    constexpr int N = 37;
+    double rho[N], e[N], p[N], c[N];
+    for (int k = 0; k < N; k++) {
+      rho[k] = r0 * (0.3 + 0.04 * k);
+      e[k] = (k % 5 == 0 ? -0.1 : 1.0) * (0.5 + 0.1 * k) * r0;
+    }
+    eos->evaluate_n(N, rho, e, p, c);
+    for (int k = 0; k < N; k++) {
+      double pk, ck;
+      eos->evaluate(rho[k], e[k], pk, ck);
+      EXPECT_EQ(std::memcmp(&pk, &p[k], sizeof(double)), 0) << eos->describe() << " k " << k;
+      EXPECT_EQ(std::memcmp(&ck, &c[k], sizeof(double)), 0) << eos->describe() << " k " << k;
+    }
+  }
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 using namespace magi;
 
@@ -156,4 +157,33 @@ TEST(JohnsonCook, ElasticBelowYieldSoftensWhenHotAndMelts)
   trial(s, 1e8);
   EXPECT_TRUE(jc.plastic_return(s, epsp, 1e-8, 2.0 * ehalf));
   for (int k = 0; k < 6; ++k) EXPECT_EQ(s[k], 0.0);
+}
+
+// The integrator's pass (Strength::plastic_return_n, one call per run of
+// atoms of one type) gives each particle the bits of plastic_return():
+// elastic and plastic trial stresses, hot and cold, for each model.
+TEST(StrengthBatch, PlasticReturnNIsPlasticReturnBitForBit)
+{
+  const ElasticStrength el(81.8e9);
+  const ElasticPlasticStrength ep(81.8e9, 3.5e8);
+  const JohnsonCookStrength jc = armco();
+  const Strength *all[] = {&el, &ep, &jc};
+  for (const Strength *m : all) {
+    constexpr int N = 23;
+    double s[6 * N], s1[6 * N], epsp[N], epsp1[N], e[N];
+    for (int k = 0; k < N; k++) {
+      trial(s + 6 * k, 2e7 * (k + 1));    // sigma_eq from 3e7 to 7e8
+      epsp[k] = 0.01 * (k % 4);
+      e[k] = 1e4 * k;
+    }
+    std::memcpy(s1, s, sizeof s);
+    std::memcpy(epsp1, epsp, sizeof epsp);
+    const double dt = 1e-7;
+    m->plastic_return_n(N, s, epsp, e, dt);
+    for (int k = 0; k < N; k++) {
+      m->plastic_return(s1 + 6 * k, epsp1[k], dt, e[k]);
+      EXPECT_EQ(std::memcmp(s1 + 6 * k, s + 6 * k, 6 * sizeof(double)), 0) << m->describe() << " k " << k;
+      EXPECT_EQ(std::memcmp(&epsp1[k], &epsp[k], sizeof(double)), 0) << m->describe() << " k " << k;
+    }
+  }
 }
