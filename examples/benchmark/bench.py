@@ -50,11 +50,28 @@ import argparse
 import json
 import os
 import re
+import sys
 import time
 
 # numpy's OpenBLAS threads spin on the cores LAMMPS runs on; the benchmark
 # does no linear algebra
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
+# Stock pair sph/idealgas (LAMMPS 4Feb2025) never sets viscosity[j][i] for
+# types i < j: its init_one mirrors only the cutoff. In the stock gas a pair
+# of a type-2 atom with a type-1 neighbor reads that uninitialised value
+# (valgrind traces it to PairSPHIdealGas::allocate); in a process that has
+# freed memory before (an earlier style or round of this bench) it was
+# garbage, at times NaN, and the run stopped ("Non-numeric atom coords").
+# The bench runs itself with glibc's fresh allocations zero-filled (malloc
+# perturb 255), so those pairs read 0 in every run and round: the stock gas
+# has no viscosity between a type-2 atom and its type-1 neighbors. Before
+# MPI starts, so every rank does the same (docs/performance.md).
+if sys.platform.startswith("linux") and "MAGISPH_BENCH_ZEROED" not in os.environ:
+    _env = dict(os.environ, MAGISPH_BENCH_ZEROED="1")
+    _tun = _env.get("GLIBC_TUNABLES")
+    _env["GLIBC_TUNABLES"] = (_tun + ":" if _tun else "") + "glibc.malloc.perturb=255"
+    os.execve(sys.executable, [sys.executable] + sys.argv, _env)
 
 from mpi4py import MPI
 
