@@ -556,33 +556,6 @@ void FixMagiLeapfrog::pre_exchange()
                    update->ntimestep, nlost);
 }
 
-/* ---------------------------------------------------------------------- */
-
-void FixMagiLeapfrog::post_run()
-{
-  if (stopped) timer->reset_timeout();
-  stopped = 0;
-  if (held) {
-    const MagiAccount a = account();
-    for (int k = MagiAccount::TIME; k < MagiAccount::SIZE; k++) held_times[k - MagiAccount::TIME] += a.v[k];
-  } else if (set.account && account_wanted())
-    print_account();
-}
-
-/* ----------------------------------------------------------------------
-   1 = current dt, 2 = simulated time, 3 = atoms removed after leaving the
-   box, 4 = active atoms, 5 = the energy guard's drift (of its scale)
-------------------------------------------------------------------------- */
-
-double FixMagiLeapfrog::compute_vector(int n)
-{
-  if (n == 0) return update->dt;
-  if (n == 1) return step.time();
-  if (n == 2) return static_cast<double>(nlost);
-  if (n == 4) return guard ? guard->drift() : 0.0;
-  return static_cast<double>(activity ? activity->count_active() : atom->natoms);
-}
-
 /* ----------------------------------------------------------------------
    the activity unit's communication
 ------------------------------------------------------------------------- */

@@ -1,15 +1,19 @@
 /* ----------------------------------------------------------------------
    MAGI-SPH: fix magi/leapfrog, its account of a run (account.h): when it
-   is printed, and magi/run's hold over it. Kept apart from
+   is printed, and magi/run's hold over it; the fix's global vector. Kept apart from
    fix_magi_leapfrog.cpp to hold that file under the size limit.
 ------------------------------------------------------------------------- */
 
 #include "fix_magi_leapfrog.h"
 
 #include "account.h"
+#include "activity/activity.h"
+#include "atom.h"
 #include "comm.h"
+#include "energy_guard.h"
 #include "input.h"
 #include "pair_magi.h"
+#include "timer.h"
 #include "update.h"
 
 #include <cstring>
@@ -64,4 +68,31 @@ void FixMagiLeapfrog::print_account()
   if (held)
     for (int k = MagiAccount::TIME; k < MagiAccount::SIZE; k++) a.v[k] = held_times[k - MagiAccount::TIME];
   if (comm->me == 0) utils::logmesg(lmp, a.text(pair->describe(), activity.get(), atom->natoms));
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixMagiLeapfrog::post_run()
+{
+  if (stopped) timer->reset_timeout();
+  stopped = 0;
+  if (held) {
+    const MagiAccount a = account();
+    for (int k = MagiAccount::TIME; k < MagiAccount::SIZE; k++) held_times[k - MagiAccount::TIME] += a.v[k];
+  } else if (set.account && account_wanted())
+    print_account();
+}
+
+/* ----------------------------------------------------------------------
+   1 = current dt, 2 = simulated time, 3 = atoms removed after leaving the
+   box, 4 = active atoms, 5 = the energy guard's drift (of its scale)
+------------------------------------------------------------------------- */
+
+double FixMagiLeapfrog::compute_vector(int n)
+{
+  if (n == 0) return update->dt;
+  if (n == 1) return step.time();
+  if (n == 2) return static_cast<double>(nlost);
+  if (n == 4) return guard ? guard->drift() : 0.0;
+  return static_cast<double>(activity ? activity->count_active() : atom->natoms);
 }
