@@ -66,8 +66,9 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 # The bench runs itself with glibc's fresh allocations zero-filled (malloc
 # perturb 255), so those pairs read 0 in every run and round: the stock gas
 # has no viscosity between a type-2 atom and its type-1 neighbors. Before
-# MPI starts, so every rank does the same (docs/performance.md).
-if sys.platform.startswith("linux") and "MAGISPH_BENCH_ZEROED" not in os.environ:
+# MPI starts, so every rank does the same (docs/performance.md). Only when
+# run as a script: scaling.py imports the scenes from here.
+if __name__ == "__main__" and sys.platform.startswith("linux") and "MAGISPH_BENCH_ZEROED" not in os.environ:
     _env = dict(os.environ, MAGISPH_BENCH_ZEROED="1")
     _tun = _env.get("GLIBC_TUNABLES")
     _env["GLIBC_TUNABLES"] = (_tun + ":" if _tun else "") + "glibc.malloc.perturb=255"
