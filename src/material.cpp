@@ -434,6 +434,20 @@ void MagiMaterials::init()
 // follow (an older table began with type 1's word count, >= -1)
 static constexpr int RESTART_TAG_DAMAGE = -2;
 
+namespace {
+// f(lo, hi) over the atoms [0, n) in chunks of CHUNK, the chunks on nthr
+// threads; a run of one type ends at a chunk's end
+constexpr int CHUNK = 1024;
+template <class F> void for_chunks(int n, int nthr, F &&f)
+{
+  const int nchunk = (n + CHUNK - 1) / CHUNK;
+#if defined(_OPENMP)
+#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
+#endif
+  for (int ch = 0; ch < nchunk; ch++) f(ch * CHUNK, std::min(n, (ch + 1) * CHUNK));
+}
+}    // namespace
+
 /* ----------------------------------------------------------------------
    update_eos in passes: per run of consecutive atoms of one type in the
    group, the EOS over the run, the solids' sound speed, the damaged
@@ -445,15 +459,8 @@ void MagiMaterials::update_eos_group(int n, int groupbit, int nthr) const
   const int *type = atom->type, *mask = atom->mask;
   const double *rho = avec->rho, *e = avec->e, *damage = avec->damage;
   double *p = avec->p, *c = avec->cs;
-  // chunks of atoms for the threads; a run ends at a chunk's end
-  constexpr int CHUNK = 1024;
-  const int nchunk = (n + CHUNK - 1) / CHUNK;
-#if defined(_OPENMP)
-#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
-#endif
-  for (int ch = 0; ch < nchunk; ch++) {
-    const int hi = std::min(n, (ch + 1) * CHUNK);
-    for (int a = ch * CHUNK; a < hi;) {
+  for_chunks(n, nthr, [&](int lo, int hi) {
+    for (int a = lo; a < hi;) {
       if (!(mask[a] & groupbit)) {
         a++;
         continue;
@@ -472,7 +479,7 @@ void MagiMaterials::update_eos_group(int n, int groupbit, int nthr) const
           p[i] = damage[i] >= 1.0 ? 0.0 : (gkdamage[t] ? p[i] * (1.0 - damage[i]) : p[i]);
       a = b;
     }
-  }
+  });
 }
 
 /* ----------------------------------------------------------------------
@@ -487,14 +494,8 @@ void MagiMaterials::plastic_return_group(int n, int groupbit, int nthr, double d
   const double *e = avec->e, *damage = avec->damage;
   double *epsp = avec->epsp, *rate = avec->epspdot;
   double *s = n ? avec->s[0] : nullptr;
-  constexpr int CHUNK = 1024;
-  const int nchunk = (n + CHUNK - 1) / CHUNK;
-#if defined(_OPENMP)
-#pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
-#endif
-  for (int ch = 0; ch < nchunk; ch++) {
+  for_chunks(n, nthr, [&](int lo, int hi) {
     double before[CHUNK], after[CHUNK];
-    const int lo = ch * CHUNK, hi = std::min(n, lo + CHUNK);
     for (int a = lo; a < hi;) {
       if (!(mask[a] & groupbit)) {
         a++;
@@ -518,7 +519,7 @@ void MagiMaterials::plastic_return_group(int n, int groupbit, int nthr, double d
       for (int k = 0; k < nr; k++) rate[a + k] = dt > 0.0 ? (after[k] - before[k]) / dt : 0.0;
       a = b;
     }
-  }
+  });
 }
 
 /* ---------------------------------------------------------------------- */
