@@ -473,10 +473,8 @@ void MagiMaterials::update_eos_group(int n, int groupbit, int nthr) const
         const double sc2 = strength_c2[t];
         for (int i = a; i < b; i++) c[i] = std::sqrt(c[i] * c[i] + sc2 / rho[i]);
       }
-      // a failed atom carries no tension, a damaged grady/kipp one (1 - D) of it
-      for (int i = a; i < b; i++)
-        if (p[i] < 0.0 && damage[i] > 0.0)
-          p[i] = damage[i] >= 1.0 ? 0.0 : (gkdamage[t] ? p[i] * (1.0 - damage[i]) : p[i]);
+      const bool gk = gkdamage[t] != nullptr;
+      for (int i = a; i < b; i++) p[i] = damaged_pressure(p[i], damage[i], gk);
       a = b;
     }
   });

@@ -86,17 +86,15 @@ class MagiMaterials : protected Pointers {
     double p, c;
     eos[t]->evaluate(avec->rho[i], avec->e[i], p, c);
     if (strength[t]) c = std::sqrt(c * c + strength_c2[t] / avec->rho[i]);
-    // a failed atom (damage 1) carries no tension; a damaged one of a
-    // grady/kipp type (1 - D) of it
-    if (p < 0.0) {
-      const double d = avec->damage[i];
-      if (d >= 1.0)
-        p = 0.0;
-      else if (d > 0.0 && gkdamage[t])
-        p *= 1.0 - d;
-    }
-    avec->p[i] = p;
+    avec->p[i] = damaged_pressure(p, avec->damage[i], gkdamage[t] != nullptr);
     avec->cs[i] = c;
+  }
+  // a failed atom (damage d = 1) carries no tension; a damaged one of a
+  // grady/kipp type (gk) (1 - d) of it
+  static double damaged_pressure(double p, double d, bool gk)
+  {
+    if (!(p < 0.0 && d > 0.0)) return p;
+    return d >= 1.0 ? 0.0 : (gk ? p * (1.0 - d) : p);
   }
   // the same for atoms 0..n-1
   void update_eos_all(int n) const
