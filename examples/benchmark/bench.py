@@ -35,9 +35,10 @@ often. Prints katom-step/s of each and the ratio magi/stock.
     python bench.py --threads 2 [--rounds 5] [--case gas]
                                    each case with 'package omp T' and 'suffix
                                    omp' at T = 1 and T = 2 threads, in the same
-                                   process: magi/omp, the stock /omp styles
-                                   (sph/rhosum/omp + sph/idealgas/omp; smd/ulsph
-                                   has no /omp variant and stays serial) and
+                                   process: magi/omp, the stock styles (LAMMPS
+                                   has no /omp variant of sph/rhosum,
+                                   sph/idealgas or smd/ulsph: they stay serial,
+                                   only their neighbor builds are threaded) and
                                    lj/cut/omp; rounds alternate the styles. A
                                    table of medians: each style's 1 -> T
                                    speed-up, MAGI against stock at 1 and T
@@ -332,8 +333,9 @@ def with_simd(setup: str, level: str) -> str:
 
 def omp(setup: str, nthreads: int) -> str:
     """setup with LAMMPS's OPENMP package on nthreads threads: every style
-    with an /omp variant takes it (pair magi/omp, lj/cut/omp, sph/rhosum/omp,
-    sph/idealgas/omp, fix nve/omp); smd/ulsph has none and runs serial."""
+    with an /omp variant takes it (pair magi/omp, lj/cut/omp, fix nve/omp,
+    the neighbor builds); sph/rhosum, sph/idealgas, fix sph and smd/ulsph
+    have none (LAMMPS 4Feb2025) and run serial."""
     return f"package omp {nthreads}\nsuffix omp\n" + setup
 
 
