@@ -514,7 +514,7 @@ void MagiMaterials::plastic_return_group(int n, int groupbit, int nthr, double d
       m->plastic_return_n(nr, s + 6 * a, after, e + a, dt);
       if (book)
         for (int k = 0; k < nr; k++) epsp[a + k] = after[k];
-      for (int k = 0; k < nr; k++) rate[a + k] = dt > 0.0 ? (after[k] - before[k]) / dt : 0.0;
+      for (int k = 0; k < nr; k++) rate[a + k] = plastic_rate(after[k], before[k], dt);
       a = b;
     }
   });

@@ -139,7 +139,12 @@ class MagiMaterials : protected Pointers {
       for (int k = 0; k < 6; k++) s[k] *= f;
     } else if (m)
       m->plastic_return(s, epsp, dt, avec->e[i]);
-    avec->epspdot[i] = dt > 0.0 ? (epsp - before) / dt : 0.0;
+    avec->epspdot[i] = plastic_rate(epsp, before, dt);
+  }
+  // the plastic strain rate of a return that took epsp from before to after over dt
+  static double plastic_rate(double after, double before, double dt)
+  {
+    return dt > 0.0 ? (after - before) / dt : 0.0;
   }
   // plastic_return(i, s[i], epsp[i], dt) for the atoms i < n whose mask
   // has groupbit, in passes over runs of one type (Strength::
