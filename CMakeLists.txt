@@ -58,8 +58,7 @@ target_compile_options(magiplugin PRIVATE -Wall -Wextra -Wno-unused-parameter -f
 # floating-point exception flags); only these files need it.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/pair_magi_eval.cpp
   ${PROJECT_SOURCE_DIR}/src/pair_magi_eval_particle.cpp ${PROJECT_SOURCE_DIR}/src/pair_magi_eval_corrected.cpp
-  ${PROJECT_SOURCE_DIR}/src/pair_magi_sum.cpp ${PROJECT_SOURCE_DIR}/src/material.cpp
-  PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
+  ${PROJECT_SOURCE_DIR}/src/pair_magi_sum.cpp PROPERTIES COMPILE_OPTIONS "-fno-trapping-math")
 # MAGISPH_NATIVE=ON: the plugin for this machine's instruction set
 # (-march=native: wider vectors for the pair loop; the library then runs
 # only on CPUs like this one). Off by default: the build runs on any x86-64.
