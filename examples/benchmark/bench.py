@@ -20,7 +20,9 @@ often. Prints katom-step/s of each and the ratio magi/stock.
     python bench.py --memory       bytes per atom of MAGI and the stock styles
                                    (LAMMPS's own memory count at two sizes)
     Each case also runs lj/cut on the same particles, cutoff and neighbor
-    settings (--no-lj: not), and prints MAGI's throughput over its.
+    settings (--no-lj: not), its lists rebuilt no more often than MAGI's
+    run rebuilt them, and prints MAGI's throughput over its and the list
+    builds of each run.
 
     python bench.py --simd sse2,avx2,avx512 [--rounds 3]
                                    MAGI at each vector level of the pair
@@ -217,8 +219,12 @@ GAS_TERMS = [
 
 # lj/cut on the same particles, cutoff and neighbor settings: the floor of
 # a pair loop that reads positions and writes forces (issue 19). epsilon
-# is tiny, so nothing moves but what the scene's velocities move: the
-# lists are rebuilt as often as the SPH styles' are.
+# is tiny, so nothing moves but what the scene's velocities move. The rod
+# moves as a whole, so its lists are rebuilt as often as the SPH styles'
+# are; the gas lattice has no velocities and would never rebuild its lists
+# while the SPH gas rebuilds them every 5-6 steps: each lj/cut reference
+# runs with its rebuilds forced no more often than MAGI's run of the same
+# case rebuilt (lj_matched).
 GAS_LJ = GAS_LATTICE.format(style="atom_style atomic\natom_modify map array") + """
 mass * 1.0
 pair_style lj/cut 4.0
@@ -280,6 +286,7 @@ def measure(setup: str, steps: int, comm) -> dict:
     lmp = env.lammps_instance(comm=comm)
     lmp.commands_string(setup)
     lmp.command("run 10")     # warm-up: neighbor lists, memory
+    builds = lmp.get_thermo("nbuild")
     comm.Barrier()
     t0 = time.perf_counter()
     lmp.command(f"run {steps} pre no post no")
@@ -287,7 +294,8 @@ def measure(setup: str, steps: int, comm) -> dict:
     wall = time.perf_counter() - t0
     natoms = lmp.get_natoms()
     out = {"natoms": natoms, "steps": steps, "wall_s": wall,
-           "katom_step_per_s": natoms * steps / wall / 1e3}
+           "katom_step_per_s": natoms * steps / wall / 1e3,
+           "builds": int(round(lmp.get_thermo("nbuild") - builds))}
     lmp.close()
     return out
 
@@ -300,6 +308,18 @@ CASES = {
 }
 # the lj/cut reference of each case (same particles, cutoff, neighbor settings)
 LJ = {"gas": GAS_LJ, "gas_sum": GAS_LJ, "solid2": solid_lj(2), "solid4": solid_lj(4)}
+
+
+def lj_matched(setup: str, steps: int, builds: int) -> str:
+    """An lj/cut reference whose neighbor lists are rebuilt every k steps
+    with k = ceil(steps / builds): at most as often as a run that rebuilt
+    them `builds` times in `steps` steps (its measure()['builds']), so that
+    the reference does no less neighbor work per step than the pair style
+    it is the floor of. builds = 0: the scene's own neighbor settings."""
+    if builds <= 0:
+        return setup
+    every = -(-steps // builds)
+    return setup + f"neigh_modify every {every} delay 0 check no\n"
 
 
 def gas_sized(setup: str, xmax: int) -> str:
@@ -357,8 +377,12 @@ def threads_bench(args, comm) -> dict:
             stock, magi, _ = CASES[name]
             r = {}
             for t in (1, nt):
+                m = {}
                 for style, setup in (("stock", stock), ("magi", magi), ("lj", LJ[name])):
-                    r[(style, t)] = measure(omp(setup, t), args.steps, comm)["katom_step_per_s"]
+                    if style == "lj":    # rebuilds no more often than MAGI's run (lj_matched)
+                        setup = lj_matched(setup, args.steps, m["magi"]["builds"])
+                    m[style] = measure(omp(setup, t), args.steps, comm)
+                    r[(style, t)] = m[style]["katom_step_per_s"]
             load = os.getloadavg()[0]
             rows[name].append({"load": load, **{f"{s}_{t}": v for (s, t), v in r.items()}})
             if comm.rank == 0:
@@ -458,10 +482,14 @@ def main():
         for name in CASES if args.case == "all" else [args.case]:
             stock, magi, label = CASES[name]
             a = measure(stock, args.steps, comm)
-            c = None if args.no_lj else measure(LJ[name], args.steps, comm)
+            c = None
             for level in levels:
                 setup = with_simd(magi, level) if level else magi
                 b = measure(setup, args.steps, comm)
+                if c is None and not args.no_lj:
+                    # after the first MAGI run: the reference rebuilds its
+                    # lists at most as often (every level rebuilds alike)
+                    c = measure(lj_matched(LJ[name], args.steps, b["builds"]), args.steps, comm)
                 ratio = b["katom_step_per_s"] / a["katom_step_per_s"]
                 key = name if level is None else f"{name} simd {level}"
                 results.setdefault(key, []).append({"stock": a, "magi": b, "ratio": ratio, "ranks": comm.size})
@@ -469,7 +497,8 @@ def main():
                 if c:
                     results[key][-1]["lj"] = c
                     results[key][-1]["of_lj"] = b["katom_step_per_s"] / c["katom_step_per_s"]
-                    lj = f"; lj/cut {c['katom_step_per_s']:9.1f}, magi/lj {results[key][-1]['of_lj']:.2f}"
+                    lj = (f"; lj/cut {c['katom_step_per_s']:9.1f}, magi/lj {results[key][-1]['of_lj']:.2f}"
+                          f"; list builds stock/magi/lj {a['builds']}/{b['builds']}/{c['builds']}")
                 table.setdefault(key, []).append((ratio, results[key][-1].get("of_lj", float("nan"))))
                 if comm.rank == 0:
                     tag = f" simd {level}" if level else ""
