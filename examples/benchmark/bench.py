@@ -34,6 +34,15 @@ often. Prints katom-step/s of each and the ratio magi/stock.
                                    the solid4 rod with strength, viscosity
                                    wall heating and artificial stress switched on
 
+    python bench.py --sections [--rounds 3]
+                                   where each step's time goes: LAMMPS's
+                                   timer sections (Pair, Neigh, Comm,
+                                   Modify, Other) of stock, MAGI and lj/cut
+                                   per case, and the Pair time MAGI would
+                                   need for the case's target ratio to
+                                   stock (TARGETS) with its other sections
+                                   as measured, beside lj/cut's Pair time
+
     python bench.py --threads 2 [--rounds 5] [--case gas]
                                    each case with 'package omp T' and 'suffix
                                    omp' at T = 1 and T = 2 threads, in the same
@@ -322,6 +331,75 @@ def lj_matched(setup: str, steps: int, builds: int) -> str:
     return setup + f"neigh_modify every {every} delay 0 check no\n"
 
 
+# issue 19's MAGI/stock targets per case
+TARGETS = {"gas": 2.5, "gas_sum": 1.8, "solid2": 2.0, "solid4": 2.0}
+STEP_SECTIONS = ("Pair", "Neigh", "Comm", "Modify", "Other")
+
+
+def measure_sections(setup: str, steps: int, comm, log: str) -> dict:
+    """measure() with LAMMPS's run summary: the timed run logged to `log`
+    (post yes), its timer sections read back (scaling_model's reader), in
+    seconds per step; 'builds': the run's neighbor list builds."""
+    from scaling_model import parse_run_summary
+    lmp = env.lammps_instance(comm=comm)
+    lmp.commands_string(setup)
+    lmp.command("run 10")
+    lmp.command(f"log {log}")
+    lmp.command(f"run {steps} pre no")
+    lmp.command("log none")
+    lmp.close()
+    out = None
+    if comm.rank == 0:
+        with open(log) as fh:
+            summary = parse_run_summary(fh.read())
+        out = {k: summary["timers"][k]["avg"] / steps for k in STEP_SECTIONS if k in summary["timers"]}
+        out["total"] = summary["loop_s"] / steps
+        out["builds"] = summary.get("builds", 0)
+    return comm.bcast(out, root=0)
+
+
+def sections_bench(args, comm) -> dict:
+    """--sections: per case and round, stock, MAGI and lj/cut (rebuilding its
+    lists as often as MAGI's run did) with their timer sections; medians of
+    the rounds. 'pair_needed': MAGI's Pair time per step that would give the
+    case's target ratio with its other sections as measured (stock total /
+    target - MAGI's non-pair time)."""
+    import tempfile
+    names = list(CASES) if args.case == "all" else [args.case]
+    out = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        log = os.path.join(tmp, "run.log")
+        for name in names:
+            stock, magi, label = CASES[name]
+            rounds = []
+            for rnd in range(args.rounds):
+                r = {"stock": measure_sections(stock, args.steps, comm, log),
+                     "magi": measure_sections(magi, args.steps, comm, log)}
+                r["lj"] = measure_sections(lj_matched(LJ[name], args.steps, r["magi"]["builds"]), args.steps, comm,
+                                           log)
+                rounds.append(r)
+            med = {style: {k: median([r[style][k] for r in rounds]) for k in (*STEP_SECTIONS, "total", "builds")}
+                   for style in ("stock", "magi", "lj")}
+            magi_rest = med["magi"]["total"] - med["magi"]["Pair"]
+            o = {"rounds": rounds, "median_ms": {s: {k: v * 1e3 if k != "builds" else v for k, v in d.items()}
+                                                  for s, d in med.items()},
+                 "target": TARGETS[name], "ratio": median([r["stock"]["total"] / r["magi"]["total"] for r in rounds]),
+                 "pair_needed_ms": (med["stock"]["total"] / TARGETS[name] - magi_rest) * 1e3}
+            out[name] = o
+            if comm.rank == 0:
+                print(f"\n{name} ({label}), {args.steps} steps, median of {args.rounds} round(s), ms per step:")
+                print(f"  {'style':6s} " + " ".join(f"{k:>7s}" for k in (*STEP_SECTIONS, "total")) + "  builds")
+                for style in ("stock", "magi", "lj"):
+                    d = o["median_ms"][style]
+                    print(f"  {style:6s} " + " ".join(f"{d[k]:7.2f}" for k in (*STEP_SECTIONS, "total")) +
+                          f"  {d['builds']:6.0f}")
+                print(f"  magi/stock {o['ratio']:.2f} (target {o['target']}); with MAGI's other sections as "
+                      f"they are, the target needs its Pair at {o['pair_needed_ms']:.2f} ms "
+                      f"(now {o['median_ms']['magi']['Pair']:.2f}; lj/cut's Pair {o['median_ms']['lj']['Pair']:.2f})",
+                      flush=True)
+    return out
+
+
 def gas_sized(setup: str, xmax: int) -> str:
     """The gas lattice with its box from -100 to xmax (sizes for the memory count)."""
     return setup.replace("region box block -100 150", f"region box block -100 {xmax}")
@@ -433,11 +511,19 @@ def main():
     ap.add_argument("--no-lj", action="store_true", help="skip the lj/cut reference runs")
     ap.add_argument("--threads", type=int, default=0, help="package omp: 1 against this many threads")
     ap.add_argument("--rounds", type=int, default=3, help="rounds of --threads or --simd (medians)")
+    ap.add_argument("--sections", action="store_true", help="timer sections of each style, and the Pair time "
+                    "each case's target needs")
     ap.add_argument("--simd", help="MAGI at each of these pair_style magi simd levels (e.g. sse2,avx2,avx512), "
                     "--rounds rounds, medians")
     args = ap.parse_args()
     comm = MPI.COMM_WORLD
     results = {}
+    if args.sections:
+        results = sections_bench(args, comm)
+        if comm.rank == 0 and args.json:
+            with open(args.json, "w") as fh:
+                json.dump(results, fh, indent=1)
+        return
     if args.threads:
         results = threads_bench(args, comm)
         if comm.rank == 0 and args.json:
