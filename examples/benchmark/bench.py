@@ -339,14 +339,18 @@ STEP_SECTIONS = ("Pair", "Neigh", "Comm", "Modify", "Other")
 def measure_sections(setup: str, steps: int, comm, log: str) -> dict:
     """measure() with LAMMPS's run summary: the timed run logged to `log`
     (post yes), its timer sections read back (scaling_model's reader), in
-    seconds per step; 'builds': the run's neighbor list builds."""
+    seconds per step; 'builds': the timed run's neighbor list builds."""
     from scaling_model import parse_run_summary
     lmp = env.lammps_instance(comm=comm)
     lmp.commands_string(setup)
     lmp.command("run 10")
+    builds = lmp.get_thermo("nbuild")
     lmp.command(f"log {log}")
     lmp.command(f"run {steps} pre no")
     lmp.command("log none")
+    # (the summary's count runs on from the warm-up's: a run with pre no
+    # does not reset it)
+    builds = int(round(lmp.get_thermo("nbuild") - builds))
     lmp.close()
     out = None
     if comm.rank == 0:
@@ -354,7 +358,7 @@ def measure_sections(setup: str, steps: int, comm, log: str) -> dict:
             summary = parse_run_summary(fh.read())
         out = {k: summary["timers"][k]["avg"] / steps for k in STEP_SECTIONS if k in summary["timers"]}
         out["total"] = summary["loop_s"] / steps
-        out["builds"] = summary.get("builds", 0)
+        out["builds"] = builds
     return comm.bcast(out, root=0)
 
 
