@@ -29,6 +29,13 @@ static constexpr int RESTART_TAG_FIXED_H = 0x4d414732;
 static constexpr int KERNEL_CODE = 16;
 // the restart settings' numbers of ints and doubles
 static constexpr int NI = 16, ND = 13;
+// each layout's tag and its numbers of ints (the tag's included) and doubles
+struct RestartLayout {
+  int tag, ni, nd;
+};
+static constexpr RestartLayout LAYOUTS[] = {
+    {RESTART_TAG, NI, ND},   {RESTART_TAG_NO_FORMULATION, 15, 12}, {RESTART_TAG_NO_RIEMANN, 13, 11},
+    {RESTART_TAG_NO_SWITCH, 10, 9}, {RESTART_TAG_NO_COND, 8, 8},   {RESTART_TAG_FIXED_H, 6, 7}};
 
 /* ----------------------------------------------------------------------
    restart: a tag, then the switches and the constants
@@ -59,8 +66,10 @@ void MagiPairSettings::read_restart(FILE *fp)
   double dval[ND] = {0, 0, 0, 0, 0, 0, 0, 0, 1.0, vdef.alpha_min, vdef.decay, rdef.shock, HOURGLASS_DEFAULT};
   if (comm->me == 0) utils::sfread(FLERR, ival, sizeof(int), 1, fp, nullptr, error);
   MPI_Bcast(ival, 1, MPI_INT, 0, world);
-  if (ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_NO_FORMULATION && ival[0] != RESTART_TAG_NO_RIEMANN && ival[0] != RESTART_TAG_NO_SWITCH &&
-      ival[0] != RESTART_TAG_NO_COND && ival[0] != RESTART_TAG_FIXED_H)
+  const RestartLayout *layout = nullptr;
+  for (const RestartLayout &l : LAYOUTS)
+    if (l.tag == ival[0]) layout = &l;
+  if (!layout)
     error->all(FLERR,
                "pair_style magi: the restart file's pair settings are of an older MAGI-SPH (wall "
                "heating was a fix magi/leapfrog keyword); re-run from the input script");
@@ -69,23 +78,9 @@ void MagiPairSettings::read_restart(FILE *fp)
   restart_without_switch =
       ival[0] != RESTART_TAG && ival[0] != RESTART_TAG_NO_FORMULATION && ival[0] != RESTART_TAG_NO_RIEMANN;
   restart_without_reference = ival[0] != RESTART_TAG;
-  const bool no_formulation = ival[0] == RESTART_TAG_NO_FORMULATION;
-  const bool no_riemann = ival[0] == RESTART_TAG_NO_RIEMANN;
-  const int ni = legacy_restart ? 6
-      : ival[0] == RESTART_TAG_NO_COND ? 8
-      : restart_without_switch ? 10
-      : no_riemann ? 13
-      : no_formulation ? 15
-                   : NI;
-  const int nd = legacy_restart ? 7
-      : ival[0] == RESTART_TAG_NO_COND ? 8
-      : restart_without_switch ? 9
-      : no_riemann ? 11
-      : no_formulation ? 12
-                   : ND;
   if (comm->me == 0) {
-    utils::sfread(FLERR, ival + 1, sizeof(int), ni - 1, fp, nullptr, error);
-    utils::sfread(FLERR, dval, sizeof(double), nd, fp, nullptr, error);
+    utils::sfread(FLERR, ival + 1, sizeof(int), layout->ni - 1, fp, nullptr, error);
+    utils::sfread(FLERR, dval, sizeof(double), layout->nd, fp, nullptr, error);
   }
   MPI_Bcast(ival, NI, MPI_INT, 0, world);
   MPI_Bcast(dval, ND, MPI_DOUBLE, 0, world);
