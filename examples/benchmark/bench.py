@@ -505,6 +505,13 @@ def threads_bench(args, comm) -> dict:
     return out
 
 
+def write_json(args, comm, results) -> None:
+    """--json: the results to that file (rank 0)."""
+    if comm.rank == 0 and args.json:
+        with open(args.json, "w") as fh:
+            json.dump(results, fh, indent=1)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--steps", type=int, default=100)
@@ -524,15 +531,11 @@ def main():
     results = {}
     if args.sections:
         results = sections_bench(args, comm)
-        if comm.rank == 0 and args.json:
-            with open(args.json, "w") as fh:
-                json.dump(results, fh, indent=1)
+        write_json(args, comm, results)
         return
     if args.threads:
         results = threads_bench(args, comm)
-        if comm.rank == 0 and args.json:
-            with open(args.json, "w") as fh:
-                json.dump(results, fh, indent=1)
+        write_json(args, comm, results)
         return
     if args.memory:
         for label, setup_of, sizes in MEMORY:
@@ -540,9 +543,7 @@ def main():
             results[label] = b
             if comm.rank == 0:
                 print(f"memory {label:58s} {b:8.0f} bytes/atom", flush=True)
-        if comm.rank == 0 and args.json:
-            with open(args.json, "w") as fh:
-                json.dump(results, fh, indent=1)
+        write_json(args, comm, results)
         return
     if args.terms:
         base = None
@@ -561,9 +562,7 @@ def main():
             if comm.rank == 0:
                 print(f"gas    {label:42s} {r['katom_step_per_s']:8.1f} katom-step/s, "
                       f"cost x{gbase / r['katom_step_per_s']:.2f}", flush=True)
-        if comm.rank == 0 and args.json:
-            with open(args.json, "w") as fh:
-                json.dump(results, fh, indent=1)
+        write_json(args, comm, results)
         return
     levels = args.simd.split(",") if args.simd else [None]
     rounds = args.rounds if args.simd else 1
@@ -604,9 +603,7 @@ def main():
                   f"{median([r[1] for r in rows]):.2f}")
     if not args.simd:
         results = {k: v[0] for k, v in results.items()}
-    if comm.rank == 0 and args.json:
-        with open(args.json, "w") as fh:
-            json.dump(results, fh, indent=1)
+    write_json(args, comm, results)
 
 
 if __name__ == "__main__":
