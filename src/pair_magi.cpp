@@ -310,8 +310,20 @@ void PairMagi::compute(int eflag, int vflag)
 {
   ev_init(eflag, vflag);
   // package omp: Verlet leaves the clearing to fix package_omp, which
-  // clears f and drho only; de and the velocity gradient are cleared here
-  if (omp_clear) avec->force_clear(0, sizeof(double) * (atom->nlocal + (force->newton_pair ? atom->nghost : 0)));
+  // clears f and drho only; de and the velocity gradient are cleared here,
+  // each thread its range of the atoms (a serial clear of the gas's 72,000
+  // atoms and ghosts was 8 MB a step outside the threaded work)
+  if (omp_clear) {
+    const int n = atom->nlocal + (force->newton_pair ? atom->nghost : 0), nthr = threads_for(n);
+#if defined(_OPENMP)
+#pragma omp parallel num_threads(nthr) if (nthr > 1)
+#endif
+    {
+      int lo, hi;
+      MagiThreadAccum::range(magi_thread_id(), nthr, n, lo, hi);
+      if (hi > lo) avec->force_clear(lo, sizeof(double) * (hi - lo));
+    }
+  }
 
   if (total()) {
     comm_stage = COMM_STATE;
