@@ -34,7 +34,7 @@ often. Prints katom-step/s of each and the ratio magi/stock.
                                    the solid4 rod with strength, viscosity
                                    wall heating and artificial stress switched on
 
-    python bench.py --sections [--rounds 3]
+    python bench.py --sections [--rounds 3] [--figure F.png]
                                    where each step's time goes: LAMMPS's
                                    timer sections (Pair, Neigh, Comm,
                                    Modify, Other) of stock, MAGI and lj/cut
@@ -404,6 +404,34 @@ def sections_bench(args, comm) -> dict:
     return out
 
 
+def plot_sections(out: dict, path: str) -> None:
+    """--sections --figure: per case, each style's step as stacked timer
+    sections (ms per step, medians), and the Pair time MAGI's target needs
+    as a line across MAGI's bar."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    styles = ("stock", "magi", "lj")
+    labels = {"stock": "stock", "magi": "MAGI", "lj": "lj/cut"}
+    fig, axes = plt.subplots(1, len(out), figsize=(3.2 * len(out), 4.0), squeeze=False)
+    for ax, (name, o) in zip(axes[0], out.items()):
+        med = o["median_ms"]
+        bottom = [0.0] * len(styles)
+        for k, sec in enumerate(STEP_SECTIONS):
+            vals = [med[st][sec] for st in styles]
+            ax.bar(range(len(styles)), vals, bottom=bottom, color=f"C{k}", label=sec)
+            bottom = [b + v for b, v in zip(bottom, vals)]
+        need = o["pair_needed_ms"]
+        ax.plot([0.6, 1.4], [need, need], "k--", lw=1.2, label="MAGI Pair for target")
+        ax.set_xticks(range(len(styles)), [labels[st] for st in styles])
+        ax.set_title(f"{name}: MAGI/stock {o['ratio']:.2f} (target {o['target']})", fontsize=9)
+        ax.set_ylabel("ms per step")
+    axes[0][0].legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    print(f"figure: {path}", flush=True)
+
+
 def gas_sized(setup: str, xmax: int) -> str:
     """The gas lattice with its box from -100 to xmax (sizes for the memory count)."""
     return setup.replace("region box block -100 150", f"region box block -100 {xmax}")
@@ -524,6 +552,7 @@ def main():
     ap.add_argument("--rounds", type=int, default=3, help="rounds of --threads or --simd (medians)")
     ap.add_argument("--sections", action="store_true", help="timer sections of each style, and the Pair time "
                     "each case's target needs")
+    ap.add_argument("--figure", help="with --sections: the sections as stacked bars to this file (png)")
     ap.add_argument("--simd", help="MAGI at each of these pair_style magi simd levels (e.g. sse2,avx2,avx512), "
                     "--rounds rounds, medians")
     args = ap.parse_args()
@@ -531,6 +560,8 @@ def main():
     results = {}
     if args.sections:
         results = sections_bench(args, comm)
+        if comm.rank == 0 and args.figure:
+            plot_sections(results, args.figure)
         write_json(args, comm, results)
         return
     if args.threads:
