@@ -33,9 +33,12 @@ static constexpr int NI = 16, ND = 13;
 struct RestartLayout {
   int tag, ni, nd;
 };
-static constexpr RestartLayout LAYOUTS[] = {
-    {RESTART_TAG, NI, ND},   {RESTART_TAG_NO_FORMULATION, 15, 12}, {RESTART_TAG_NO_RIEMANN, 13, 11},
-    {RESTART_TAG_NO_SWITCH, 10, 9}, {RESTART_TAG_NO_COND, 8, 8},   {RESTART_TAG_FIXED_H, 6, 7}};
+static constexpr RestartLayout LAYOUTS[] = {{RESTART_TAG, NI, ND},
+                                            {RESTART_TAG_NO_FORMULATION, 15, 12},
+                                            {RESTART_TAG_NO_RIEMANN, 13, 11},
+                                            {RESTART_TAG_NO_SWITCH, 10, 9},
+                                            {RESTART_TAG_NO_COND, 8, 8},
+                                            {RESTART_TAG_FIXED_H, 6, 7}};
 
 /* ----------------------------------------------------------------------
    restart: a tag, then the switches and the constants

@@ -365,7 +365,7 @@ def measure_sections(setup: str, steps: int, comm, log: str) -> dict:
 def sections_bench(args, comm) -> dict:
     """--sections: per case and round, stock, MAGI and lj/cut (rebuilding its
     lists as often as MAGI's run did) with their timer sections; medians of
-    the rounds. 'pair_needed': MAGI's Pair time per step that would give the
+    the rounds. 'pair_needed_ms': MAGI's Pair time per step that would give the
     case's target ratio with its other sections as measured (stock total /
     target - MAGI's non-pair time)."""
     import tempfile
