@@ -11,32 +11,29 @@ import sys
 from pathlib import Path
 
 import pytest
+from mpi4py import MPI
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "examples" / "benchmark"))
 import bench  # noqa: E402
 
 
-def timed_builds(lmp, setup: str, steps: int) -> int:
-    """The list builds of a timed run after bench.measure's warm-up."""
-    lmp.commands_string(setup)
-    lmp.command("run 10")
-    before = lmp.get_thermo("nbuild")
-    lmp.command(f"run {steps} pre no post no")
-    return int(round(lmp.get_thermo("nbuild") - before))
+def timed_builds(setup: str, steps: int) -> int:
+    """The list builds of bench.measure's timed run (after its warm-up)."""
+    return bench.measure(setup, steps, MPI.COMM_WORLD)["builds"]
 
 
-def test_lj_gas_at_rest_never_rebuilds_its_list(lmp):
+def test_lj_gas_at_rest_never_rebuilds_its_list():
     """What the reference was before: the scene's settings, no motion."""
-    assert timed_builds(lmp, bench.GAS_LJ, 20) == 0
+    assert timed_builds(bench.GAS_LJ, 20) == 0
 
 
 @pytest.mark.parametrize("builds", [1, 3, 4, 7, 20])
-def test_matched_reference_rebuilds_at_most_as_often(lmp, builds):
+def test_matched_reference_rebuilds_at_most_as_often(builds):
     """every k = ceil(20 / builds) steps: in 20 steps floor(20 / k) or
     ceil(20 / k) builds (by the phase the warm-up left), and ceil(20 / k)
     <= builds: never more than the SPH run's."""
     k = -(-20 // builds)
-    got = timed_builds(lmp, bench.lj_matched(bench.GAS_LJ, 20, builds), 20)
+    got = timed_builds(bench.lj_matched(bench.GAS_LJ, 20, builds), 20)
     assert 20 // k <= got <= builds
 
 

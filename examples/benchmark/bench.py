@@ -291,23 +291,47 @@ def bytes_per_atom(setup_of, sizes, comm) -> float:
     return (m2 - m1) * 1024 * 1024 / (a2 - a1)
 
 
-def measure(setup: str, steps: int, comm) -> dict:
+# issue 19's MAGI/stock targets per case
+TARGETS = {"gas": 2.5, "gas_sum": 1.8, "solid2": 2.0, "solid4": 2.0}
+STEP_SECTIONS = ("Pair", "Neigh", "Comm", "Modify", "Other")
+
+
+def measure(setup: str, steps: int, comm, log: str | None = None) -> dict:
+    """One timed run of `steps` steps after a 10-step warm-up: throughput,
+    and the run's neighbor list builds (nbuild before and after: the run
+    summary's count runs on from the warm-up's under pre no). log: the
+    timed run logged to this file with its summary (post yes), whose timer
+    sections come back under 'sections', in seconds per step (Pair, Neigh,
+    Comm, Modify, Other; 'total': the loop time), read with
+    scaling_model's reader."""
     lmp = env.lammps_instance(comm=comm)
     lmp.commands_string(setup)
     lmp.command("run 10")     # warm-up: neighbor lists, memory
     builds = lmp.get_thermo("nbuild")
+    if log:
+        lmp.command(f"log {log}")
     comm.Barrier()
     t0 = time.perf_counter()
-    lmp.command(f"run {steps} pre no post no")
+    lmp.command(f"run {steps} pre no" + ("" if log else " post no"))
     comm.Barrier()
     wall = time.perf_counter() - t0
+    if log:
+        lmp.command("log none")
     natoms = lmp.get_natoms()
     out = {"natoms": natoms, "steps": steps, "wall_s": wall,
            "katom_step_per_s": natoms * steps / wall / 1e3,
            "builds": int(round(lmp.get_thermo("nbuild") - builds))}
     lmp.close()
+    if log:
+        sections = None
+        if comm.rank == 0:
+            from scaling_model import parse_run_summary
+            with open(log) as fh:
+                summary = parse_run_summary(fh.read())
+            sections = {k: summary["timers"][k]["avg"] / steps for k in STEP_SECTIONS if k in summary["timers"]}
+            sections["total"] = summary["loop_s"] / steps
+        out["sections"] = comm.bcast(sections, root=0)
     return out
-
 
 CASES = {
     "gas": (GAS_STOCK, GAS_MAGI, "sph/rhosum + sph/idealgas"),
@@ -331,37 +355,6 @@ def lj_matched(setup: str, steps: int, builds: int) -> str:
     return setup + f"neigh_modify every {every} delay 0 check no\n"
 
 
-# issue 19's MAGI/stock targets per case
-TARGETS = {"gas": 2.5, "gas_sum": 1.8, "solid2": 2.0, "solid4": 2.0}
-STEP_SECTIONS = ("Pair", "Neigh", "Comm", "Modify", "Other")
-
-
-def measure_sections(setup: str, steps: int, comm, log: str) -> dict:
-    """measure() with LAMMPS's run summary: the timed run logged to `log`
-    (post yes), its timer sections read back (scaling_model's reader), in
-    seconds per step; 'builds': the timed run's neighbor list builds."""
-    from scaling_model import parse_run_summary
-    lmp = env.lammps_instance(comm=comm)
-    lmp.commands_string(setup)
-    lmp.command("run 10")
-    builds = lmp.get_thermo("nbuild")
-    lmp.command(f"log {log}")
-    lmp.command(f"run {steps} pre no")
-    lmp.command("log none")
-    # (the summary's count runs on from the warm-up's: a run with pre no
-    # does not reset it)
-    builds = int(round(lmp.get_thermo("nbuild") - builds))
-    lmp.close()
-    out = None
-    if comm.rank == 0:
-        with open(log) as fh:
-            summary = parse_run_summary(fh.read())
-        out = {k: summary["timers"][k]["avg"] / steps for k in STEP_SECTIONS if k in summary["timers"]}
-        out["total"] = summary["loop_s"] / steps
-        out["builds"] = builds
-    return comm.bcast(out, root=0)
-
-
 def sections_bench(args, comm) -> dict:
     """--sections: per case and round, stock, MAGI and lj/cut (rebuilding its
     lists as often as MAGI's run did) with their timer sections; medians of
@@ -377,10 +370,12 @@ def sections_bench(args, comm) -> dict:
             stock, magi, label = CASES[name]
             rounds = []
             for rnd in range(args.rounds):
-                r = {"stock": measure_sections(stock, args.steps, comm, log),
-                     "magi": measure_sections(magi, args.steps, comm, log)}
-                r["lj"] = measure_sections(lj_matched(LJ[name], args.steps, r["magi"]["builds"]), args.steps, comm,
-                                           log)
+                r = {}
+                for style, setup in (("stock", stock), ("magi", magi), ("lj", LJ[name])):
+                    if style == "lj":    # rebuilds no more often than MAGI's run (lj_matched)
+                        setup = lj_matched(setup, args.steps, r["magi"]["builds"])
+                    m = measure(setup, args.steps, comm, log)
+                    r[style] = {**m["sections"], "builds": m["builds"]}
                 rounds.append(r)
             med = {style: {k: median([r[style][k] for r in rounds]) for k in (*STEP_SECTIONS, "total", "builds")}
                    for style in ("stock", "magi", "lj")}
