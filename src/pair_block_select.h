@@ -30,26 +30,38 @@
 
 namespace magi {
 
+// The force loop's distance test reads each candidate's position and h
+// from a compact array of 4 doubles an atom (MagiPairRecords::xh)
+namespace xhc {
+  enum { X = 0, H = 3, SIZE = 4 };
+}
+
 // The force loop's distance test: of the candidates jlist[j0..j1) of atom
-// i (xi: its position and smoothing length; records at base, RS doubles
-// apart), each one with !(|x_i - x_j|^2 >= s2 h_ij^2) and not skipped goes
-// to the next slot of blk (its atom, x_i - x_j, |x_i - x_j|^2, h_ij).
+// i (xi: its position and smoothing length; xh: every atom's, xhc::),
+// each one with !(|x_i - x_j|^2 >= s2 h_ij^2) and not skipped goes to the
+// next slot of blk (its atom, x_i - x_j, |x_i - x_j|^2, h_ij, h_j).
 // skip_upd: when i is not updated, the updated set (a neighbor with 0 is
 // skipped; null: none is). Returns the count kept; skipped: the count
 // skipped. The scalar form: every candidate is written at slot n, which
-// advances only for a kept one (no branch per pair).
-template <int RS>
-MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int neighmask, const double *base,
+// advances only for a kept one (no branch per pair), and its record (at
+// rbase, RS doubles apart) is prefetched for the gather that follows (its
+// first line, and the line at LINE2 > 0 too):
+// without gathers in hardware the gather's loads would otherwise wait on
+// each record's cache lines in turn.
+template <int RS, int LINE2 = 0>
+MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int neighmask, const double *xh,
                                         const double xi[4], double s2, const double *skip_upd, int &skipped,
-                                        PairBlock &blk)
+                                        PairBlock &blk, const double *rbase)
 {
   int n = 0, nskip = 0;
   for (int jj = j0; jj < j1; jj++) {
     const int j = jlist[jj] & neighmask;
-    const double *wj = base + std::ptrdiff_t(j) * RS;
-    const double dx = xi[0] - wj[rec::X], dy = xi[1] - wj[rec::X + 1], dz = xi[2] - wj[rec::X + 2];
+    __builtin_prefetch(rbase + std::ptrdiff_t(j) * RS);
+    if (LINE2) __builtin_prefetch(rbase + std::ptrdiff_t(j) * RS + LINE2);
+    const double *wj = xh + std::ptrdiff_t(j) * xhc::SIZE;
+    const double dx = xi[0] - wj[xhc::X], dy = xi[1] - wj[xhc::X + 1], dz = xi[2] - wj[xhc::X + 2];
     const double rsq = dx * dx + dy * dy + dz * dz;
-    const double hij = 0.5 * (xi[3] + wj[rec::H]);
+    const double hj = wj[xhc::H], hij = 0.5 * (xi[3] + hj);
     const int skip = skip_upd ? skip_upd[j] == 0.0 : 0;
     blk.j[n] = j;
     blk.dx[0][n] = dx;
@@ -57,6 +69,7 @@ MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int ne
     blk.dx[2][n] = dz;
     blk.rsq[n] = rsq;
     blk.hij[n] = hij;
+    blk.bh[n] = hj;
     nskip += skip;
     n += !skip & !(rsq >= s2 * hij * hij);
   }
@@ -68,14 +81,19 @@ MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int ne
 template <int DENS, int VISC, int HEAT, int STRENGTH, int RS>
 MAGI_HOT_INLINE void gather_fields_scalar(PairBlock &blk, const double *base)
 {
-  for (int k = 0; k < blk.n; k++)
-    gather_record<DENS, VISC, HEAT, STRENGTH>(blk, k, base + std::ptrdiff_t(blk.j[k]) * RS);
+  for (int k = 0; k < blk.n; k++) {
+    const double *b = base + std::ptrdiff_t(blk.j[k]) * RS;
+    for_each_gathered<DENS, VISC, HEAT, STRENGTH>(blk, [&](double *col, int field) { col[k] = b[field]; });
+  }
 }
 
 // The summation density's distance test (pair_magi_sum.cpp): of the
 // candidates jlist[j0..j1) of atom i (xi: position and h), each one with
 // |x_i - x_j|^2 < cuti[type_j] and < s2 h_ij^2 goes to the next slot
 // (jk, rsqk, hijk). x: positions, 3 doubles per atom. Returns the count.
+// PERTYPE false: every type pair has the cutoff cuti[0] (type unread), so
+// that no candidate's test waits on two dependent loads.
+template <bool PERTYPE = true>
 MAGI_HOT_INLINE int select_sum_pairs_scalar(const int *jlist, int j0, int j1, int neighmask, const double *x,
                                             const double *h, const int *type, const double *cuti, const double xi[4],
                                             double s2, int *jk, double *rsqk, double *hijk)
@@ -86,10 +104,11 @@ MAGI_HOT_INLINE int select_sum_pairs_scalar(const int *jlist, int j0, int j1, in
     const double dx = xi[0] - x[3 * j], dy = xi[1] - x[3 * j + 1], dz = xi[2] - x[3 * j + 2];
     const double rsq = dx * dx + dy * dy + dz * dz;
     const double hij = 0.5 * (xi[3] + h[j]);
+    const double cut = PERTYPE ? cuti[type[j]] : cuti[0];
     jk[n] = j;
     rsqk[n] = rsq;
     hijk[n] = hij;
-    n += (rsq < cuti[type[j]]) & (rsq < s2 * hij * hij);
+    n += (rsq < cut) & (rsq < s2 * hij * hij);
   }
   return n;
 }
@@ -200,14 +219,13 @@ template <> struct Avx512Vec<4> {
 constexpr int SELECT_WIDE = 32;
 
 // select_pairs_scalar in W lanes
-template <int W, int RS>
-MAGI_TARGET_AVX512 inline int select_pairs(const int *jlist, int j0, int j1, int neighmask, const double *base,
+template <int W>
+MAGI_TARGET_AVX512 inline int select_pairs(const int *jlist, int j0, int j1, int neighmask, const double *xh,
                                            const double xi[4], double s2, const double *skip_upd, int &skipped,
                                            PairBlock &blk)
 {
   using V = Avx512Vec<W>;
-  static_assert(RS > 0 && (RS & (RS - 1)) == 0, "records a power of two doubles apart");
-  constexpr int SHIFT = __builtin_ctz(RS);
+  constexpr int SHIFT = __builtin_ctz(xhc::SIZE);
   const typename V::D vx = V::set1(xi[0]), vy = V::set1(xi[1]), vz = V::set1(xi[2]);
   const typename V::D vh = V::set1(xi[3]), half = V::set1(0.5), vs2 = V::set1(s2), zero = V::zero();
   const typename V::I32 mask = V::set1i(neighmask);
@@ -217,12 +235,12 @@ MAGI_TARGET_AVX512 inline int select_pairs(const int *jlist, int j0, int j1, int
     const __mmask8 m = V::lanes(j1 - jj);
     const typename V::I32 j = V::andi(V::loadi(m, jlist + jj), mask);
     const typename V::I64 off = V::shl(j, SHIFT);
-    const typename V::D dx = V::sub(vx, V::gather(m, off, base + rec::X));
-    const typename V::D dy = V::sub(vy, V::gather(m, off, base + rec::X + 1));
-    const typename V::D dz = V::sub(vz, V::gather(m, off, base + rec::X + 2));
+    const typename V::D dx = V::sub(vx, V::gather(m, off, xh + xhc::X));
+    const typename V::D dy = V::sub(vy, V::gather(m, off, xh + xhc::X + 1));
+    const typename V::D dz = V::sub(vz, V::gather(m, off, xh + xhc::X + 2));
     // dx dx + dy dy + dz dz, 0.5 (h_i + h_j), s2 h_ij h_ij: the scalar order
     const typename V::D rsq = V::add(V::add(V::mul(dx, dx), V::mul(dy, dy)), V::mul(dz, dz));
-    const typename V::D hij = V::mul(half, V::add(vh, V::gather(m, off, base + rec::H)));
+    const typename V::D hj = V::gather(m, off, xh + xhc::H), hij = V::mul(half, V::add(vh, hj));
     __mmask8 keep = V::nge(m, rsq, V::mul(V::mul(vs2, hij), hij));
     if (skip_upd) {
       const __mmask8 sk = V::eq(m, V::gather32(m, j, skip_upd), zero);
@@ -235,6 +253,7 @@ MAGI_TARGET_AVX512 inline int select_pairs(const int *jlist, int j0, int j1, int
     V::compress(blk.dx[2] + n, keep, dz);
     V::compress(blk.rsq + n, keep, rsq);
     V::compress(blk.hij + n, keep, hij);
+    V::compress(blk.bh + n, keep, hj);
     n += __builtin_popcount(keep);
   }
   skipped = nskip;
@@ -269,7 +288,7 @@ MAGI_TARGET_AVX512 inline void gather_fields(PairBlock &blk, const double *base)
 }
 
 // select_sum_pairs_scalar in W lanes
-template <int W>
+template <int W, bool PERTYPE = true>
 MAGI_TARGET_AVX512 inline int select_sum_pairs(const int *jlist, int j0, int j1, int neighmask, const double *x,
                                                const double *h, const int *type, const double *cuti,
                                                const double xi[4], double s2, int *jk, double *rsqk, double *hijk)
@@ -288,7 +307,7 @@ MAGI_TARGET_AVX512 inline int select_sum_pairs(const int *jlist, int j0, int j1,
     const typename V::D dz = V::sub(vz, V::gather(m, off, x + 2));
     const typename V::D rsq = V::add(V::add(V::mul(dx, dx), V::mul(dy, dy)), V::mul(dz, dz));
     const typename V::D hij = V::mul(half, V::add(vh, V::gather32(m, j, h)));
-    const typename V::D cut = V::gather32(m, V::gatheri(m, j, type), cuti);
+    const typename V::D cut = PERTYPE ? V::gather32(m, V::gatheri(m, j, type), cuti) : V::set1(cuti[0]);
     const __mmask8 keep = V::lt(V::lt(m, rsq, cut), rsq, V::mul(V::mul(vs2, hij), hij));
     V::compressi(jk + n, keep, j);
     V::compress(rsqk + n, keep, rsq);

@@ -23,15 +23,16 @@
 
 namespace LAMMPS_NS {
 
-// One force evaluation over the half list hl: the records work (read) and
+// One force evaluation over the half list hl: the records work (read),
+// every atom's x and h (xh, xhc::: the distance test's) and the records
 // accum (added to; with NEWTON off only the locals, below nlocal), the
 // updated set upd (null: every atom), s2 the squared kernel support in
 // units of h. ncomp, nskip: the neighbor pairs visited and skipped.
 // LEVEL: the vector level it is compiled for (SIMD_AVX512: the distance
 // test and the gather in AVX-512 instructions, pair_block_select.h).
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int LEVEL>
-void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, double *const *accum,
-                     int nlocal, const double *upd, double s2, bigint &ncomp, bigint &nskip)
+void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, const double *xh,
+                     double *const *accum, int nlocal, const double *upd, double s2, bigint &ncomp, bigint &nskip)
 {
   using namespace magi;
   if (hl.inum == 0) return;
@@ -56,16 +57,19 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
 #if MAGI_SIMD_X86
       if constexpr (LEVEL == SIMD_AVX512) {
         if (j1 - j0 >= SELECT_WIDE) {
-          n = blk.n = select_pairs<8, RS>(jlist, j0, j1, NEIGHMASK, base, xhi, s2, skip_upd, skipped, blk);
+          n = blk.n = select_pairs<8>(jlist, j0, j1, NEIGHMASK, xh, xhi, s2, skip_upd, skipped, blk);
           gather_fields<8, DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
         } else {
-          n = blk.n = select_pairs<4, RS>(jlist, j0, j1, NEIGHMASK, base, xhi, s2, skip_upd, skipped, blk);
+          n = blk.n = select_pairs<4>(jlist, j0, j1, NEIGHMASK, xh, xhi, s2, skip_upd, skipped, blk);
           gather_fields<4, DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
         }
       } else
 #endif
       {
-        n = blk.n = select_pairs_scalar<RS>(jlist, j0, j1, NEIGHMASK, base, xhi, s2, skip_upd, skipped, blk);
+        // with strength the gather reads S/rho^2 too, on the record's third line
+        constexpr int LINE2 = STRENGTH ? rec::T : 0;
+        n = blk.n =
+            select_pairs_scalar<RS, LINE2>(jlist, j0, j1, NEIGHMASK, xh, xhi, s2, skip_upd, skipped, blk, base);
         gather_fields_scalar<DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
       }
       nskip += skipped;
@@ -102,10 +106,10 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
 // The block loop compiled for one instruction set (simd_level.h's
 // MAGI_TARGET_*: `flatten` inlines sph_pair_block and the kernel's block
 // loops into it); the code outside stays plain x86-64.
-#define MAGI_BLOCK_PARAMS                                                                                     \
-  const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, double *const *accum, int nlocal, \
-      const double *upd, double s2, bigint &ncomp, bigint &nskip
-#define MAGI_BLOCK_ARGS pt, hl, work, accum, nlocal, upd, s2, ncomp, nskip
+#define MAGI_BLOCK_PARAMS                                                                                  \
+  const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, const double *xh,                \
+      double *const *accum, int nlocal, const double *upd, double s2, bigint &ncomp, bigint &nskip
+#define MAGI_BLOCK_ARGS pt, hl, work, xh, accum, nlocal, upd, s2, ncomp, nskip
 
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
 MAGI_TARGET_BASE void magi_eval_block_base(MAGI_BLOCK_PARAMS)

@@ -49,10 +49,28 @@ struct SumInput {
   const double *h, *rmass;
   const int *type;
   double *const *cutsq;
+  double cutsq_all;    // > 0: every type pair's cutsq (type not read)
   const Kernel *kern;
   double s2;    // the keep's squared support (below)
   int nlocal;
 };
+
+// The distance test of candidates jlist[j0..j1) at LEVEL into blk, with
+// the per-type cutoffs cuti (PERTYPE) or the one cutoff cuti[0]
+template <int LEVEL, bool PERTYPE>
+MAGI_HOT_INLINE int sum_select(const int *jlist, int j0, int j1, const SumInput &in, const double *cuti,
+                               const double xhi[4], SumBlock &blk)
+{
+#if MAGI_SIMD_X86
+  if constexpr (LEVEL == SIMD_AVX512)
+    return j1 - j0 >= SELECT_WIDE ? select_sum_pairs<8, PERTYPE>(jlist, j0, j1, NEIGHMASK, in.x, in.h, in.type, cuti,
+                                                                 xhi, in.s2, blk.j, blk.rsq, blk.hij)
+                                  : select_sum_pairs<4, PERTYPE>(jlist, j0, j1, NEIGHMASK, in.x, in.h, in.type, cuti,
+                                                                 xhi, in.s2, blk.j, blk.rsq, blk.hij);
+#endif
+  return select_sum_pairs_scalar<PERTYPE>(jlist, j0, j1, NEIGHMASK, in.x, in.h, in.type, cuti, xhi, in.s2, blk.j,
+                                          blk.rsq, blk.hij);
+}
 
 // The block pass over ilist[lo..hi) into r; the wrappers below compile it
 // for one instruction set each (simd_level.h's MAGI_TARGET_*), LEVEL:
@@ -63,14 +81,13 @@ template <int NEWTON, int LEVEL> MAGI_HOT_INLINE void sum_block(const SumInput &
   const Kernel &kern = *in.kern;
   const double *xa = in.x, *h = in.h, *rmass = in.rmass;
   const int *type = in.type;
-  const double s2 = in.s2;
   const int nlocal = in.nlocal;
   SumBlock blk;
   for (int ii = lo; ii < hi; ii++) {
     const int i = in.ilist[ii];
     const double xhi[4] = {xa[3 * i], xa[3 * i + 1], xa[3 * i + 2], h[i]};
     const double mi = rmass[i];
-    const double *cuti = in.cutsq[type[i]];
+    const double *cuti = in.cutsq_all > 0.0 ? &in.cutsq_all : in.cutsq[type[i]];
     // r[i] is added to in the scalar pass's order: what it holds (j's
     // shares of earlier atoms), the self term, the neighbors in order
     double ri = r[i] + mi * kern.w(0.0, xhi[3]);
@@ -78,15 +95,8 @@ template <int NEWTON, int LEVEL> MAGI_HOT_INLINE void sum_block(const SumInput &
     const int jnum = in.numneigh[i];
     for (int j0 = 0; j0 < jnum; j0 += SumBlock::B) {
       const int j1 = jnum - j0 < SumBlock::B ? jnum : j0 + SumBlock::B;
-      int n;
-#if MAGI_SIMD_X86
-      if constexpr (LEVEL == SIMD_AVX512)
-        n = j1 - j0 >= SELECT_WIDE
-            ? select_sum_pairs<8>(jlist, j0, j1, NEIGHMASK, xa, h, type, cuti, xhi, s2, blk.j, blk.rsq, blk.hij)
-            : select_sum_pairs<4>(jlist, j0, j1, NEIGHMASK, xa, h, type, cuti, xhi, s2, blk.j, blk.rsq, blk.hij);
-      else
-#endif
-        n = select_sum_pairs_scalar(jlist, j0, j1, NEIGHMASK, xa, h, type, cuti, xhi, s2, blk.j, blk.rsq, blk.hij);
+      const int n = in.cutsq_all > 0.0 ? sum_select<LEVEL, false>(jlist, j0, j1, in, cuti, xhi, blk)
+                                       : sum_select<LEVEL, true>(jlist, j0, j1, in, cuti, xhi, blk);
       if (n == 0) continue;
       for (int k = 0; k < n; k++) blk.r[k] = std::sqrt(blk.rsq[k]);
       kern.w_block(n, blk.r, blk.hij, blk.w);
@@ -185,8 +195,14 @@ template <int NEWTON, int MIRROR> void PairMagi::sum_density()
     }
   };
 
+  // one cutoff for every type pair (the usual case): the distance test
+  // compares with it and does not read j's type
+  double cutsq_all = cutsq[1][1];
+  for (int t = 1; t <= atom->ntypes; t++)
+    for (int u = 1; u <= atom->ntypes; u++)
+      if (cutsq[t][u] != cutsq_all) cutsq_all = 0.0;
   const SumInput blockin{list->ilist, list->numneigh, list->firstneigh, nall ? x[0] : nullptr, h, rmass, type,
-                         cutsq, &kern, s2, nlocal};
+                         cutsq, cutsq_all, &kern, s2, nlocal};
 
   // the sums of the owned atoms ilist[lo..hi) into r (rho, or a thread's
   // copy of it under magi/omp: thread_accum.h)

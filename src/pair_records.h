@@ -28,11 +28,16 @@ class MagiPairRecords : protected Pointers {
     memory->destroy(work);
     memory->destroy(accum);
     memory->destroy(astress);
+    memory->destroy(xh);
   }
 
   double **work = nullptr;       // what the pair terms read (rec::)
   double **accum = nullptr;      // what they add (acc::)
   double **astress = nullptr;    // the artificial-stress records (asr::)
+  // each atom's x and h again, 4 doubles an atom: the block loop's
+  // distance test reads these for every candidate neighbor, 8 atoms to 4
+  // cache lines where the records hold 1 to 4 (pair_magi_block.h)
+  double *xh = nullptr;
   // where prepare() reads x and v (null: atom->x, atom->v); scheme
   // staggered's midpoint pass sets them (pair_magi_stagger.cpp)
   double **xsrc = nullptr, **vsrc = nullptr;
@@ -63,6 +68,8 @@ class MagiPairRecords : protected Pointers {
       const int i = touch ? touch[k] : k;
       magi::fill_record<HEAT, STRENGTH>(t, work[i], x[i], v[i], rmass[i], rho[i], p[i], cs[i], e[i], h[i],
                                         divv[i], STRENGTH ? s[i] : nullptr, upd ? upd[i] : 1.0);
+      for (int c = 0; c < 3; c++) xh[4 * std::ptrdiff_t(i) + c] = x[i][c];
+      xh[4 * std::ptrdiff_t(i) + 3] = h[i];
       if (VISC >= magi::VISC_PARTICLE)
         magi::fill_viscosity(work[i], alpha ? alpha[i] * ialpha : 1.0, bal ? bal[i] : 1.0);
       if constexpr (RSOLID) magi::fill_riemann_solid(astress[i], s[i], rho[i], mat.shear_modulus(atom->type[i]));
@@ -111,7 +118,7 @@ class MagiPairRecords : protected Pointers {
 
   double memory_usage() const
   {
-    return static_cast<double>(nmax_work) * (magi::rec::SIZE + magi::acc::SIZE) * sizeof(double) +
+    return static_cast<double>(nmax_work) * (magi::rec::SIZE + magi::acc::SIZE + 4) * sizeof(double) +
         static_cast<double>(nmax_astress) * magi::asr::SIZE * sizeof(double);
   }
 
@@ -144,8 +151,10 @@ class MagiPairRecords : protected Pointers {
       nmax_work = atom->nmax;
       memory->destroy(work);
       memory->destroy(accum);
+      memory->destroy(xh);
       memory->create(work, nmax_work, magi::rec::SIZE, "pair:work");
       memory->create(accum, nmax_work, magi::acc::SIZE, "pair:accum");
+      memory->create(xh, 4 * std::ptrdiff_t(nmax_work), "pair:xh");
     }
   }
 };

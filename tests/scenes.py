@@ -22,6 +22,7 @@ particle sets that several tests share.
 
 from __future__ import annotations
 
+import decimal
 import os
 import tempfile
 
@@ -228,6 +229,20 @@ LATTICE_SCALARS = ("rho", "e", "h", "p", "cs", "epsp", "divv")
 LATTICE_ARRAYS = {"s": 6, "vhalf": 3}
 
 
+def _correctly_rounded(fn, t: np.ndarray) -> np.ndarray:
+    """fn of each value to 60 digits (decimal), rounded once to a double: the
+    same bits on every machine, where numpy's cbrt and log are not (its
+    SIMD or libm versions differ by an ulp between CPUs; the restart file
+    in tests/data holds the correctly rounded values)."""
+    with decimal.localcontext() as ctx:
+        ctx.prec = 60
+        return np.array([float(fn(decimal.Decimal(float(x)))) for x in t], dtype=np.float64)
+
+
+def _cbrt(d: decimal.Decimal) -> decimal.Decimal:
+    return d ** (decimal.Decimal(1) / decimal.Decimal(3))
+
+
 def lattice_expected(tags: np.ndarray) -> dict[str, np.ndarray]:
     """Field values as a function of atom ID (exactly representable inputs,
     but irrational-looking outputs: every bit matters)."""
@@ -235,8 +250,8 @@ def lattice_expected(tags: np.ndarray) -> dict[str, np.ndarray]:
     out = {
         "mass": 1.0 + 0.25 * np.sqrt(t),
         "rho": 1.0 + np.sqrt(t) / 7.0,
-        "e": np.cbrt(t) / 3.0 - 0.5,
-        "h": 1.2 + 0.01 * np.log(t),
+        "e": _correctly_rounded(_cbrt, t) / 3.0 - 0.5,
+        "h": 1.2 + 0.01 * _correctly_rounded(lambda d: d.ln(), t),
         "p": np.sqrt(t + 0.5),
         "cs": 2.0 + 1.0 / t,
         "epsp": 0.001 * np.sqrt(2.0 * t),

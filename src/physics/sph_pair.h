@@ -37,13 +37,16 @@ enum DensityForm { CONTINUITY = 0, CONTINUITY_VOLUME = 1, SUMMATION = 2 };
 
 // What the pair terms read of a particle: one contiguous record per atom,
 // padded to whole cache lines.
-// line 1: x, h, v, m (every neighbor); line 2: P/rho^2, V = m/rho, rho
-// and c (viscosity), 1/h (read for a only), 1/rho (eq. 19's weights), e
-// and xi (heat); line 3: S/rho^2 (strength), the updated-set flag, P
-// (conduction, the Riemann solver); line 4 (read only with per-particle
-// viscosity, VISC >= 2): alpha_i / alpha_max of the switch and the
-// Balsara factor f_i (each 1 when its option is off). A gas without
-// heat terms reads two lines of each neighbor, a solid three (issue 19).
+// line 1: v, m, P/rho^2, V = m/rho, rho and c (viscosity): what the block
+// loop gathers of every neighbor of a gas (its distance test reads x and
+// h from a compact array of their own, src/pair_records.h: xh); line 2:
+// x and h (the scalar loop's distance test), 1/h (read for a only), 1/rho
+// (eq. 19's weights), e and xi (heat); line 3: S/rho^2 (strength), the
+// updated-set flag, P (conduction, the Riemann solver); line 4 (read only
+// with per-particle viscosity, VISC >= 2): alpha_i / alpha_max of the
+// switch and the Balsara factor f_i (each 1 when its option is off). The
+// block loop reads one line of each neighbor of a gas without heat terms,
+// two of a solid's (issue 19).
 // The Riemann solver (VISC == VISC_RIEMANN, no strength) reads the
 // symmetric velocity gradient in T's slots (DSYM) and the pressure
 // gradient GP (physics/riemann.h), with P; with strength also the spin
@@ -51,7 +54,7 @@ enum DensityForm { CONTINUITY = 0, CONTINUITY_VOLUME = 1, SUMMATION = 2 };
 // solver) read M^-1 (xx yy zz xy xz yz, physics/corrected_gradient.h) in
 // the same six slots (MINV).
 namespace rec {
-  enum { X = 0, H = 3, V = 4, M = 7, PR2 = 8, VOL = 9, RHO = 10, C = 11, IH = 12, IRHO = 13, E = 14, XI = 15,
+  enum { V = 0, M = 3, PR2 = 4, VOL = 5, RHO = 6, C = 7, X = 8, H = 11, IH = 12, IRHO = 13, E = 14, XI = 15,
          T = 16, ACT = 22, P = 23, ALPHA = 24, BAL = 25, GP = 26, WSPIN = GP + 3, SIZE = 32, DSYM = T, MINV = GP };
 }
 // What the pair terms add to a particle: force, density rate, energy rate,

@@ -60,7 +60,6 @@ struct PairBlock {
 template <int DENS, int VISC, int HEAT, int STRENGTH, class F>
 MAGI_HOT_INLINE void for_each_gathered(PairBlock &blk, F &&f)
 {
-  f(blk.bh, rec::H);
   for (int c = 0; c < 3; c++) f(blk.bv[c], rec::V + c);
   f(blk.bm, rec::M);
   f(blk.bpr2, rec::PR2);
@@ -80,10 +79,12 @@ MAGI_HOT_INLINE void for_each_gathered(PairBlock &blk, F &&f)
 }
 
 // Copy into slot k of the block the fields of b's record that
-// sph_pair_block<DENS, VISC, HEAT, STRENGTH> reads.
+// sph_pair_block<DENS, VISC, HEAT, STRENGTH> reads, and its h (which the
+// pair loop's distance test stores, src/pair_block_select.h).
 template <int DENS, int VISC, int HEAT, int STRENGTH>
 MAGI_HOT_INLINE void gather_record(PairBlock &blk, int k, const double *b)
 {
+  blk.bh[k] = b[rec::H];
   for_each_gathered<DENS, VISC, HEAT, STRENGTH>(blk, [&](double *col, int field) { col[k] = b[field]; });
 }
 

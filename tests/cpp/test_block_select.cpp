@@ -3,10 +3,12 @@
 // same header's *_scalar forms, which the other levels run): for every
 // block length from 1 to PAIR_BLOCK, at both widths, the same pairs are
 // kept in the same order, with the same bits, and every gathered column
-// equals the record's field. Candidates include
+// equals the record's field; the distance test reads the compact x and h
+// array (xhc::) and stores h_j. Candidates include
 // pairs outside the support, exactly on it, with a NaN distance, with the
 // neighbor list's special bits set, and (activity) neighbors that are
-// skipped. Skipped on a CPU without AVX-512.
+// skipped. Skipped on a CPU without AVX-512, except the scalar forms'
+// own checks (the last two tests).
 #include "pair_block_select.h"
 
 #include <gtest/gtest.h>
@@ -36,13 +38,15 @@ bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof(double)) 
 struct Scene {
   int nall;
   std::vector<double> rec;    // nall records, RS doubles apart
+  std::vector<double> xh;     // x and h again, xhc::SIZE doubles an atom
   std::vector<double> x, h;   // positions (3 per atom) and h, for the summation pass
   std::vector<int> type;
   std::vector<double> upd;
   std::vector<int> jlist;
 
   explicit Scene(unsigned seed, double s2) :
-      nall(200), rec(std::size_t(nall) * RS), x(3 * nall), h(nall), type(nall), upd(nall)
+      nall(200), rec(std::size_t(nall) * RS), xh(std::size_t(nall) * xhc::SIZE), x(3 * nall), h(nall), type(nall),
+      upd(nall)
   {
     std::mt19937 gen(seed);
     std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -64,6 +68,8 @@ struct Scene {
     for (int j = 0; j < nall; j++) {
       for (int c = 0; c < 3; c++) x[3 * j + c] = rec[std::size_t(j) * RS + rec::X + c];
       h[j] = rec[std::size_t(j) * RS + rec::H];
+      for (int c = 0; c < 3; c++) xh[std::size_t(j) * xhc::SIZE + xhc::X + c] = x[3 * j + c];
+      xh[std::size_t(j) * xhc::SIZE + xhc::H] = h[j];
     }
     // atom 0's candidates: the others in a random order, some marked special
     for (int j = 1; j < nall; j++) jlist.push_back(j | (u(gen) < 0.1 ? 1 << 30 : 0));
@@ -77,7 +83,8 @@ int select_scalar(const Scene &sc, int j0, int j1, double s2, const double *skip
 {
   const double *a = sc.at(0);
   const double xi[4] = {a[rec::X], a[rec::X + 1], a[rec::X + 2], a[rec::H]};
-  return select_pairs_scalar<RS>(sc.jlist.data(), j0, j1, MASK, sc.rec.data(), xi, s2, skip_upd, skipped, blk);
+  return select_pairs_scalar<RS>(sc.jlist.data(), j0, j1, MASK, sc.xh.data(), xi, s2, skip_upd, skipped, blk,
+                                 sc.rec.data());
 }
 
 template <int W>
@@ -88,7 +95,7 @@ void check_pairs(const Scene &sc, int j0, int j1, double s2, const double *skip_
   const int nref = select_scalar(sc, j0, j1, s2, skip_upd, sref, ref);
   const double *a = sc.at(0);
   const double xi[4] = {a[rec::X], a[rec::X + 1], a[rec::X + 2], a[rec::H]};
-  const int nvec = select_pairs<W, RS>(sc.jlist.data(), j0, j1, MASK, sc.rec.data(), xi, s2, skip_upd, svec, vec);
+  const int nvec = select_pairs<W>(sc.jlist.data(), j0, j1, MASK, sc.xh.data(), xi, s2, skip_upd, svec, vec);
   ASSERT_EQ(nvec, nref) << "W " << W << " block " << j0 << ".." << j1;
   ASSERT_EQ(svec, sref);
   for (int k = 0; k < nref; k++) {
@@ -96,6 +103,7 @@ void check_pairs(const Scene &sc, int j0, int j1, double s2, const double *skip_
     for (int c = 0; c < 3; c++) EXPECT_TRUE(same_bits(vec.dx[c][k], ref.dx[c][k]));
     EXPECT_TRUE(same_bits(vec.rsq[k], ref.rsq[k]));
     EXPECT_TRUE(same_bits(vec.hij[k], ref.hij[k]));
+    EXPECT_TRUE(same_bits(vec.bh[k], ref.bh[k]));
   }
 }
 
@@ -129,14 +137,17 @@ int sum_scalar(const Scene &sc, int j0, int j1, const double *cuti, double s2, i
                                  s2, jk, rsqk, hijk);
 }
 
-template <int W> void check_sum(const Scene &sc, int j0, int j1, const double *cuti, double s2)
+// PERTYPE false: cuti holds the one cutoff (cuti[0]) and types are not read
+template <int W, bool PERTYPE = true>
+void check_sum(const Scene &sc, int j0, int j1, const double *cuti, double s2)
 {
   int jr[PAIR_BLOCK], jv[PAIR_BLOCK];
   double rr[PAIR_BLOCK], rv[PAIR_BLOCK], hr[PAIR_BLOCK], hv[PAIR_BLOCK];
-  const int nref = sum_scalar(sc, j0, j1, cuti, s2, jr, rr, hr);
+  const double cut_types[3] = {0.0, cuti[0], cuti[0]};
+  const int nref = sum_scalar(sc, j0, j1, PERTYPE ? cuti : cut_types, s2, jr, rr, hr);
   const double xi[4] = {sc.x[0], sc.x[1], sc.x[2], sc.h[0]};
-  const int nvec = select_sum_pairs<W>(sc.jlist.data(), j0, j1, MASK, sc.x.data(), sc.h.data(), sc.type.data(), cuti,
-                                       xi, s2, jv, rv, hv);
+  const int nvec = select_sum_pairs<W, PERTYPE>(sc.jlist.data(), j0, j1, MASK, sc.x.data(), sc.h.data(),
+                                                PERTYPE ? sc.type.data() : nullptr, cuti, xi, s2, jv, rv, hv);
   ASSERT_EQ(nvec, nref) << "W " << W << " block " << j0 << ".." << j1;
   for (int k = 0; k < nref; k++) {
     ASSERT_EQ(jv[k], jr[k]);
@@ -213,7 +224,70 @@ TEST(BlockSelect, SummationDistanceTestKeepsTheScalarPairs)
       for (int j0 : {0, 5, 100}) {
         check_sum<4>(sc, j0, j0 + len, cuti, s2);
         check_sum<8>(sc, j0, j0 + len, cuti, s2);
+        // one cutoff for every type pair (pair_magi_sum.cpp: cutsq_all)
+        check_sum<4, false>(sc, j0, j0 + len, cuti + 2, s2);
+        check_sum<8, false>(sc, j0, j0 + len, cuti + 2, s2);
       }
+  }
+}
+
+// The scalar force-loop test (every level but avx512 runs it) keeps, in
+// order, exactly the candidates a direct computation keeps, with their
+// separations, h_ij and h_j from the compact array
+TEST(BlockSelect, ScalarForceLoopTestMatchesDirect)
+{
+  const double s2 = 4.0;
+  for (unsigned seed = 1; seed <= 3; seed++) {
+    const Scene sc(seed, s2);
+    for (const double *skip : {static_cast<const double *>(nullptr), sc.upd.data()}) {
+      PairBlock b;
+      int skipped = 0;
+      const int n = select_scalar(sc, 0, PAIR_BLOCK, s2, skip, skipped, b);
+      const double *a = sc.at(0);
+      int m = 0, sk = 0;
+      for (int jj = 0; jj < PAIR_BLOCK; jj++) {
+        const int j = sc.jlist[jj] & MASK;
+        const double *r = sc.at(j);
+        const double dx = a[rec::X] - r[rec::X], dy = a[rec::X + 1] - r[rec::X + 1], dz = a[rec::X + 2] - r[rec::X + 2];
+        const double rsq = dx * dx + dy * dy + dz * dz, hij = 0.5 * (a[rec::H] + r[rec::H]);
+        if (skip && skip[j] == 0.0) {
+          sk++;
+          continue;
+        }
+        if (rsq >= s2 * hij * hij) continue;
+        ASSERT_LT(m, n);
+        EXPECT_EQ(b.j[m], j);
+        EXPECT_TRUE(same_bits(b.dx[0][m], dx) && same_bits(b.dx[1][m], dy) && same_bits(b.dx[2][m], dz));
+        EXPECT_TRUE(same_bits(b.rsq[m], rsq) && same_bits(b.hij[m], hij) && same_bits(b.bh[m], r[rec::H]));
+        m++;
+      }
+      EXPECT_EQ(n, m);
+      EXPECT_EQ(skipped, sk);
+      EXPECT_GT(n, 0);
+      EXPECT_LT(n, PAIR_BLOCK);
+    }
+  }
+}
+
+// The summation test with one cutoff for every type pair keeps what the
+// per-type test keeps when every type's cutoff is that one
+TEST(BlockSelect, ScalarSummationOneCutoffAsPerType)
+{
+  const double s2 = 4.0 * (1.0 + 1e-12);
+  for (const double cut : {1.5, 3.0, 5.0}) {
+    const double one[1] = {cut}, per[3] = {0.0, cut, cut};
+    const Scene sc(5, s2);
+    int jr[PAIR_BLOCK], jv[PAIR_BLOCK];
+    double rr[PAIR_BLOCK], rv[PAIR_BLOCK], hr[PAIR_BLOCK], hv[PAIR_BLOCK];
+    const double xi[4] = {sc.x[0], sc.x[1], sc.x[2], sc.h[0]};
+    const int nref = sum_scalar(sc, 0, PAIR_BLOCK, per, s2, jr, rr, hr);
+    const int n = select_sum_pairs_scalar<false>(sc.jlist.data(), 0, PAIR_BLOCK, MASK, sc.x.data(), sc.h.data(),
+                                                 nullptr, one, xi, s2, jv, rv, hv);
+    ASSERT_EQ(n, nref);
+    for (int k = 0; k < n; k++) {
+      EXPECT_EQ(jv[k], jr[k]);
+      EXPECT_TRUE(same_bits(rv[k], rr[k]) && same_bits(hv[k], hr[k]));
+    }
   }
 }
 

@@ -156,7 +156,9 @@ def fit_damped_sine(t, y, period_guess: float) -> dict:
         return a * np.exp(-lam * t) * np.sin(2 * np.pi * (t - t0) / p)
 
     a0 = float(np.abs(y).max()) or 1.0
-    (a, lam, p, t0), _ = curve_fit(f, t, y, p0=(a0, 0.0, period_guess, 0.0), maxfev=20000)
+    # converged to round-off (curve_fit's default tolerances, 1.5e-8, leave the
+    # period's last digits to the machine's BLAS)
+    (a, lam, p, t0), _ = curve_fit(f, t, y, p0=(a0, 0.0, period_guess, 0.0), maxfev=20000, xtol=1e-14, ftol=1e-14)
     rms = float(np.sqrt(np.mean((f(t, a, lam, p, t0) - y) ** 2)) / abs(a))
     return {"period": float(p), "amplitude": float(abs(a)), "decay_rate": float(lam),
             "loss_per_period": float(1.0 - np.exp(-lam * p)), "t0": float(t0), "residual_rms": rms}
