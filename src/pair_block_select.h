@@ -48,12 +48,15 @@ namespace xhc {
 // first line, and the line at LINE2 > 0 too):
 // without gathers in hardware the gather's loads would otherwise wait on
 // each record's cache lines in turn.
-template <int RS, int LINE2 = 0>
-MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int neighmask, const double *xh,
-                                        const double xi[4], double s2, const double *skip_upd, int &skipped,
-                                        PairBlock &blk, const double *rbase)
+template <int RS, int LINE2, bool ONE_H>
+MAGI_HOT_INLINE int select_pairs_scalar_h(const int *jlist, int j0, int j1, int neighmask, const double *xh,
+                                          const double xi[4], double s2, const double *skip_upd, int &skipped,
+                                          PairBlock &blk, const double *rbase)
 {
   int n = 0, nskip = 0;
+  // ONE_H: every atom's h is xi[3], so h_ij = 0.5 (h + h) = h exactly and
+  // s2 h_ij h_ij is one number
+  const double thr = s2 * xi[3] * xi[3];
   for (int jj = j0; jj < j1; jj++) {
     const int j = jlist[jj] & neighmask;
     __builtin_prefetch(rbase + std::ptrdiff_t(j) * RS);
@@ -61,7 +64,7 @@ MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int ne
     const double *wj = xh + std::ptrdiff_t(j) * xhc::SIZE;
     const double dx = xi[0] - wj[xhc::X], dy = xi[1] - wj[xhc::X + 1], dz = xi[2] - wj[xhc::X + 2];
     const double rsq = dx * dx + dy * dy + dz * dz;
-    const double hj = wj[xhc::H], hij = 0.5 * (xi[3] + hj);
+    const double hj = ONE_H ? xi[3] : wj[xhc::H], hij = ONE_H ? xi[3] : 0.5 * (xi[3] + hj);
     const int skip = skip_upd ? skip_upd[j] == 0.0 : 0;
     blk.j[n] = j;
     blk.dx[0][n] = dx;
@@ -71,10 +74,21 @@ MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int ne
     blk.hij[n] = hij;
     blk.bh[n] = hj;
     nskip += skip;
-    n += !skip & !(rsq >= s2 * hij * hij);
+    n += !skip & !(rsq >= (ONE_H ? thr : s2 * hij * hij));
   }
   skipped = nskip;
   return n;
+}
+
+// h_all > 0: every atom's h is h_all (then i's too)
+template <int RS, int LINE2 = 0>
+MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int neighmask, const double *xh,
+                                        const double xi[4], double s2, const double *skip_upd, int &skipped,
+                                        PairBlock &blk, const double *rbase, double h_all = 0.0)
+{
+  return h_all > 0.0
+      ? select_pairs_scalar_h<RS, LINE2, true>(jlist, j0, j1, neighmask, xh, xi, s2, skip_upd, skipped, blk, rbase)
+      : select_pairs_scalar_h<RS, LINE2, false>(jlist, j0, j1, neighmask, xh, xi, s2, skip_upd, skipped, blk, rbase);
 }
 
 // The fields of the kept neighbors' records, by field (scalar form)

@@ -32,7 +32,8 @@ namespace LAMMPS_NS {
 // test and the gather in AVX-512 instructions, pair_block_select.h).
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int LEVEL>
 void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, const double *xh,
-                     double *const *accum, int nlocal, const double *upd, double s2, bigint &ncomp, bigint &nskip)
+                     double h_all, double *const *accum, int nlocal, const double *upd, double s2,
+                     bigint &ncomp, bigint &nskip)
 {
   using namespace magi;
   if (hl.inum == 0) return;
@@ -42,6 +43,7 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
   constexpr std::ptrdiff_t RS = rec::SIZE;
   constexpr bool GRAD = STRENGTH || VISC == VISC_BALSARA;
   PairBlock blk;
+  blk.h_all = h_all;
   for (int ii = 0; ii < hl.inum; ii++) {
     const int i = hl.ilist[ii];
     const double *wi = base + i * RS;
@@ -69,7 +71,8 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
         // with strength the gather reads S/rho^2 too, on the record's third line
         constexpr int LINE2 = STRENGTH ? rec::T : 0;
         n = blk.n =
-            select_pairs_scalar<RS, LINE2>(jlist, j0, j1, NEIGHMASK, xh, xhi, s2, skip_upd, skipped, blk, base);
+            select_pairs_scalar<RS, LINE2>(jlist, j0, j1, NEIGHMASK, xh, xhi, s2, skip_upd, skipped, blk, base,
+                                           h_all);
         gather_fields_scalar<DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
       }
       nskip += skipped;
@@ -107,9 +110,9 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
 // MAGI_TARGET_*: `flatten` inlines sph_pair_block and the kernel's block
 // loops into it); the code outside stays plain x86-64.
 #define MAGI_BLOCK_PARAMS                                                                                  \
-  const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, const double *xh,                \
+  const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, const double *xh, double h_all,  \
       double *const *accum, int nlocal, const double *upd, double s2, bigint &ncomp, bigint &nskip
-#define MAGI_BLOCK_ARGS pt, hl, work, xh, accum, nlocal, upd, s2, ncomp, nskip
+#define MAGI_BLOCK_ARGS pt, hl, work, xh, h_all, accum, nlocal, upd, s2, ncomp, nskip
 
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON>
 MAGI_TARGET_BASE void magi_eval_block_base(MAGI_BLOCK_PARAMS)

@@ -95,8 +95,8 @@ void PairMagi::eval()
   // images' normal forces to ifn
   auto run = [&](const MagiHalfList &h, double **out, double *ifn, bigint &nc, bigint &ns) {
     if constexpr (BLOCK)
-      magi_eval_block_simd<DENS, VISC, HEAT, STRENGTH, NEWTON>(simd_level, pt, h, work, records.xh, out, nlocal,
-                                                              upd, s2, nc, ns);
+      magi_eval_block_simd<DENS, VISC, HEAT, STRENGTH, NEWTON>(simd_level, pt, h, work, records.xh, records.h_all,
+                                                              out, nlocal, upd, s2, nc, ns);
     else {
     // per thread: the images' records and j's discarded shares
     double img[rec::SIZE], cimg[acc::SIZE], discard[acc::SIZE], asimg[asr::SIZE];

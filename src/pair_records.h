@@ -38,6 +38,9 @@ class MagiPairRecords : protected Pointers {
   // distance test reads these for every candidate neighbor, 8 atoms to 4
   // cache lines where the records hold 1 to 4 (pair_magi_block.h)
   double *xh = nullptr;
+  // > 0: the h every atom prepare() filled has (the block loops then skip
+  // h's loads and its division; pair_magi_block.h); 0: they differ
+  double h_all = 0.0;
   // where prepare() reads x and v (null: atom->x, atom->v); scheme
   // staggered's midpoint pass sets them (pair_magi_stagger.cpp)
   double **xsrc = nullptr, **vsrc = nullptr;
@@ -60,12 +63,15 @@ class MagiPairRecords : protected Pointers {
     const double *rmass = atom->rmass, *rho = avec->rho, *p = avec->p, *cs = avec->cs, *e = avec->e;
     const double *h = avec->h, *divv = avec->divv;
     const double ialpha = t.alpha > 0.0 ? 1.0 / t.alpha : 0.0;
+    const double h0 = ntouch > 0 ? h[touch ? touch[0] : 0] : 0.0;
+    int one_h = 1;
     // per atom, independent: on the pair's threads under magi/omp
 #if defined(_OPENMP)
-#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)
+#pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1) reduction(&& : one_h)
 #endif
     for (int k = 0; k < ntouch; k++) {
       const int i = touch ? touch[k] : k;
+      one_h = one_h && h[i] == h0;
       magi::fill_record<HEAT, STRENGTH>(t, work[i], x[i], v[i], rmass[i], rho[i], p[i], cs[i], e[i], h[i],
                                         divv[i], STRENGTH ? s[i] : nullptr, upd ? upd[i] : 1.0);
       for (int c = 0; c < 3; c++) xh[4 * std::ptrdiff_t(i) + c] = x[i][c];
@@ -77,6 +83,7 @@ class MagiPairRecords : protected Pointers {
         magi::fill_astress(t, astress[i], s[i], p[i], rho[i], rmass[i], mat.reference_density(atom->type[i]),
                            h[i], avec->eta[i]);
     }
+    h_all = one_h && h0 > 0.0 ? h0 : 0.0;
     const int ncols = columns(STRENGTH || VISC == magi::VISC_BALSARA), nk = below(ntouch, touch, nacc);
 #if defined(_OPENMP)
 #pragma omp parallel for num_threads(nthreads) schedule(static) if (nthreads > 1)

@@ -42,6 +42,7 @@ constexpr int PAIR_BLOCK = 64;
 struct PairBlock {
   static constexpr int B = PAIR_BLOCK;
   int n = 0;
+  double h_all = 0.0;    // > 0: every b's h (the pair loop's, when all atoms share one)
   int j[B];    // the pair loop's: which atom b is
   double dx[3][B], rsq[B], hij[B];
   // b's record, by field (rec::)
@@ -101,14 +102,23 @@ void sph_pair_block(const PairTerms &t, const double *a, PairBlock &blk)
     const double ha = a[rec::H], iha = a[rec::IH];
     double *r = blk.r, *ir = blk.inv_r, *ih = blk.inv_h;
     const double *rsq = blk.rsq, *hij = blk.hij;
-    for (int k = 0; k < n; k++) {
-      const double hb = blk.bh[k];
-      const double rr = std::sqrt(rsq[k]);
-      const double ihd = 1.0 / hij[k];
-      r[k] = rr;
-      ir[k] = 1.0 / rr;
-      ih[k] = ha == hb ? iha : ihd;
-    }
+    if (blk.h_all == ha)
+      // every b has a's h (blk.h_all): every pair takes a's 1/h
+      for (int k = 0; k < n; k++) {
+        const double rr = std::sqrt(rsq[k]);
+        r[k] = rr;
+        ir[k] = 1.0 / rr;
+        ih[k] = iha;
+      }
+    else
+      for (int k = 0; k < n; k++) {
+        const double hb = blk.bh[k];
+        const double rr = std::sqrt(rsq[k]);
+        const double ihd = 1.0 / hij[k];
+        r[k] = rr;
+        ir[k] = 1.0 / rr;
+        ih[k] = ha == hb ? iha : ihd;
+      }
     t.kernel->grad_over_r_block(n, blk.r, blk.inv_r, blk.hij, blk.inv_h, blk.fw);
   }
 

@@ -291,4 +291,36 @@ TEST(BlockSelect, ScalarSummationOneCutoffAsPerType)
   }
 }
 
+
+// With one h for every atom (h_all) the scalar test skips h's loads: the
+// same pairs, order and bits as the general test on the same atoms
+TEST(BlockSelect, ScalarForceLoopTestWithOneHAsGeneral)
+{
+  const double s2 = 4.0;
+  Scene sc(9, s2);
+  for (int j = 0; j < sc.nall; j++) {
+    sc.rec[std::size_t(j) * RS + rec::H] = 1.25;
+    sc.xh[std::size_t(j) * xhc::SIZE + xhc::H] = 1.25;
+  }
+  const double xi[4] = {sc.at(0)[rec::X], sc.at(0)[rec::X + 1], sc.at(0)[rec::X + 2], 1.25};
+  for (const double *skip : {static_cast<const double *>(nullptr), static_cast<const double *>(sc.upd.data())})
+    for (int len : {1, 17, PAIR_BLOCK}) {
+      PairBlock gen, one;
+      int sg = 0, so = -1;
+      const int ng = select_pairs_scalar<RS>(sc.jlist.data(), 0, len, MASK, sc.xh.data(), xi, s2, skip, sg, gen,
+                                             sc.rec.data());
+      const int no = select_pairs_scalar<RS>(sc.jlist.data(), 0, len, MASK, sc.xh.data(), xi, s2, skip, so, one,
+                                             sc.rec.data(), 1.25);
+      ASSERT_EQ(no, ng);
+      EXPECT_EQ(so, sg);
+      for (int k = 0; k < ng; k++) {
+        EXPECT_EQ(one.j[k], gen.j[k]);
+        for (int c = 0; c < 3; c++) EXPECT_TRUE(same_bits(one.dx[c][k], gen.dx[c][k]));
+        EXPECT_TRUE(same_bits(one.rsq[k], gen.rsq[k]) && same_bits(one.hij[k], gen.hij[k]) &&
+                    same_bits(one.bh[k], gen.bh[k]));
+      }
+      if (len == PAIR_BLOCK) EXPECT_GT(ng, 0);
+    }
+}
+
 #endif
