@@ -30,12 +30,6 @@
 
 namespace magi {
 
-// The force loop's distance test reads each candidate's position and h
-// from a compact array of 4 doubles an atom (MagiPairRecords::xh)
-namespace xhc {
-  enum { X = 0, H = 3, SIZE = 4 };
-}
-
 // The force loop's distance test: of the candidates jlist[j0..j1) of atom
 // i (xi: its position and smoothing length; xh: every atom's, xhc::),
 // each one with !(|x_i - x_j|^2 >= s2 h_ij^2) and not skipped goes to the

@@ -34,9 +34,9 @@ class MagiPairRecords : protected Pointers {
   double **work = nullptr;       // what the pair terms read (rec::)
   double **accum = nullptr;      // what they add (acc::)
   double **astress = nullptr;    // the artificial-stress records (asr::)
-  // each atom's x and h again, 4 doubles an atom: the block loop's
-  // distance test reads these for every candidate neighbor, 8 atoms to 4
-  // cache lines where the records hold 1 to 4 (pair_magi_block.h)
+  // each atom's x and h again (magi::xhc::): the block loop's distance
+  // test reads these for every candidate neighbor, two atoms to a cache
+  // line, where each record is four lines (pair_magi_block.h)
   double *xh = nullptr;
   // > 0: the h every atom prepare() filled has (the block loops then skip
   // h's loads and its division; pair_magi_block.h); 0: they differ
@@ -74,8 +74,9 @@ class MagiPairRecords : protected Pointers {
       one_h = one_h && h[i] == h0;
       magi::fill_record<HEAT, STRENGTH>(t, work[i], x[i], v[i], rmass[i], rho[i], p[i], cs[i], e[i], h[i],
                                         divv[i], STRENGTH ? s[i] : nullptr, upd ? upd[i] : 1.0);
-      for (int c = 0; c < 3; c++) xh[4 * std::ptrdiff_t(i) + c] = x[i][c];
-      xh[4 * std::ptrdiff_t(i) + 3] = h[i];
+      double *xhi = xh + std::ptrdiff_t(i) * magi::xhc::SIZE;
+      for (int c = 0; c < 3; c++) xhi[magi::xhc::X + c] = x[i][c];
+      xhi[magi::xhc::H] = h[i];
       if (VISC >= magi::VISC_PARTICLE)
         magi::fill_viscosity(work[i], alpha ? alpha[i] * ialpha : 1.0, bal ? bal[i] : 1.0);
       if constexpr (RSOLID) magi::fill_riemann_solid(astress[i], s[i], rho[i], mat.shear_modulus(atom->type[i]));
@@ -125,7 +126,7 @@ class MagiPairRecords : protected Pointers {
 
   double memory_usage() const
   {
-    return static_cast<double>(nmax_work) * (magi::rec::SIZE + magi::acc::SIZE + 4) * sizeof(double) +
+    return static_cast<double>(nmax_work) * (magi::rec::SIZE + magi::acc::SIZE + magi::xhc::SIZE) * sizeof(double) +
         static_cast<double>(nmax_astress) * magi::asr::SIZE * sizeof(double);
   }
 
@@ -161,7 +162,7 @@ class MagiPairRecords : protected Pointers {
       memory->destroy(xh);
       memory->create(work, nmax_work, magi::rec::SIZE, "pair:work");
       memory->create(accum, nmax_work, magi::acc::SIZE, "pair:accum");
-      memory->create(xh, 4 * std::ptrdiff_t(nmax_work), "pair:xh");
+      memory->create(xh, std::ptrdiff_t(nmax_work) * magi::xhc::SIZE, "pair:xh");
     }
   }
 };

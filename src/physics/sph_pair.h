@@ -57,6 +57,11 @@ namespace rec {
   enum { V = 0, M = 3, PR2 = 4, VOL = 5, RHO = 6, C = 7, X = 8, H = 11, IH = 12, IRHO = 13, E = 14, XI = 15,
          T = 16, ACT = 22, P = 23, ALPHA = 24, BAL = 25, GP = 26, WSPIN = GP + 3, SIZE = 32, DSYM = T, MINV = GP };
 }
+// The block loops' compact copy of each particle's x and h (the distance
+// test's; MagiPairRecords::xh): 4 doubles an atom, two atoms to a line.
+namespace xhc {
+  enum { X = 0, H = 3, SIZE = 4 };
+}
 // What the pair terms add to a particle: force, density rate, energy rate,
 // velocity gradient (9, row major; with strength, or with the Balsara
 // limiter, VISC == VISC_BALSARA).

@@ -101,6 +101,8 @@ template <int DENS, int VISC, int HEAT, int STRENGTH> void check(const Kernel &k
       gather_record<DENS, VISC, HEAT, STRENGTH>(blk, k, b[k]);
     }
     blk.n = n;
+    // every h equal: odd trials take the kernel pass's one-h branch
+    if (!vary_h && trial % 2) blk.h_all = a[rec::H];
     static PairBlock in;
     in = blk;
     for (int level = SIMD_BASE; level <= simd_cpu_level(); level++) {
