@@ -36,7 +36,8 @@ namespace magi {
 // next slot of blk (its atom, x_i - x_j, |x_i - x_j|^2, h_ij, h_j).
 // skip_upd: when i is not updated, the updated set (a neighbor with 0 is
 // skipped; null: none is). Returns the count kept; skipped: the count
-// skipped. The scalar form: every candidate is written at slot n, which
+// skipped. The scalar form (from slot n on; nskip: added to): every
+// candidate is written at slot n, which
 // advances only for a kept one (no branch per pair), and its record (at
 // rbase, RS doubles apart) is prefetched for the gather that follows (its
 // first line, and the line at LINE2 > 0 too):
@@ -44,10 +45,9 @@ namespace magi {
 // each record's cache lines in turn.
 template <int RS, int LINE2, bool ONE_H>
 MAGI_HOT_INLINE int select_pairs_scalar_h(const int *jlist, int j0, int j1, int neighmask, const double *xh,
-                                          const double xi[4], double s2, const double *skip_upd, int &skipped,
-                                          PairBlock &blk, const double *rbase)
+                                          const double xi[4], double s2, const double *skip_upd, int &nskip,
+                                          PairBlock &blk, const double *rbase, int n)
 {
-  int n = 0, nskip = 0;
   // ONE_H: every atom's h is xi[3], so h_ij = 0.5 (h + h) = h exactly and
   // s2 h_ij h_ij is one number
   const double thr = s2 * xi[3] * xi[3];
@@ -70,7 +70,6 @@ MAGI_HOT_INLINE int select_pairs_scalar_h(const int *jlist, int j0, int j1, int 
     nskip += skip;
     n += !skip & !(rsq >= (ONE_H ? thr : s2 * hij * hij));
   }
-  skipped = nskip;
   return n;
 }
 
@@ -80,9 +79,11 @@ MAGI_HOT_INLINE int select_pairs_scalar(const int *jlist, int j0, int j1, int ne
                                         const double xi[4], double s2, const double *skip_upd, int &skipped,
                                         PairBlock &blk, const double *rbase, double h_all = 0.0)
 {
+  skipped = 0;
   return h_all > 0.0
-      ? select_pairs_scalar_h<RS, LINE2, true>(jlist, j0, j1, neighmask, xh, xi, s2, skip_upd, skipped, blk, rbase)
-      : select_pairs_scalar_h<RS, LINE2, false>(jlist, j0, j1, neighmask, xh, xi, s2, skip_upd, skipped, blk, rbase);
+      ? select_pairs_scalar_h<RS, LINE2, true>(jlist, j0, j1, neighmask, xh, xi, s2, skip_upd, skipped, blk, rbase, 0)
+      : select_pairs_scalar_h<RS, LINE2, false>(jlist, j0, j1, neighmask, xh, xi, s2, skip_upd, skipped, blk, rbase,
+                                                0);
 }
 
 // The fields of the kept neighbors' records, by field (scalar form)

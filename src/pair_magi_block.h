@@ -18,6 +18,7 @@
 #include "neigh_list.h"
 
 #include "pair_block_select.h"
+#include "pair_block_select_avx2.h"
 #include "physics/sph_pair_block.h"
 #include "simd_level.h"
 
@@ -65,6 +66,10 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
           n = blk.n = select_pairs<4>(jlist, j0, j1, NEIGHMASK, xh, xhi, s2, skip_upd, skipped, blk);
           gather_fields<4, DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
         }
+      } else if constexpr (LEVEL == SIMD_AVX2) {
+        constexpr int LINE2 = STRENGTH ? rec::T : 0;
+        n = blk.n = select_pairs_avx2<RS, LINE2>(jlist, j0, j1, NEIGHMASK, xh, xhi, s2, skip_upd, skipped, blk, base);
+        gather_fields_avx2<DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
       } else
 #endif
       {

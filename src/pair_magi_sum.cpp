@@ -23,6 +23,7 @@
 #include "force.h"
 #include "neigh_list.h"
 #include "pair_block_select.h"
+#include "pair_block_select_avx2.h"
 #include "simd_level.h"
 #include "thread_accum.h"
 
@@ -67,6 +68,9 @@ MAGI_HOT_INLINE int sum_select(const int *jlist, int j0, int j1, const SumInput 
                                                                  xhi, in.s2, blk.j, blk.rsq, blk.hij)
                                   : select_sum_pairs<4, PERTYPE>(jlist, j0, j1, NEIGHMASK, in.x, in.h, in.type, cuti,
                                                                  xhi, in.s2, blk.j, blk.rsq, blk.hij);
+  if constexpr (LEVEL == SIMD_AVX2)
+    return select_sum_pairs_avx2<PERTYPE>(jlist, j0, j1, NEIGHMASK, in.x, in.h, in.type, cuti, xhi, in.s2, blk.j,
+                                          blk.rsq, blk.hij);
 #endif
   return select_sum_pairs_scalar<PERTYPE>(jlist, j0, j1, NEIGHMASK, in.x, in.h, in.type, cuti, xhi, in.s2, blk.j,
                                           blk.rsq, blk.hij);

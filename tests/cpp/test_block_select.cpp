@@ -1,15 +1,16 @@
-// The AVX-512 distance tests and gathers of the block loops
-// (src/pair_block_select.h) against the scalar stages they replace (the
-// same header's *_scalar forms, which the other levels run): for every
-// block length from 1 to PAIR_BLOCK, at both widths, the same pairs are
+// The AVX-512 and AVX2 distance tests and gathers of the block loops
+// (src/pair_block_select.h, src/pair_block_select_avx2.h) against the
+// scalar stages they replace (the *_scalar forms, which simd sse2 runs):
+// for every block length from 1 to PAIR_BLOCK, at each width, the same pairs are
 // kept in the same order, with the same bits, and every gathered column
 // equals the record's field; the distance test reads the compact x and h
 // array (xhc::) and stores h_j. Candidates include
 // pairs outside the support, exactly on it, with a NaN distance, with the
 // neighbor list's special bits set, and (activity) neighbors that are
-// skipped. Skipped on a CPU without AVX-512, except the scalar forms'
-// own checks (the last two tests).
+// skipped. Skipped on a CPU without AVX-512 (AVX2 for the AVX2 forms),
+// except the scalar forms' own checks.
 #include "pair_block_select.h"
+#include "pair_block_select_avx2.h"
 
 #include <gtest/gtest.h>
 
@@ -87,16 +88,18 @@ int select_scalar(const Scene &sc, int j0, int j1, double s2, const double *skip
                                  sc.rec.data());
 }
 
-template <int W>
-void check_pairs(const Scene &sc, int j0, int j1, double s2, const double *skip_upd)
+// select(xi, blk, skipped) -> kept: a vector form of the test, against the scalar form
+template <class Select>
+void check_pairs_of(const Scene &sc, int j0, int j1, double s2, const double *skip_upd, Select select,
+                    const char *form)
 {
   PairBlock ref, vec;
   int sref = 0, svec = -1;
   const int nref = select_scalar(sc, j0, j1, s2, skip_upd, sref, ref);
   const double *a = sc.at(0);
   const double xi[4] = {a[rec::X], a[rec::X + 1], a[rec::X + 2], a[rec::H]};
-  const int nvec = select_pairs<W>(sc.jlist.data(), j0, j1, MASK, sc.xh.data(), xi, s2, skip_upd, svec, vec);
-  ASSERT_EQ(nvec, nref) << "W " << W << " block " << j0 << ".." << j1;
+  const int nvec = select(xi, vec, svec);
+  ASSERT_EQ(nvec, nref) << form << " block " << j0 << ".." << j1;
   ASSERT_EQ(svec, sref);
   for (int k = 0; k < nref; k++) {
     ASSERT_EQ(vec.j[k], ref.j[k]) << "slot " << k;
@@ -107,14 +110,38 @@ void check_pairs(const Scene &sc, int j0, int j1, double s2, const double *skip_
   }
 }
 
-// every column gather_fields fills equals gather_record's
-template <int W, int DENS, int VISC, int HEAT, int STRENGTH> void check_gather(const Scene &sc, int n)
+template <int W>
+void check_pairs(const Scene &sc, int j0, int j1, double s2, const double *skip_upd)
+{
+  check_pairs_of(
+      sc, j0, j1, s2, skip_upd,
+      [&](const double *xi, PairBlock &blk, int &skipped) {
+        return select_pairs<W>(sc.jlist.data(), j0, j1, MASK, sc.xh.data(), xi, s2, skip_upd, skipped, blk);
+      },
+      W == 8 ? "avx512 W 8" : "avx512 W 4");
+}
+
+// the AVX2 form (pair_block_select_avx2.h), prefetching the records as the scalar form does
+void check_pairs_avx2(const Scene &sc, int j0, int j1, double s2, const double *skip_upd)
+{
+  check_pairs_of(
+      sc, j0, j1, s2, skip_upd,
+      [&](const double *xi, PairBlock &blk, int &skipped) {
+        return select_pairs_avx2<RS, rec::T>(sc.jlist.data(), j0, j1, MASK, sc.xh.data(), xi, s2, skip_upd, skipped,
+                                             blk, sc.rec.data());
+      },
+      "avx2");
+}
+
+// every column a vector gather fills equals gather_record's
+template <int DENS, int VISC, int HEAT, int STRENGTH, class Gather>
+void check_gather_of(const Scene &sc, int n, Gather gather, const char *form)
 {
   PairBlock ref, vec;
   for (int k = 0; k < n; k++) ref.j[k] = vec.j[k] = (sc.jlist[k] & MASK);
   ref.n = vec.n = n;
   gather_fields_scalar<DENS, VISC, HEAT, STRENGTH, RS>(ref, sc.rec.data());
-  gather_fields<W, DENS, VISC, HEAT, STRENGTH, RS>(vec, sc.rec.data());
+  gather(vec);
   // the columns, in for_each_gathered's order, of each block
   std::vector<std::pair<const double *, int>> cref, cvec;
   for_each_gathered<DENS, VISC, HEAT, STRENGTH>(ref, [&](double *col, int field) { cref.emplace_back(col, field); });
@@ -125,8 +152,22 @@ template <int W, int DENS, int VISC, int HEAT, int STRENGTH> void check_gather(c
     for (int k = 0; k < n; k++)
       EXPECT_TRUE(same_bits(cvec[c].first[k], cref[c].first[k]) &&
                   same_bits(cref[c].first[k], sc.at(ref.j[k])[cref[c].second]))
-          << "field " << cref[c].second << " slot " << k << " W " << W;
-  EXPECT_GT(columns, 7);
+          << "field " << cref[c].second << " slot " << k << " " << form;
+  EXPECT_GE(columns, 7);    // v, m, P/rho^2, rho and c at least
+}
+
+template <int W, int DENS, int VISC, int HEAT, int STRENGTH> void check_gather(const Scene &sc, int n)
+{
+  check_gather_of<DENS, VISC, HEAT, STRENGTH>(
+      sc, n, [&](PairBlock &blk) { gather_fields<W, DENS, VISC, HEAT, STRENGTH, RS>(blk, sc.rec.data()); },
+      W == 8 ? "avx512 W 8" : "avx512 W 4");
+}
+
+template <int DENS, int VISC, int HEAT, int STRENGTH> void check_gather_avx2(const Scene &sc, int n)
+{
+  check_gather_of<DENS, VISC, HEAT, STRENGTH>(
+      sc, n, [&](PairBlock &blk) { gather_fields_avx2<DENS, VISC, HEAT, STRENGTH, RS>(blk, sc.rec.data()); },
+      "avx2");
 }
 
 // the summation pass's scalar distance test for atom 0 (select_sum_pairs_scalar)
@@ -137,7 +178,8 @@ int sum_scalar(const Scene &sc, int j0, int j1, const double *cuti, double s2, i
                                  s2, jk, rsqk, hijk);
 }
 
-// PERTYPE false: cuti holds the one cutoff (cuti[0]) and types are not read
+// PERTYPE false: cuti holds the one cutoff (cuti[0]) and types are not read.
+// W: the AVX-512 form's lanes; 0: the AVX2 form
 template <int W, bool PERTYPE = true>
 void check_sum(const Scene &sc, int j0, int j1, const double *cuti, double s2)
 {
@@ -146,8 +188,14 @@ void check_sum(const Scene &sc, int j0, int j1, const double *cuti, double s2)
   const double cut_types[3] = {0.0, cuti[0], cuti[0]};
   const int nref = sum_scalar(sc, j0, j1, PERTYPE ? cuti : cut_types, s2, jr, rr, hr);
   const double xi[4] = {sc.x[0], sc.x[1], sc.x[2], sc.h[0]};
-  const int nvec = select_sum_pairs<W, PERTYPE>(sc.jlist.data(), j0, j1, MASK, sc.x.data(), sc.h.data(),
-                                                PERTYPE ? sc.type.data() : nullptr, cuti, xi, s2, jv, rv, hv);
+  const int *type = PERTYPE ? sc.type.data() : nullptr;
+  int nvec;
+  if constexpr (W == 0)
+    nvec = select_sum_pairs_avx2<PERTYPE>(sc.jlist.data(), j0, j1, MASK, sc.x.data(), sc.h.data(), type, cuti, xi,
+                                          s2, jv, rv, hv);
+  else
+    nvec = select_sum_pairs<W, PERTYPE>(sc.jlist.data(), j0, j1, MASK, sc.x.data(), sc.h.data(), type, cuti, xi, s2,
+                                        jv, rv, hv);
   ASSERT_EQ(nvec, nref) << "W " << W << " block " << j0 << ".." << j1;
   for (int k = 0; k < nref; k++) {
     ASSERT_EQ(jv[k], jr[k]);
@@ -156,6 +204,7 @@ void check_sum(const Scene &sc, int j0, int j1, const double *cuti, double s2)
   }
 }
 
+bool have_avx2() { return simd_cpu_level() >= SIMD_AVX2; }
 bool have_avx512() { return simd_cpu_level() >= SIMD_AVX512; }
 
 }    // namespace
@@ -321,6 +370,55 @@ TEST(BlockSelect, ScalarForceLoopTestWithOneHAsGeneral)
       }
       if (len == PAIR_BLOCK) EXPECT_GT(ng, 0);
     }
+}
+
+// The AVX2 forms (simd avx2: transposed loads and left-packs, no
+// gathers) keep the scalar forms' pairs, order and bits, and their
+// gather fills the scalar gather's columns, at every block length
+TEST(BlockSelect, Avx2ForceLoopDistanceTestKeepsTheScalarPairs)
+{
+  if (!have_avx2()) GTEST_SKIP() << "no AVX2 on this CPU";
+  const double s2 = 4.0;
+  for (unsigned seed = 1; seed <= 3; seed++) {
+    const Scene sc(seed, s2);
+    for (int len = 1; len <= PAIR_BLOCK; len++)
+      for (int j0 : {0, 3, 64})
+        for (const double *skip : {static_cast<const double *>(nullptr), sc.upd.data()})
+          check_pairs_avx2(sc, j0, j0 + len, s2, skip);
+  }
+  // on the support (dropped), a NaN distance (kept), a special bit
+  Scene sc(7, s2);
+  const std::vector<int> front = {5, 7, 5 | (1 << 30), 7 | (1 << 29)};
+  sc.jlist.insert(sc.jlist.begin(), front.begin(), front.end());
+  check_pairs_avx2(sc, 0, 4, s2, nullptr);
+  check_pairs_avx2(sc, 0, 6, s2, nullptr);
+}
+
+TEST(BlockSelect, Avx2GatherFillsEveryColumnAsGatherRecord)
+{
+  if (!have_avx2()) GTEST_SKIP() << "no AVX2 on this CPU";
+  const Scene sc(11, 4.0);
+  for (int n = 1; n <= PAIR_BLOCK; n++) {
+    check_gather_avx2<CONTINUITY, VISC_CONST, 0, 0>(sc, n);
+    check_gather_avx2<CONTINUITY_VOLUME, VISC_BALSARA, HEAT_WALL | HEAT_CONDUCTION, 1>(sc, n);
+    check_gather_avx2<SUMMATION, VISC_OFF, HEAT_WALL, 1>(sc, n);
+    check_gather_avx2<CONTINUITY, VISC_PARTICLE, HEAT_CONDUCTION, 0>(sc, n);
+  }
+}
+
+TEST(BlockSelect, Avx2SummationDistanceTestKeepsTheScalarPairs)
+{
+  if (!have_avx2()) GTEST_SKIP() << "no AVX2 on this CPU";
+  const double s2 = 4.0 * (1.0 + 1e-12);
+  const double cuti[3] = {0.0, 5.0, 1.5};
+  for (unsigned seed = 1; seed <= 3; seed++) {
+    const Scene sc(seed, s2);
+    for (int len = 1; len <= PAIR_BLOCK; len++)
+      for (int j0 : {0, 5, 100}) {
+        check_sum<0>(sc, j0, j0 + len, cuti, s2);
+        check_sum<0, false>(sc, j0, j0 + len, cuti + 2, s2);
+      }
+  }
 }
 
 #endif
