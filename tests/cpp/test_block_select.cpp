@@ -204,6 +204,23 @@ void check_sum(const Scene &sc, int j0, int j1, const double *cuti, double s2)
   }
 }
 
+// check_sum at every block length 1..PAIR_BLOCK, three offsets, three scenes
+template <int W> void check_sum_every_block()
+{
+  const double s2 = 4.0 * (1.0 + 1e-12);
+  // per type pair cutoffs: type 2 neighbors inside a smaller one
+  const double cuti[3] = {0.0, 5.0, 1.5};
+  for (unsigned seed = 1; seed <= 3; seed++) {
+    const Scene sc(seed, s2);
+    for (int len = 1; len <= PAIR_BLOCK; len++)
+      for (int j0 : {0, 5, 100}) {
+        check_sum<W>(sc, j0, j0 + len, cuti, s2);
+        // one cutoff for every type pair (pair_magi_sum.cpp: cutsq_all)
+        check_sum<W, false>(sc, j0, j0 + len, cuti + 2, s2);
+      }
+  }
+}
+
 bool have_avx2() { return simd_cpu_level() >= SIMD_AVX2; }
 bool have_avx512() { return simd_cpu_level() >= SIMD_AVX512; }
 
@@ -264,20 +281,8 @@ TEST(BlockSelect, GatherFillsEveryColumnAsGatherRecord)
 TEST(BlockSelect, SummationDistanceTestKeepsTheScalarPairs)
 {
   if (!have_avx512()) GTEST_SKIP() << "no AVX-512 on this CPU";
-  const double s2 = 4.0 * (1.0 + 1e-12);
-  // per type pair cutoffs: type 2 neighbors inside a smaller one
-  const double cuti[3] = {0.0, 5.0, 1.5};
-  for (unsigned seed = 1; seed <= 3; seed++) {
-    const Scene sc(seed, s2);
-    for (int len = 1; len <= PAIR_BLOCK; len++)
-      for (int j0 : {0, 5, 100}) {
-        check_sum<4>(sc, j0, j0 + len, cuti, s2);
-        check_sum<8>(sc, j0, j0 + len, cuti, s2);
-        // one cutoff for every type pair (pair_magi_sum.cpp: cutsq_all)
-        check_sum<4, false>(sc, j0, j0 + len, cuti + 2, s2);
-        check_sum<8, false>(sc, j0, j0 + len, cuti + 2, s2);
-      }
-  }
+  check_sum_every_block<4>();
+  check_sum_every_block<8>();
 }
 
 // The scalar force-loop test (every level but avx512 runs it) keeps, in
@@ -409,16 +414,7 @@ TEST(BlockSelect, Avx2GatherFillsEveryColumnAsGatherRecord)
 TEST(BlockSelect, Avx2SummationDistanceTestKeepsTheScalarPairs)
 {
   if (!have_avx2()) GTEST_SKIP() << "no AVX2 on this CPU";
-  const double s2 = 4.0 * (1.0 + 1e-12);
-  const double cuti[3] = {0.0, 5.0, 1.5};
-  for (unsigned seed = 1; seed <= 3; seed++) {
-    const Scene sc(seed, s2);
-    for (int len = 1; len <= PAIR_BLOCK; len++)
-      for (int j0 : {0, 5, 100}) {
-        check_sum<0>(sc, j0, j0 + len, cuti, s2);
-        check_sum<0, false>(sc, j0, j0 + len, cuti + 2, s2);
-      }
-  }
+  check_sum_every_block<0>();
 }
 
 #endif
