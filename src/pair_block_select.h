@@ -6,8 +6,10 @@
    neighbors' record fields into PairBlock's columns. No LAMMPS
    dependency (the neighbor mask is an argument).
 
-   The scalar forms (*_scalar: sse2 and avx2) load and store one value per
-   instruction. The AVX-512 forms take a vector of candidates with one
+   The scalar forms (*_scalar: simd sse2, and the last candidates of a
+   block at avx2) load and store one value per instruction; the AVX2
+   forms, without gather instructions, are in pair_block_select_avx2.h.
+   The AVX-512 forms take a vector of candidates with one
    gather per field, one compare into a mask and one compress per column.
    The arithmetic is the scalar forms' in the same order (no fused
    multiply-adds), and the compress keeps neighbor order: the kept pairs,

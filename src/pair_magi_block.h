@@ -4,7 +4,8 @@
    without mirror images: per atom i, its neighbors are taken a block at a
    time; those inside the kernel support (and not skipped by activity) are
    gathered without branches (at simd avx512 with its gathers and
-   compresses, pair_block_select.h), sph_pair_block (physics/sph_pair_block.h)
+   compresses, pair_block_select.h; at avx2 with transposed loads and
+   left-packs, pair_block_select_avx2.h), sph_pair_block (physics/sph_pair_block.h)
    computes their terms in a loop the compiler vectorises, and the terms
    are added to i and to each j in neighbor order, as the scalar loop adds
    them: the results are the scalar loop's, bit for bit.
@@ -29,8 +30,9 @@ namespace LAMMPS_NS {
 // accum (added to; with NEWTON off only the locals, below nlocal), the
 // updated set upd (null: every atom), s2 the squared kernel support in
 // units of h. ncomp, nskip: the neighbor pairs visited and skipped.
-// LEVEL: the vector level it is compiled for (SIMD_AVX512: the distance
-// test and the gather in AVX-512 instructions, pair_block_select.h).
+// LEVEL: the vector level it is compiled for (SIMD_AVX512, SIMD_AVX2: the
+// distance test and the gather in that level's instructions,
+// pair_block_select.h, pair_block_select_avx2.h).
 template <int DENS, int VISC, int HEAT, int STRENGTH, int NEWTON, int LEVEL>
 void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *const *work, const double *xh,
                      double h_all, double *const *accum, int nlocal, const double *upd, double s2,

@@ -78,8 +78,8 @@ MAGI_HOT_INLINE int sum_select(const int *jlist, int j0, int j1, const SumInput 
 
 // The block pass over ilist[lo..hi) into r; the wrappers below compile it
 // for one instruction set each (simd_level.h's MAGI_TARGET_*), LEVEL:
-// which (SIMD_AVX512: the distance test in its instructions,
-// pair_block_select.h).
+// which (SIMD_AVX512, SIMD_AVX2: the distance test in that level's
+// instructions, pair_block_select.h, pair_block_select_avx2.h).
 template <int NEWTON, int LEVEL> MAGI_HOT_INLINE void sum_block(const SumInput &in, int lo, int hi, double *r)
 {
   const Kernel &kern = *in.kern;
