@@ -45,6 +45,10 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
   double *abase = accum[0];
   constexpr std::ptrdiff_t RS = rec::SIZE;
   constexpr bool GRAD = STRENGTH || VISC == VISC_BALSARA;
+  // the distance tests without gather instructions (sse2, avx2) prefetch
+  // each candidate's record; with strength the gather reads S/rho^2 too,
+  // on the record's third line
+  constexpr int LINE2 = STRENGTH ? rec::T : 0;
   PairBlock blk;
   blk.h_all = h_all;
   for (int ii = 0; ii < hl.inum; ii++) {
@@ -69,14 +73,11 @@ void magi_eval_block(const magi::PairTerms &pt, const MagiHalfList &hl, double *
           gather_fields<4, DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
         }
       } else if constexpr (LEVEL == SIMD_AVX2) {
-        constexpr int LINE2 = STRENGTH ? rec::T : 0;
         n = blk.n = select_pairs_avx2<RS, LINE2>(jlist, j0, j1, NEIGHMASK, xh, xhi, s2, skip_upd, skipped, blk, base);
         gather_fields_avx2<DENS, VISC, HEAT, STRENGTH, RS>(blk, base);
       } else
 #endif
       {
-        // with strength the gather reads S/rho^2 too, on the record's third line
-        constexpr int LINE2 = STRENGTH ? rec::T : 0;
         n = blk.n =
             select_pairs_scalar<RS, LINE2>(jlist, j0, j1, NEIGHMASK, xh, xhi, s2, skip_upd, skipped, blk, base,
                                            h_all);
