@@ -285,10 +285,14 @@ void FixMagiLeapfrog::initial_integrate(int /*vflag*/)
   // where nothing in the loop reads them and every atom of the group gets them
   const bool material_pass = !act && !failure && !total && !set.staggered;
   bigint nup = 0, nskipped = 0;
+  // the common case on plain arrays (leapfrog_sweep.cpp); the loop below,
+  // with its options tested per atom, then has nothing to do
+  const bool sweep = sweeps_apply();
+  if (sweep) nup = sweep_predict(nthr, dt);
 #if defined(_OPENMP)
 #pragma omp parallel for num_threads(nthr) schedule(static) reduction(+ : nup, nskipped) if (nthr > 1)
 #endif
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = 0; i < (sweep ? 0 : nlocal); i++) {
     if (!(mask[i] & groupbit)) continue;
     nup++;
     if (active[i] == 2) active[i] = 1;
@@ -418,10 +422,13 @@ void FixMagiLeapfrog::final_integrate()
   const int nthr = act || nlocal < 4 * pair->threads() ? 1 : pair->threads();
   // the material passes as in initial_integrate (not where offsets are kept)
   const bool material_pass = !act && !total && !set.staggered && set.centred && !keep;
+  // the common case on plain arrays, as in initial_integrate
+  const bool sweep = material_pass && sweeps_apply();
+  if (sweep) sweep_correct(nthr, dt);
 #if defined(_OPENMP)
 #pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
 #endif
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = 0; i < (sweep ? 0 : nlocal); i++) {
     if (!(mask[i] & groupbit)) continue;
     const double im = 1.0 / rmass[i];
     if (act) {

@@ -79,6 +79,10 @@ class FixMagiLeapfrog : public Fix {
   class AtomVecMagi *avec;
 
   void update_divergence();
+  // the centred scheme's sweeps on plain arrays (leapfrog_sweep.cpp)
+  bool sweeps_apply() const;
+  bigint sweep_predict(int nthr, double dt);
+  void sweep_correct(int nthr, double dt);
   void print_account();
   bool account_wanted() const;
   void check_state();

@@ -420,8 +420,10 @@ void MagiMaterials::init()
     if (eos[t] && (pmin_type[t] < 0.0 || jcdamage[t] || gkdamage[t])) nfailure++;
   shear.assign(ntypes + 1, 0.0);
   strength_c2.assign(ntypes + 1, 0.0);
+  solid = std::make_unique<bool[]>(ntypes + 1);
   for (int t = 1; t <= ntypes; t++)
     if (strength[t]) {
+      solid[t] = true;
       nstrength++;
       shear[t] = strength[t]->shear_modulus();
       strength_c2[t] = 4.0 * shear[t] / 3.0;

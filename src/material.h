@@ -67,6 +67,10 @@ class MagiMaterials : protected Pointers {
   int count_strength() const { return nstrength; }
   // G of the type (0 without strength), after init()
   double shear_modulus(int type) const { return shear[type]; }
+  // the per-type tables of the integrator's sweeps (physics/leapfrog_sweep.h),
+  // types 0..ntypes, after init(): G (0 without strength), has strength
+  const double *shear_table() const { return shear.data(); }
+  const bool *solid_table() const { return solid.get(); }
   // rho0 c^2 of the type in its reference state (rho0, e = 0), K + 4G/3 of
   // a solid; 0 where the EOS has no reference density
   double reference_modulus(int type) const
@@ -176,6 +180,7 @@ class MagiMaterials : protected Pointers {
   std::vector<double> htype;                                // pair_coeff h (0 = per-atom h)
   std::vector<double> hmin_type, hmax_type;                 // pair_coeff hmin, hmax (0 = none)
   std::vector<double> shear, strength_c2;                   // per type: G and 4G/3
+  std::unique_ptr<bool[]> solid;                            // per type: strength[t] set
   std::vector<double> cv, troom;                            // per type; cv 0 = none
   std::vector<double> pmin_type;                            // failure pmin (< 0; 0 = none)
   // damage johnson/cook (nullptr = none), its reference rate and melting
