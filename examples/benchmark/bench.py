@@ -305,14 +305,19 @@ def measure(setup: str, steps: int, comm, log: str | None = None) -> dict:
     Comm, Modify, Other; 'total': the loop time), read with
     scaling_model's reader."""
     lmp = env.lammps_instance(comm=comm)
-    lmp.commands_string(setup)
-    lmp.command("run 10")     # warm-up: neighbor lists, memory
-    builds = lmp.get_thermo("nbuild")
-    if log:
-        lmp.command(f"log {log}")
-    comm.Barrier()
-    t0 = time.perf_counter()
-    lmp.command(f"run {steps} pre no" + ("" if log else " post no"))
+    try:
+        lmp.commands_string(setup)
+        lmp.command("run 10")     # warm-up: neighbor lists, memory
+        builds = lmp.get_thermo("nbuild")
+        if log:
+            lmp.command(f"log {log}")
+        comm.Barrier()
+        t0 = time.perf_counter()
+        lmp.command(f"run {steps} pre no" + ("" if log else " post no"))
+    except env.LammpsError as err:
+        # which of a case's runs stopped: its pair style and threads
+        what = "; ".join(line for line in setup.splitlines() if line.startswith(("pair_style", "package")))
+        raise RuntimeError(f"the run of '{what}' stopped: {err}") from err
     comm.Barrier()
     wall = time.perf_counter() - t0
     if log:
