@@ -24,12 +24,10 @@ magi::LeapfrogFields sweep_fields(Atom *atom, AtomVecMagi *avec, const MagiMater
 {
   const bool any = atom->nlocal > 0;
   auto flat = [any](double **a) { return any ? a[0] : nullptr; };
-  return {flat(atom->x),   flat(atom->v),     flat(avec->vhalf), any ? atom->f[0] : nullptr,
-          atom->rmass,     atom->mask,        atom->type,        avec->active,
-          avec->rho,       avec->e,           avec->rhoh,        avec->eh,
-          avec->drho,      avec->de,          avec->damage,      flat(avec->s),
-          flat(avec->sh),  any ? avec->vgrad[0] : nullptr,       mat.shear_table(),
-          mat.solid_table()};
+  return {flat(atom->x), flat(atom->v),     flat(avec->vhalf), flat(atom->f),    atom->rmass,
+          atom->mask,    atom->type,        avec->active,      avec->rho,        avec->e,
+          avec->rhoh,    avec->eh,          avec->drho,        avec->de,         avec->damage,
+          flat(avec->s), flat(avec->sh),    flat(avec->vgrad), mat.shear_table(), mat.solid_table()};
 }
 
 // f(lo, hi) over nthr contiguous ranges of [0, n) on nthr threads (the
