@@ -15,6 +15,8 @@
 
 #include "physics/leapfrog_sweep.h"
 
+#include <type_traits>
+
 using namespace LAMMPS_NS;
 
 namespace {
@@ -24,10 +26,11 @@ magi::LeapfrogFields sweep_fields(Atom *atom, AtomVecMagi *avec, const MagiMater
 {
   const bool any = atom->nlocal > 0;
   auto flat = [any](double **a) { return any ? a[0] : nullptr; };
-  return {flat(atom->x), flat(atom->v),     flat(avec->vhalf), flat(atom->f),    atom->rmass,
-          atom->mask,    atom->type,        avec->active,      avec->rho,        avec->e,
-          avec->rhoh,    avec->eh,          avec->drho,        avec->de,         avec->damage,
-          flat(avec->s), flat(avec->sh),    flat(avec->vgrad), mat.shear_table(), mat.solid_table()};
+  return {flat(atom->x),     flat(atom->v),   flat(avec->vhalf), flat(atom->f),
+          atom->rmass,       atom->mask,      atom->type,        avec->active,
+          avec->rho,         avec->e,         avec->rhoh,        avec->eh,
+          avec->drho,        avec->de,        avec->damage,      flat(avec->s),
+          flat(avec->sh),    flat(avec->vgrad), mat.shear_table(), mat.solid_table()};
 }
 
 // f(lo, hi) over nthr contiguous ranges of [0, n) on nthr threads (the
@@ -38,6 +41,26 @@ template <class F> void over_ranges(int n, int nthr, F &&f)
 #pragma omp parallel for num_threads(nthr) schedule(static) if (nthr > 1)
 #endif
   for (int t = 0; t < nthr; t++) f(int(bigint(n) * t / nthr), int(bigint(n) * (t + 1) / nthr));
+}
+
+// f(fields, lo, hi, RHO, STRENGTH) over the local atoms in nthr ranges,
+// RHO and STRENGTH (std::bool_constant) the run's density form
+// (continuity: rho advances) and whether a type has strength
+template <class F>
+void sweep_ranges(Atom *atom, AtomVecMagi *avec, const PairMagi *pair, int nthr, F &&f)
+{
+  const MagiMaterials &mat = pair->materials();
+  const magi::LeapfrogFields a = sweep_fields(atom, avec, mat);
+  const bool rho = pair->density_form() != magi::SUMMATION;
+  const bool strength = mat.count_strength() > 0;
+  using T = std::true_type;
+  using N = std::false_type;
+  over_ranges(atom->nlocal, nthr, [&](int lo, int hi) {
+    if (rho)
+      strength ? f(a, lo, hi, T(), T()) : f(a, lo, hi, T(), N());
+    else
+      strength ? f(a, lo, hi, N(), T()) : f(a, lo, hi, N(), N());
+  });
 }
 }    // namespace
 
@@ -54,18 +77,10 @@ bool FixMagiLeapfrog::sweeps_apply() const
 
 bigint FixMagiLeapfrog::sweep_predict(int nthr, double dt)
 {
-  const MagiMaterials &mat = pair->materials();
-  const magi::LeapfrogFields a = sweep_fields(atom, avec, mat);
-  const bool rho = pair->density_form() != magi::SUMMATION, strength = mat.count_strength() > 0;
   bigint nup = 0;
-  over_ranges(atom->nlocal, nthr, [&](int lo, int hi) {
-    int n;
-    if (rho)
-      n = strength ? magi::predict_centred<true, true>(a, groupbit, lo, hi, dt)
-                   : magi::predict_centred<true, false>(a, groupbit, lo, hi, dt);
-    else
-      n = strength ? magi::predict_centred<false, true>(a, groupbit, lo, hi, dt)
-                   : magi::predict_centred<false, false>(a, groupbit, lo, hi, dt);
+  sweep_ranges(atom, avec, pair, nthr, [&](const auto &a, int lo, int hi, auto rho, auto str) {
+    constexpr bool RHO = decltype(rho)::value, STRENGTH = decltype(str)::value;
+    const int n = magi::predict_centred<RHO, STRENGTH>(a, groupbit, lo, hi, dt);
 #if defined(_OPENMP)
 #pragma omp atomic
 #endif
@@ -76,18 +91,8 @@ bigint FixMagiLeapfrog::sweep_predict(int nthr, double dt)
 
 void FixMagiLeapfrog::sweep_correct(int nthr, double dt)
 {
-  const MagiMaterials &mat = pair->materials();
-  const magi::LeapfrogFields a = sweep_fields(atom, avec, mat);
-  const bool rho = pair->density_form() != magi::SUMMATION, strength = mat.count_strength() > 0;
-  over_ranges(atom->nlocal, nthr, [&](int lo, int hi) {
-    if (rho) {
-      if (strength)
-        magi::correct_centred<true, true>(a, groupbit, lo, hi, dt);
-      else
-        magi::correct_centred<true, false>(a, groupbit, lo, hi, dt);
-    } else if (strength)
-      magi::correct_centred<false, true>(a, groupbit, lo, hi, dt);
-    else
-      magi::correct_centred<false, false>(a, groupbit, lo, hi, dt);
+  sweep_ranges(atom, avec, pair, nthr, [&](const auto &a, int lo, int hi, auto rho, auto str) {
+    constexpr bool RHO = decltype(rho)::value, STRENGTH = decltype(str)::value;
+    magi::correct_centred<RHO, STRENGTH>(a, groupbit, lo, hi, dt);
   });
 }

@@ -93,7 +93,8 @@ void correct_centred(const LeapfrogFields &a, int groupbit, int lo, int hi, doub
 {
   const double dth = 0.5 * dt;
   double *v = a.v, *rho = a.rho, *e = a.e;
-  const double *vh = a.vhalf, *f = a.f, *rmass = a.rmass, *rhoh = a.rhoh, *eh = a.eh, *drho = a.drho, *de = a.de;
+  const double *vh = a.vhalf, *f = a.f, *rmass = a.rmass, *rhoh = a.rhoh, *eh = a.eh;
+  const double *drho = a.drho, *de = a.de;
   const int *mask = a.mask;
   for (int i = lo; i < hi; i++) {
     if (!(mask[i] & groupbit)) continue;
